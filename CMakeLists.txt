@@ -1,0 +1,51 @@
+# straightstrip: straight strip tiling (Kahlert 2009 thesis), exact-arithmetic reference.
+cmake_minimum_required(VERSION 3.22)
+project(straightstrip VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRAIGHTSTRIP_WERROR "Treat warnings as errors (CI turns this on)" OFF)
+option(STRAIGHTSTRIP_TESTS "Build the test suite" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# CGAL's CORE (exact real numbers with square roots) sits on GMP and MPFR.
+find_package(CGAL 5.5 REQUIRED COMPONENTS Core)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+
+add_library(straightstrip_warnings INTERFACE)
+target_compile_options(straightstrip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${STRAIGHTSTRIP_WERROR}>:-Werror>)
+
+# The library: every pipeline stage, with the two kernels instantiated once here so
+# that tests and tools do not each recompile the exact number types.
+file(GLOB_RECURSE STRAIGHTSTRIP_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER STRAIGHTSTRIP_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
+add_library(straightstrip_lib STATIC ${STRAIGHTSTRIP_SOURCES})
+target_include_directories(straightstrip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${GMPXX_INCLUDE_DIR})
+target_link_libraries(straightstrip_lib
+  PUBLIC CGAL::CGAL CGAL::CGAL_Core nlohmann_json::nlohmann_json
+         ${GMPXX_LIBRARY} ${GMP_LIBRARY} ${MPFR_LIBRARY}
+  PRIVATE straightstrip_warnings)
+# CGAL's CORE headers trip -Wpedantic/-Wshadow; they are system headers to us.
+target_compile_definitions(straightstrip_lib PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK=ON)
+
+add_executable(straightstrip src/cli/main.cpp)
+target_link_libraries(straightstrip PRIVATE straightstrip_lib CLI11::CLI11 straightstrip_warnings)
+set_target_properties(straightstrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(STRAIGHTSTRIP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,1 @@
+# Benchmarks live here, never in the test suite; they are run by bench/run.sh.

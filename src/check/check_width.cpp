@@ -1,0 +1,594 @@
+// Width check of the tiling verifier (issue 4; ALGORITHM.md §6; thesis Fig. 3.1).
+//
+// "A geodesic circle of radius δ centred at any point on any curve should intersect another
+// curve or the mesh boundary on either side." For every curve and each of its two sides the
+// neighbour is taken from the file: a curve with side s ≠ 0 has its parent inward and its
+// children (curves whose parent it is) outward; the source (side 0) has its children on −1
+// and +1; a side without a neighbour curve has the mesh boundary. The part of the boundary
+// that lies on that side of the curve (delimited by the curve's two ends on the boundary
+// loop) counts on that side too, as in Fig. 3.1; for a severed curve, whose sides cannot be
+// delimited that way, the whole boundary counts (and the report says how often).
+//
+// Distances are CGAL's (shortest_path_oracle.h), one source per tree: each curve is sampled
+// at arclength spacing ≤ h, each sample is a source, and the neighbours (curves and boundary)
+// are sampled at spacing ≤ h_N as targets. Every point is moved strictly inside a face first
+// (by at most ν, measured). The tree for a sample x is built only on the faces that a path
+// of length ≤ U from x to one of the candidate targets y can visit: such a path lies in the
+// ellipsoid |p − x| + |p − y| ≤ U, so a face is kept when dist(x, T) + dist(y, T) ≤ U for
+// some candidate y. U starts just above the Euclidean distance to the nearest target and
+// grows (to the distance found, which is then attained) until the minimum is certified.
+//
+// Tolerance. With d(x) the true distance from x to its neighbour on a side and m(x) the
+// computed one: d(x) − 2ν ≤ m(x) ≤ d(x) + h_N/2 + 2ν (the nearest neighbour sample is within
+// arclength h_N/2 of the true nearest point; each nudge moves an end by ≤ ν). Every point of a
+// curve is within arclength h/2 of a sample and d is 1-Lipschitz, so the reported worst W
+// satisfies sup d − h/2 − 2ν ≤ W ≤ sup d + h_N/2 + 2ν: the stated tolerance is
+// τ = (h + h_N)/2 + 4ν. A side fails when W > δ + h_N/2 + 2ν: a failure is then certain
+// (sup d > δ), and a pass guarantees sup d ≤ δ + τ. CGAL's own rounding (relative ~1e-15)
+// is not counted.
+#include "check/check_internal.h"
+#include "check/shortest_path_oracle.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <unordered_map>
+
+namespace straightstrip::check_detail {
+namespace {
+
+// The first trial radius U is the Euclidean distance to the nearest target times (1 + this):
+// on a developable patch the geodesic distance equals it, and on a smooth curved one it
+// exceeds it by a factor 1 + O((κδ)²); larger excesses only cost a second tree.
+constexpr double kFirstTrialSlack = 0.05;
+// Thinning of candidate targets for the region test: every this-many-th sample of a run is
+// used, and the test is widened by (this / 2) · h_N to stay a superset.
+constexpr int kThinning = 8;
+
+double point_triangle_distance(V3 p, V3 a, V3 b, V3 c) {
+  // Closest point on a triangle by Voronoi regions of its features.
+  const V3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return distance(p, a);
+  const V3 bp = p - b;
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return distance(p, b);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return distance(p, a + (d1 / (d1 - d3)) * ab);
+  const V3 cp = p - c;
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return distance(p, c);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return distance(p, a + (d2 / (d2 - d6)) * ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return distance(p, b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  const double denom = 1.0 / (va + vb + vc);
+  return distance(p, a + (vb * denom) * ab + (vc * denom) * ac);
+}
+
+struct Sample {
+  int face = -1;
+  Bary bary{};
+  V3 pos;            // nudged, as given to CGAL
+  V3 original;       // on the curve or boundary
+  int polyline = 0;  // boundary: 0
+  long index = 0;    // position in its polyline (or loop) sampling
+  double arclength = 0;
+  double loop_pos = 0;  // boundary samples: position on the loop (halfedge index + fraction)
+};
+
+struct Group {  // the target samples of one curve, or of the boundary
+  std::vector<Sample> samples;
+  std::unordered_map<std::uint64_t, std::vector<int>> cells;
+  long loop_samples = 0;
+};
+
+struct Slot {  // one side of a curve
+  int label_side = 0;      // the file's side convention: −1 / +1
+  std::string label;       // "side -1", "inward (side -1)", ...
+  std::vector<int> curves; // neighbour curves (indices)
+  bool whole_boundary = true;
+  double arc_from = 0, arc_to = 0;  // boundary part: loop positions, forward from → to
+};
+
+struct Candidate {
+  int group;
+  int sample;
+  double e;  // Euclidean distance from the source sample
+};
+
+class WidthChecker {
+ public:
+  WidthChecker(const CheckMesh& mesh, const Tiling& tiling, const CheckOptions& options,
+               CheckReport& report)
+      : mesh_(mesh), tiling_(tiling), options_(options), report_(report), oracle_(mesh),
+        face_mark_(mesh.num_faces(), 0) {
+    delta_ = tiling.width;
+    h_ = options.sample_spacing * delta_;
+    hn_ = options.neighbour_spacing * delta_;
+    rho_ = options.search_radius * delta_;
+    cell_ = delta_ / 2;
+    loop_length_ = static_cast<double>(mesh.loop.size());
+  }
+
+  void run();
+
+ private:
+  // --- sampling -------------------------------------------------------------------------
+  Sample nudged(int face, Bary b) {
+    Sample s;
+    s.face = face;
+    s.original = mesh_.point(face, b);
+    const double lo = std::min({b[0], b[1], b[2]});
+    if (lo < kNudgeBarycentric) {
+      const double lambda = (kNudgeBarycentric - lo) / (1.0 / 3.0 - lo);
+      for (double& w : b) w = (1 - lambda) * w + lambda / 3.0;
+    }
+    s.bary = b;
+    s.pos = mesh_.point(face, b);
+    nudge_ = std::max(nudge_, distance(s.pos, s.original));
+    return s;
+  }
+
+  // Samples one polyline at arclength spacing ≤ spacing, ends included.
+  void sample_polyline(const TPolyline& line, int polyline, double spacing, std::vector<Sample>& out) {
+    const size_t n_points = line.points.size();
+    if (n_points < 2 || !(line.length > 0)) return;
+    const long n = std::max<long>(1, static_cast<long>(std::ceil(line.length / spacing)));
+    size_t piece = 0;
+    for (long j = 0; j <= n; ++j) {
+      const double s = line.length * static_cast<double>(j) / static_cast<double>(n);
+      while (piece + 2 < n_points && line.arclength[piece + 1] < s) ++piece;
+      const TPoint& p = line.points[piece];
+      const TPoint& q = line.points[piece + 1];
+      const std::vector<int> faces = common_faces(p, q);
+      if (faces.empty()) continue;  // the structure check reports it
+      const double len = line.arclength[piece + 1] - line.arclength[piece];
+      const double u = len > 0 ? std::clamp((s - line.arclength[piece]) / len, 0.0, 1.0) : 0.0;
+      const int f = faces.front();
+      const Bary bp = bary_in_face(mesh_, p, f), bq = bary_in_face(mesh_, q, f);
+      Bary b;
+      for (int k = 0; k < 3; ++k) b[k] = (1 - u) * bp[k] + u * bq[k];
+      Sample sample = nudged(f, b);
+      sample.polyline = polyline;
+      sample.index = j;
+      sample.arclength = s;
+      out.push_back(sample);
+    }
+  }
+
+  std::uint64_t cell_key(long ix, long iy, long iz) const {
+    const auto u = [](long v) { return static_cast<std::uint64_t>(v + (1L << 20)) & 0x1FFFFF; };
+    return (u(ix) << 42) | (u(iy) << 21) | u(iz);
+  }
+  long cell_of(double c) const { return static_cast<long>(std::floor(c / cell_)); }
+
+  void index_group(Group& g) {
+    for (size_t i = 0; i < g.samples.size(); ++i) {
+      const V3 p = g.samples[i].pos;
+      g.cells[cell_key(cell_of(p.x), cell_of(p.y), cell_of(p.z))].push_back(static_cast<int>(i));
+    }
+  }
+
+  void build_groups() {
+    const int nc = static_cast<int>(tiling_.curves.size());
+    groups_.resize(nc + 1);
+    for (int c = 0; c < nc; ++c) {
+      const TCurve& curve = tiling_.curves[c];
+      for (size_t k = 0; k < curve.polylines.size(); ++k)
+        sample_polyline(curve.polylines[k], static_cast<int>(k), hn_, groups_[c].samples);
+      index_group(groups_[c]);
+    }
+    Group& boundary = groups_[nc];
+    long index = 0;
+    for (size_t k = 0; k < mesh_.loop.size(); ++k) {
+      const int h = mesh_.loop[k];
+      const int f = CheckMesh::face_of(h), i = h % 3;
+      const double len = distance(mesh_.P[mesh_.source(h)], mesh_.P[mesh_.target(h)]);
+      const long n = std::max<long>(1, static_cast<long>(std::ceil(len / hn_)));
+      for (long j = 0; j < n; ++j) {
+        const double u = static_cast<double>(j) / static_cast<double>(n);
+        Bary b{0, 0, 0};
+        b[i] = 1 - u;
+        b[(i + 1) % 3] = u;
+        Sample s = nudged(f, b);
+        s.index = index++;
+        s.loop_pos = static_cast<double>(k) + u;
+        boundary.samples.push_back(s);
+      }
+    }
+    boundary.loop_samples = index;
+    index_group(boundary);
+  }
+
+  // --- sides ----------------------------------------------------------------------------
+  // Position of a boundary point on the loop (halfedge index + fraction), if it is on it.
+  std::optional<double> loop_position(const TPoint& p) const {
+    if (!p.on_boundary) return std::nullopt;
+    if (p.kind == TPoint::Kind::vertex) {
+      const int h = mesh_.out_halfedge[p.v];
+      if (h < 0 || mesh_.loop_index[h] < 0) return std::nullopt;
+      return static_cast<double>(mesh_.loop_index[h]);
+    }
+    if (p.kind == TPoint::Kind::edge) {
+      int h = mesh_.halfedge(p.a, p.b);
+      double u = p.t;
+      if (h < 0 || mesh_.twin[h] >= 0) {
+        h = mesh_.halfedge(p.b, p.a);
+        u = 1 - p.t;
+      }
+      if (h < 0 || mesh_.loop_index[h] < 0) return std::nullopt;
+      return mesh_.loop_index[h] + u;
+    }
+    return std::nullopt;
+  }
+  double forward(double from, double to) const {
+    double d = std::fmod(to - from, loop_length_);
+    if (d < 0) d += loop_length_;
+    return d;
+  }
+  bool in_arc(double q, double from, double to) const { return forward(from, q) <= forward(from, to); }
+
+  // +1 if curve n lies on the left of curve c (the loop arc from c's end to its start),
+  // −1 on the right, 0 if its ends do not tell.
+  int which_arc(double p0, double p1, int n) const {
+    int left = 0, right = 0;
+    constexpr double kApart = 1e-9;  // loop positions closer than this are the same point
+    for (const TPolyline& line : tiling_.curves[n].polylines) {
+      if (line.points.empty()) continue;
+      for (const TPoint* e : {&line.points.front(), &line.points.back()}) {
+        const auto q = loop_position(*e);
+        if (!q) continue;
+        if (std::min(forward(*q, p0), forward(p0, *q)) < kApart ||
+            std::min(forward(*q, p1), forward(p1, *q)) < kApart)
+          continue;
+        (in_arc(*q, p1, p0) ? left : right)++;
+      }
+    }
+    return left > right ? 1 : right > left ? -1 : 0;
+  }
+
+  std::array<Slot, 2> slots_of(int c) {
+    const TCurve& curve = tiling_.curves[c];
+    std::array<Slot, 2> slots;
+    std::vector<int> children;
+    for (size_t k = 0; k < tiling_.curves.size(); ++k)
+      if (tiling_.curves[k].parent == c) children.push_back(static_cast<int>(k));
+    if (curve.parent < 0) {
+      slots[0].label_side = -1;
+      slots[1].label_side = +1;
+      slots[0].label = "side -1";
+      slots[1].label = "side +1";
+      for (int k : children) slots[tiling_.curves[k].side > 0 ? 1 : 0].curves.push_back(k);
+    } else {
+      const int s = curve.side == 0 ? 1 : curve.side;
+      slots[0].label_side = -s;
+      slots[1].label_side = s;
+      slots[0].label = std::string("inward (side ") + (s > 0 ? "-1" : "+1") + ")";
+      slots[1].label = std::string("outward (side ") + (s > 0 ? "+1" : "-1") + ")";
+      slots[0].curves.push_back(curve.parent);
+      slots[1].curves = children;
+    }
+    // Delimit the boundary part of each side by the curve's two ends on the loop.
+    std::optional<double> p0, p1;
+    if (curve.polylines.size() == 1 && curve.polylines[0].points.size() >= 2) {
+      p0 = loop_position(curve.polylines[0].points.front());
+      p1 = loop_position(curve.polylines[0].points.back());
+    }
+    if (p0 && p1 && forward(*p0, *p1) > 1e-9 && forward(*p1, *p0) > 1e-9) {
+      int arc[2] = {0, 0};  // +1 left, −1 right, 0 unknown
+      bool known = true;
+      for (int k = 0; k < 2; ++k) {
+        int votes = 0;
+        for (int n : slots[k].curves) votes += which_arc(*p0, *p1, n);
+        arc[k] = votes > 0 ? 1 : votes < 0 ? -1 : 0;
+        if (!slots[k].curves.empty() && arc[k] == 0) known = false;  // its ends do not tell
+      }
+      if (arc[0] == 0 && arc[1] == 0) arc[0] = 1;  // both sides bounded by the boundary
+      if (arc[0] == 0) arc[0] = -arc[1];
+      if (arc[1] == 0) arc[1] = -arc[0];
+      if (known && arc[0] != arc[1]) {
+        for (int k = 0; k < 2; ++k) {
+          slots[k].whole_boundary = false;
+          slots[k].arc_from = arc[k] > 0 ? *p1 : *p0;
+          slots[k].arc_to = arc[k] > 0 ? *p0 : *p1;
+        }
+        return slots;
+      }
+    }
+    report_.width_figures.sides_with_whole_boundary += 2;
+    return slots;
+  }
+
+  // --- distances ------------------------------------------------------------------------
+  void collect(const Slot& slot, V3 x, double radius, std::vector<Candidate>& out) const {
+    out.clear();
+    const long r = static_cast<long>(std::ceil(radius / cell_));
+    const long cx = cell_of(x.x), cy = cell_of(x.y), cz = cell_of(x.z);
+    const int boundary = static_cast<int>(groups_.size()) - 1;
+    auto scan = [&](int g) {
+      const Group& group = groups_[g];
+      for (long ix = cx - r; ix <= cx + r; ++ix)
+        for (long iy = cy - r; iy <= cy + r; ++iy)
+          for (long iz = cz - r; iz <= cz + r; ++iz) {
+            const auto it = group.cells.find(cell_key(ix, iy, iz));
+            if (it == group.cells.end()) continue;
+            for (int i : it->second) {
+              const Sample& y = group.samples[i];
+              if (g == boundary && !slot.whole_boundary && !in_arc(y.loop_pos, slot.arc_from, slot.arc_to))
+                continue;
+              const double e = distance(x, y.pos);
+              if (e <= radius) out.push_back({g, i, e});
+            }
+          }
+    };
+    for (int c : slot.curves) scan(c);
+    scan(boundary);
+  }
+
+  struct SideState {
+    std::vector<Candidate> candidates;
+    double radius = 0;   // candidates are complete up to this Euclidean distance
+    double U = 0;
+    bool resolved = false;
+    bool beyond = false;
+    double d = std::numeric_limits<double>::infinity();
+    int group = -1;
+    std::vector<V3> thinned;  // candidate positions for the region test
+  };
+
+  void thin(SideState& st) const {
+    st.thinned.clear();
+    std::vector<const Candidate*> inside;
+    for (const Candidate& c : st.candidates)
+      if (c.e <= st.U) inside.push_back(&c);
+    std::sort(inside.begin(), inside.end(), [&](const Candidate* a, const Candidate* b) {
+      const Sample& sa = groups_[a->group].samples[a->sample];
+      const Sample& sb = groups_[b->group].samples[b->sample];
+      return std::tie(a->group, sa.polyline, sa.index) < std::tie(b->group, sb.polyline, sb.index);
+    });
+    for (size_t i = 0; i < inside.size(); ++i) {
+      const Sample& s = groups_[inside[i]->group].samples[inside[i]->sample];
+      auto adjacent = [&](size_t j) {
+        const Sample& o = groups_[inside[j]->group].samples[inside[j]->sample];
+        return inside[j]->group == inside[i]->group && o.polyline == s.polyline &&
+               std::labs(o.index - s.index) == 1;
+      };
+      const bool run_start = i == 0 || !adjacent(i - 1);
+      const bool run_end = i + 1 == inside.size() || !adjacent(i + 1);
+      if (run_start || run_end || s.index % kThinning == 0) st.thinned.push_back(s.pos);
+    }
+  }
+
+  // The faces a path of length ≤ U_s from x to a candidate of an unresolved side can visit.
+  void region_of(const Sample& x, std::array<SideState, 2>& sides, std::vector<int>& region) {
+    ++stamp_;
+    region.clear();
+    const double slack = 0.5 * kThinning * hn_;
+    auto keep = [&](int f) {
+      const V3 a = mesh_.P[mesh_.F[f][0]], b = mesh_.P[mesh_.F[f][1]], c = mesh_.P[mesh_.F[f][2]];
+      const double dx = point_triangle_distance(x.pos, a, b, c);
+      for (const SideState& st : sides) {
+        if (st.resolved || dx > st.U + slack) continue;
+        for (const V3& y : st.thinned)
+          if (dx + point_triangle_distance(y, a, b, c) <= st.U + slack) return true;
+      }
+      return false;
+    };
+    std::vector<int> queue{x.face};
+    face_mark_[x.face] = stamp_;
+    while (!queue.empty()) {
+      const int f = queue.back();
+      queue.pop_back();
+      region.push_back(f);
+      for (int i = 0; i < 3; ++i) {
+        const int t = mesh_.twin[3 * f + i];
+        if (t < 0) continue;
+        const int g = CheckMesh::face_of(t);
+        if (face_mark_[g] == stamp_) continue;
+        face_mark_[g] = stamp_;
+        if (keep(g)) queue.push_back(g);
+      }
+    }
+  }
+
+  void measure(const Sample& x, const std::array<Slot, 2>& slots, std::array<SideState, 2>& sides) {
+    const double first_radius = std::min(rho_, 1.25 * delta_);
+    for (int k = 0; k < 2; ++k) {
+      SideState& st = sides[k];
+      st = SideState{};
+      st.radius = first_radius;
+      collect(slots[k], x.pos, st.radius, st.candidates);
+      double e_min = std::numeric_limits<double>::infinity();
+      for (const Candidate& c : st.candidates) e_min = std::min(e_min, c.e);
+      if (!(e_min * (1 + kFirstTrialSlack) <= st.radius) && st.radius < rho_) {
+        st.radius = rho_;
+        collect(slots[k], x.pos, st.radius, st.candidates);
+        for (const Candidate& c : st.candidates) e_min = std::min(e_min, c.e);
+      }
+      if (st.candidates.empty()) {
+        st.resolved = st.beyond = true;
+        st.d = rho_;
+        continue;
+      }
+      st.U = std::min(rho_, e_min * (1 + kFirstTrialSlack));
+    }
+    std::vector<int> region;
+    while (!(sides[0].resolved && sides[1].resolved)) {
+      for (SideState& st : sides)
+        if (!st.resolved) thin(st);
+      region_of(x, sides, region);
+      oracle_.build(region, x.face, x.bary);
+      ++report_.width_figures.trees;
+      for (SideState& st : sides) {
+        if (st.resolved) continue;
+        double best = std::numeric_limits<double>::infinity();
+        int best_group = -1;
+        for (const Candidate& c : st.candidates) {
+          if (c.e > st.U) continue;
+          const Sample& y = groups_[c.group].samples[c.sample];
+          if (!oracle_.contains(y.face)) continue;
+          const double d = oracle_.distance(y.face, y.bary);
+          ++report_.width_figures.queries;
+          if (d >= 0 && d < best) {
+            best = d;
+            best_group = c.group;
+          }
+        }
+        if (best <= st.U) {
+          st.resolved = true;
+          st.d = best;
+          st.group = best_group;
+        } else if (st.U >= rho_) {
+          st.resolved = st.beyond = true;
+          st.d = rho_;
+          st.group = best_group;
+        } else {
+          st.U = std::min(rho_, std::isfinite(best) ? best : 2 * st.U);
+          if (st.U > st.radius) {
+            st.radius = rho_;
+            collect(slots[&st - &sides[0]], x.pos, st.radius, st.candidates);
+          }
+        }
+      }
+    }
+  }
+
+  std::string neighbour_name(int group) const {
+    if (group < 0) return "nothing";
+    if (group == static_cast<int>(groups_.size()) - 1) return "the boundary";
+    return "curve " + std::to_string(tiling_.curves[group].id);
+  }
+
+  const CheckMesh& mesh_;
+  const Tiling& tiling_;
+  const CheckOptions& options_;
+  CheckReport& report_;
+  RegionShortestPaths oracle_;
+  std::vector<Group> groups_;
+  std::vector<int> face_mark_;
+  int stamp_ = 0;
+  double delta_ = 0, h_ = 0, hn_ = 0, rho_ = 0, cell_ = 0, loop_length_ = 0;
+  double nudge_ = 0;
+};
+
+void WidthChecker::run() {
+  CheckReport::WidthFigures& fig = report_.width_figures;
+  FailureLog log{report_.width, options_.max_failures_listed};
+  build_groups();
+
+  struct Result {
+    double d;
+    bool beyond;
+    int group;
+  };
+  struct Run {
+    int curve, polyline, slot;
+    std::vector<std::pair<Sample, Result>> samples;
+  };
+  std::vector<Run> failing;
+  double worst = -1;
+
+  // Sample every curve first, so that the nudge bound ν is final before any decision.
+  const int nc = static_cast<int>(tiling_.curves.size());
+  std::vector<std::array<Slot, 2>> slots(nc);
+  std::vector<std::vector<std::vector<Sample>>> sources(nc);
+  for (int c = 0; c < nc; ++c) {
+    slots[c] = slots_of(c);
+    const TCurve& curve = tiling_.curves[c];
+    sources[c].resize(curve.polylines.size());
+    for (size_t k = 0; k < curve.polylines.size(); ++k)
+      sample_polyline(curve.polylines[k], static_cast<int>(k), h_, sources[c][k]);
+  }
+  // Failure threshold: see the file comment (a failure is certain, never an artefact).
+  const double threshold = delta_ + 0.5 * hn_ + 2 * nudge_;
+
+  std::array<SideState, 2> sides;
+  for (int c = 0; c < nc; ++c) {
+    const TCurve& curve = tiling_.curves[c];
+    for (size_t k = 0; k < curve.polylines.size(); ++k) {
+      Run open[2] = {{c, static_cast<int>(k), 0, {}}, {c, static_cast<int>(k), 1, {}}};
+      for (const Sample& x : sources[c][k]) {
+        ++fig.samples;
+        measure(x, slots[c], sides);
+        for (int s = 0; s < 2; ++s) {
+          const Result r{sides[s].d, sides[s].beyond, sides[s].group};
+          if (r.d > worst) {
+            worst = r.d;
+            fig.worst_ratio = r.d / delta_;
+            fig.worst_beyond_search = r.beyond;
+            fig.worst_where = {curve.id, static_cast<int>(k), -1, x.arclength, to_array(x.original)};
+            fig.worst_side = slots[c][s].label_side;
+            fig.worst_neighbour = slots[c][s].label + ": " + neighbour_name(r.group);
+          }
+          if (r.beyond || r.d > threshold) {
+            open[s].samples.push_back({x, r});
+          } else if (!open[s].samples.empty()) {
+            failing.push_back(open[s]);
+            open[s].samples.clear();
+          }
+        }
+      }
+      for (Run& r : open)
+        if (!r.samples.empty()) failing.push_back(r);
+    }
+  }
+
+  fig.width = delta_;
+  fig.sample_spacing = h_;
+  fig.neighbour_spacing = hn_;
+  fig.nudge = nudge_;
+  fig.tolerance = 0.5 * (h_ + hn_) + 4 * nudge_;
+
+  for (const Run& run : failing) {
+    const TCurve& curve = tiling_.curves[run.curve];
+    const Slot& slot = slots[run.curve][run.slot];
+    const auto worst_it = std::max_element(run.samples.begin(), run.samples.end(), [](auto& a, auto& b) {
+      return a.second.d < b.second.d;
+    });
+    const Sample& w = worst_it->first;
+    const Result& r = worst_it->second;
+    char buf[512];
+    if (r.beyond)
+      std::snprintf(buf, sizeof buf,
+                    "width: curve %ld %s: no neighbour within %.4g δ (searched to %.6g) for arclength "
+                    "%.6g..%.6g of segments[%d], e.g. at s = %.6g, xyz %s",
+                    curve.id, slot.label.c_str(), options_.search_radius, rho_,
+                    run.samples.front().first.arclength, run.samples.back().first.arclength,
+                    run.polyline, w.arclength, xyz_text(w.original).c_str());
+    else
+      std::snprintf(buf, sizeof buf,
+                    "width: curve %ld %s: d/δ up to %.6f (d = %.6g to %s) for arclength %.6g..%.6g "
+                    "of segments[%d]; worst at s = %.6g, xyz %s",
+                    curve.id, slot.label.c_str(), r.d / delta_, r.d,
+                    neighbour_name(r.group).c_str(), run.samples.front().first.arclength,
+                    run.samples.back().first.arclength, run.polyline, w.arclength,
+                    xyz_text(w.original).c_str());
+    log.add(buf);
+  }
+  // The report counts each failing run once; the figure line says how many samples failed.
+  char summary[512];
+  std::snprintf(summary, sizeof summary,
+                "worst d/δ = %s%.6f at curve %ld segments[%d] s = %.6g xyz %s (%s); δ = %.6g; "
+                "tolerance ±%.3g (h = %.3g, h_N = %.3g, nudge %.2g); %ld samples, %ld trees",
+                fig.worst_beyond_search ? ">" : "", fig.worst_ratio, fig.worst_where.curve,
+                fig.worst_where.polyline, fig.worst_where.arclength,
+                xyz_text({fig.worst_where.xyz[0], fig.worst_where.xyz[1], fig.worst_where.xyz[2]}).c_str(),
+                fig.worst_neighbour.c_str(), delta_, fig.tolerance, h_, hn_, nudge_, fig.samples,
+                fig.trees);
+  report_.width.summary = summary;
+}
+
+}  // namespace
+
+void check_width(const CheckMesh& mesh, const Tiling& tiling, CheckReport& report,
+                 const CheckOptions& options) {
+  if (tiling.curves.empty() || mesh.num_faces() == 0) {
+    report.width.summary = "no curves";
+    return;
+  }
+  WidthChecker(mesh, tiling, options, report).run();
+}
+
+}  // namespace straightstrip::check_detail

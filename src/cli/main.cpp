@@ -1,0 +1,258 @@
+// The `straightstrip` command: a thin front over the library (STYLE.md: a paper artifact is a
+// CLI over a library). Exit status: 0 success, 1 the computation failed for these inputs
+// (e.g. the source geodesic crosses itself), 2 bad input (unreadable or invalid files,
+// bad arguments), 3 an internal error (a bug: please report it).
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+#include "mesh/generators.h"
+#include "mesh/mesh.h"
+#include "output/tiling_json.h"
+#include "walk/walk.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace ss = straightstrip;
+
+namespace {
+
+constexpr const char* kDefaultShape = "roof";
+constexpr long kDefaultFaces = 20000;
+
+std::array<ss::InputNumber, 3> parse_triple(const std::string& text, const std::string& option) {
+  std::array<ss::InputNumber, 3> out;
+  size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t comma = text.find(',', start);
+    const bool last = i == 2;
+    if ((comma == std::string::npos) != last) {
+      throw ss::InputError(option + " '" + text + "' must be three comma-separated numbers x,y,z");
+    }
+    const std::string part = text.substr(start, last ? std::string::npos : comma - start);
+    const auto value = ss::parse_decimal(part);
+    if (!value) throw ss::InputError(option + " '" + text + "': '" + part + "' is not a finite decimal number");
+    out[i] = *value;
+    start = comma + 1;
+  }
+  return out;
+}
+
+std::string triple_text(const std::array<double, 3>& p) {
+  return ss::round_trip_text(p[0]) + "," + ss::round_trip_text(p[1]) + "," + ss::round_trip_text(p[2]);
+}
+
+nlohmann::json triple_json(const std::array<ss::InputNumber, 3>& p) {
+  return nlohmann::json::array({p[0].nearest, p[1].nearest, p[2].nearest});
+}
+
+struct WalkArgs {
+  std::string mesh;  // empty: the built-in default roof
+  std::string point, direction;
+  std::string kernel = "double";
+  std::string output = "walk.json";
+  bool triangulate = false;
+  long max_steps = 0;
+};
+
+// The built-in default: the synthetic roof, written beside the output so that a viewer can
+// open the mesh with the curves.
+ss::RawMesh default_mesh(const std::string& output, std::string& written_to) {
+  ss::RawMesh raw = ss::generate(kDefaultShape, kDefaultFaces);
+  std::filesystem::path dir = std::filesystem::path(output).parent_path();
+  written_to = (dir / "default_roof.off").string();
+  ss::write_off_file(raw, written_to);
+  raw.file = written_to;
+  return raw;
+}
+
+std::array<ss::InputNumber, 3> bounding_box_centre(const ss::RawMesh& raw) {
+  std::array<ss::InputNumber, 3> out;
+  for (int k = 0; k < 3; ++k) {
+    mpq_class lo = raw.points.at(0)[k].exact, hi = lo;
+    for (const auto& p : raw.points) {
+      if (p[k].exact < lo) lo = p[k].exact;
+      if (p[k].exact > hi) hi = p[k].exact;
+    }
+    const mpq_class mid = (lo + hi) / 2;
+    out[k].exact = mid;
+    out[k].nearest = mid.get_d();
+  }
+  return out;
+}
+
+template <ss::Kernel K>
+int run_walk(const WalkArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> notes;
+  std::string mesh_file = args.mesh;
+  ss::RawMesh raw;
+  if (args.mesh.empty()) {
+    raw = default_mesh(args.output, mesh_file);
+  } else {
+    raw = ss::read_mesh(args.mesh);
+  }
+  ss::ValidationOptions validation;
+  validation.triangulate_polygons = args.triangulate;
+  ss::Topology topology = ss::build_disk_topology(raw, validation, &notes);
+  for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
+
+  const auto point = args.point.empty() ? bounding_box_centre(raw) : parse_triple(args.point, "--point");
+  const auto direction = args.direction.empty() ? parse_triple("1,0,0", "--direction")
+                                                : parse_triple(args.direction, "--direction");
+  const ss::Mesh<K> mesh(std::move(raw), std::move(topology));
+
+  ss::DegeneracyLog log;
+  ss::WalkOptions options;
+  options.max_steps = args.max_steps;
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json degeneracies = nlohmann::json::array();
+  std::map<std::string, long> by_kind;
+  for (const auto& e : log.events()) {
+    degeneracies.push_back({{"kind", std::string(ss::to_string(e.kind))},
+                            {"vertices", e.vertices},
+                            {"faces", e.faces},
+                            {"decision", e.decision}});
+    ++by_kind[std::string(ss::to_string(e.kind))];
+  }
+  const auto& user = walk.curve.points[walk.user_index];
+  nlohmann::json doc = {
+      {"format", ss::kTilingFormat},
+      {"mesh", ss::mesh_json(mesh, mesh_file)},
+      {"parameters",
+       {{"width", nullptr},
+        {"point", triple_json(point)},
+        {"direction", triple_json(direction)},
+        {"kernel", std::string(K::name)},
+        {"severing", false},
+        {"snapped_point", ss::point_json(mesh, user)},
+        {"snap_distance", walk.snap_distance},
+        {"tangent", walk.direction}}},
+      {"curves", nlohmann::json::array({ss::curve_json(mesh, 0, nullptr, 0, walk.curve)})},
+      {"strips", nlohmann::json::array()},
+      {"material_usage", nullptr},
+      {"stats",
+       {{"seconds", seconds},
+        {"steps", walk.stats.steps},
+        {"edge_crossings", walk.stats.edge_crossings},
+        {"vertices_crossed", walk.stats.vertices_crossed},
+        {"degenerate_events", log.size()},
+        {"degenerate_events_by_kind", by_kind}}},
+      {"degeneracies", degeneracies}};
+
+  const std::string obj = ss::sibling_path(args.output, ".obj");
+  ss::write_json_file(args.output, doc);
+  try {
+    ss::write_polylines_obj(obj, {ss::polyline_xyz(walk.curve)}, {"source_geodesic"});
+  } catch (...) {
+    std::filesystem::remove(args.output);  // no partial output
+    throw;
+  }
+  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces()
+            << " faces\n"
+            << "source geodesic (" << K::name << " kernel): " << walk.curve.points.size() << " points, length "
+            << walk.curve.length() << ", from " << triple_text(user.xyz.to_double()) << " (snapped "
+            << walk.snap_distance << ") along " << triple_text(walk.direction) << ", " << log.size()
+            << " degenerate events, " << seconds << " s\n"
+            << "wrote " << args.output << " and " << obj << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"straightstrip: straight strip tiling of open surface meshes by width-bounded geodesics\n"
+               "(Kahlert, Olson, Zhang; thesis 2009). Exit status: 0 ok, 1 the computation failed for\n"
+               "these inputs, 2 bad input, 3 internal error."};
+  app.require_subcommand(1);
+
+  // gen
+  auto* gen = app.add_subcommand("gen", "Generate a test mesh (OFF) of a named shape at a target face count");
+  std::string shape, gen_output;
+  long faces = 1000;
+  std::uint64_t seed = 1;
+  bool list_shapes = false;
+  std::map<std::string, double> shape_values;
+  std::map<std::string, CLI::Option*> shape_options;
+  std::string shape_help = "Shape:";
+  for (const auto& info : ss::shape_catalogue()) shape_help += " " + info.name;
+  gen->add_option("shape", shape, shape_help);
+  gen->add_option("--faces", faces, "Target face count (the grid gets as close as it can)")->capture_default_str();
+  gen->add_option("--seed", seed, "Seed for shapes with random parts (jittered_grid)")->capture_default_str();
+  gen->add_option("-o,--output", gen_output, "Output OFF file (default: SHAPE.off)");
+  gen->add_flag("--list", list_shapes, "List the shapes and their parameters");
+  {
+    std::set<std::string> seen;
+    for (const auto& info : ss::shape_catalogue()) {
+      for (const auto& p : info.parameters) {
+        if (!seen.insert(p.name).second) continue;
+        shape_options[p.name] =
+            gen->add_option("--" + p.name, shape_values[p.name], "Shape parameter (see --list)");
+      }
+    }
+  }
+
+  // walk
+  auto* walk = app.add_subcommand("walk", "Trace the straightest source geodesic through a point (thesis 3.1)");
+  WalkArgs wa;
+  walk->add_option("mesh", wa.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  walk->add_option("--point", wa.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
+  walk->add_option("--direction", wa.direction, "Direction x,y,z (projected to the surface); default: 1,0,0");
+  walk->add_option("--kernel", wa.kernel, "Arithmetic: double or exact")
+      ->check(CLI::IsMember({"double", "exact"}))
+      ->capture_default_str();
+  walk->add_option("-o,--output", wa.output, "Output tiling JSON (an OBJ polyline is written beside it)")
+      ->capture_default_str();
+  walk->add_flag("--triangulate", wa.triangulate, "Split polygons into triangle fans instead of refusing them");
+  walk->add_option("--max-steps", wa.max_steps, "Step bound for the walk (default 16*faces+64)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*gen) {
+      if (list_shapes) {
+        for (const auto& info : ss::shape_catalogue()) {
+          std::cout << info.name << ": " << info.description << "\n";
+          for (const auto& p : info.parameters)
+            std::cout << "    --" << p.name << " (default " << p.default_value << "): " << p.meaning << "\n";
+        }
+        return 0;
+      }
+      if (shape.empty()) throw ss::InputError("gen needs a shape (see `straightstrip gen --list`)");
+      std::map<std::string, double> given;
+      for (const auto& [name, option] : shape_options)
+        if (option->count() > 0) given[name] = shape_values[name];
+      const ss::RawMesh raw = ss::generate(shape, faces, seed, given);
+      const std::string out = gen_output.empty() ? shape + ".off" : gen_output;
+      ss::write_off_file(raw, out);
+      std::cout << "wrote " << out << ": " << raw.points.size() << " vertices, " << raw.faces.size() << " faces\n";
+      return 0;
+    }
+    if (*walk) {
+      return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
+    }
+  } catch (const ss::InputError& e) {
+    std::cerr << "straightstrip: error: " << e.what() << "\n";
+    return 2;
+  } catch (const ss::WalkError& e) {
+    std::cerr << "straightstrip: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "straightstrip: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,80 @@
+// The Kernel concept: the one parameter of every geometric template (design card;
+// ALGORITHM.md §7; thesis appendix A on why the arithmetic matters).
+//
+// A kernel supplies a field number type `FT` with a square root, conversions from the exact
+// input rationals, and a three-way sign. Algorithms never compare numbers directly: they ask
+// `K::sign(value, scale)`, so that the degenerate answer (`Sign::zero`) is decided in one
+// place — exactly by the exact kernel, within a named tolerance by the double kernel — and
+// the algorithm handles it as its own branch.
+//
+// Concept, informally:
+//   K::FT                          field type: + - * / and unary -, copyable
+//   K::Rational                    where input-derived quantities (squared lengths, face
+//                                  normals' squared norms) are computed before any radical:
+//                                  mpq_class for the exact kernel, double for the double one
+//   K::rational_from_input(in)     an input coordinate as a Rational
+//   K::rational_sign(q, scale), K::rational_to_double(q)
+//   K::name, K::is_exact           "double" / "exact"; whether sign() is exact
+//   K::from_input(InputNumber)     an input coordinate (exact rational or nearest double)
+//   K::from_rational(Rational)     a Rational as an FT
+//   K::from_int(long)
+//   K::to_double(FT)               for output and for tolerance scales only
+//   K::sign(FT, scale)             sign of a value whose terms have magnitude <= scale
+//   K::sqrt(FT)                    square root of a non-negative FT
+//   K::sqrt_of_rational(Rational)  square root of a non-negative Rational; the exact
+//                                  kernel returns a rational when there is one and shares
+//                                  one radical per square-free part (see exact_kernel.h)
+#pragma once
+
+#include "kernel/input_number.h"
+
+#include <gmpxx.h>
+
+#include <concepts>
+#include <string_view>
+
+namespace straightstrip {
+
+enum class Sign : int { negative = -1, zero = 0, positive = 1 };
+
+inline Sign operator-(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
+inline Sign operator*(Sign a, Sign b) {
+  return static_cast<Sign>(static_cast<int>(a) * static_cast<int>(b));
+}
+inline int to_int(Sign s) { return static_cast<int>(s); }
+
+template <class K>
+concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
+                          const typename K::Rational& q, const InputNumber& in, double scale,
+                          long i) {
+  { K::rational_from_input(in) } -> std::same_as<typename K::Rational>;
+  { K::rational_sign(q, scale) } -> std::same_as<Sign>;
+  { K::rational_to_double(q) } -> std::same_as<double>;
+  { K::name } -> std::convertible_to<std::string_view>;
+  { K::is_exact } -> std::convertible_to<bool>;
+  { K::from_input(in) } -> std::same_as<typename K::FT>;
+  { K::from_rational(q) } -> std::same_as<typename K::FT>;
+  { K::from_int(i) } -> std::same_as<typename K::FT>;
+  { K::to_double(a) } -> std::same_as<double>;
+  { K::sign(a, scale) } -> std::same_as<Sign>;
+  { K::sqrt(a) } -> std::same_as<typename K::FT>;
+  { K::sqrt_of_rational(q) } -> std::same_as<typename K::FT>;
+  { a + b } -> std::convertible_to<typename K::FT>;
+  { a - b } -> std::convertible_to<typename K::FT>;
+  { a * b } -> std::convertible_to<typename K::FT>;
+  { a / b } -> std::convertible_to<typename K::FT>;
+  { -a } -> std::convertible_to<typename K::FT>;
+};
+
+// Conveniences written once over the concept.
+template <Kernel K>
+Sign compare(const typename K::FT& a, const typename K::FT& b, double scale) {
+  return K::sign(a - b, scale);
+}
+
+template <Kernel K>
+typename K::FT abs_value(const typename K::FT& a, double scale) {
+  return K::sign(a, scale) == Sign::negative ? typename K::FT(-a) : a;
+}
+
+}  // namespace straightstrip

@@ -1,0 +1,116 @@
+#include "output/tiling_json.h"
+
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace straightstrip {
+
+namespace {
+nlohmann::json xyz_json(const std::array<double, 3>& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
+
+void atomic_write(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write '" + path + "'");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+  }
+}
+}  // namespace
+
+template <Kernel K>
+nlohmann::json point_json(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
+  nlohmann::json j;
+  switch (p.kind) {
+    case PointKind::vertex: j["vertex"] = p.vertex; break;
+    case PointKind::edge:
+      j["edge"] = {mesh.source(p.halfedge), mesh.target(p.halfedge)};
+      j["t"] = K::to_double(p.t);
+      break;
+    case PointKind::face:
+      j["face"] = p.face;
+      j["bary"] = {K::to_double(p.bary[0]), K::to_double(p.bary[1]), K::to_double(p.bary[2])};
+      break;
+  }
+  j["xyz"] = xyz_json(p.xyz.to_double());
+  return j;
+}
+
+template <Kernel K>
+nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
+                          const Polyline<K>& polyline) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& p : polyline.points) points.push_back(point_json(mesh, p));
+  return {{"id", id}, {"parent", parent}, {"side", side},
+          {"segments", nlohmann::json::array({points})}, {"length", polyline.length()}};
+}
+
+template <Kernel K>
+nlohmann::json mesh_json(const Mesh<K>& mesh, const std::string& file) {
+  return {{"file", file}, {"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}, {"area", mesh.area()}};
+}
+
+void write_json_file(const std::string& path, const nlohmann::json& doc) { atomic_write(path, doc.dump(1) + "\n"); }
+
+void write_polylines_obj(const std::string& path, const std::vector<std::vector<std::array<double, 3>>>& lines,
+                         const std::vector<std::string>& names) {
+  // Appended piecewise throughout: GCC 12 warns falsely (-Wrestrict) on `" " + string`.
+  std::string text = "# straightstrip curves: open together with the mesh\n";
+  long base = 1;
+  char buffer[128];
+  for (size_t i = 0; i < lines.size(); ++i) {
+    text += "o ";
+    if (i < names.size()) {
+      text += names[i];
+    } else {
+      text += "curve";
+      text += std::to_string(i);
+    }
+    text += '\n';
+    for (const auto& p : lines[i]) {
+      std::snprintf(buffer, sizeof buffer, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+      text += buffer;
+    }
+    if (lines[i].size() >= 2) {
+      text += "l";
+      for (size_t k = 0; k < lines[i].size(); ++k) {
+        text += ' ';
+        text += std::to_string(base + static_cast<long>(k));
+      }
+      text += "\n";
+    }
+    base += static_cast<long>(lines[i].size());
+  }
+  atomic_write(path, text);
+}
+
+std::string sibling_path(const std::string& path, const std::string& new_extension) {
+  std::filesystem::path p(path);
+  p.replace_extension(new_extension);
+  return p.string();
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_OUTPUT(K)                                                          \
+  template nlohmann::json point_json<K>(const Mesh<K>&, const SurfacePoint<K>&);                    \
+  template nlohmann::json curve_json<K>(const Mesh<K>&, int, const nlohmann::json&, int, const Polyline<K>&); \
+  template nlohmann::json mesh_json<K>(const Mesh<K>&, const std::string&);
+STRAIGHTSTRIP_INSTANTIATE_OUTPUT(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_OUTPUT(ExactKernel)
+
+}  // namespace straightstrip

@@ -1,0 +1,589 @@
+#include "walk/walk.h"
+
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace straightstrip {
+namespace {
+
+template <class R>
+using R3 = std::array<R, 3>;
+
+template <class R>
+R3<R> sub(const R3<R>& a, const R3<R>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+template <class R>
+R3<R> add_scaled(const R3<R>& a, const R& s, const R3<R>& b) {
+  return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]};
+}
+template <class R>
+R dot3(const R3<R>& a, const R3<R>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+template <class R>
+R3<R> cross3(const R3<R>& a, const R3<R>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+template <class R>
+double norm_d(const R3<R>& a, double (*to_d)(const R&)) {
+  const double x = to_d(a[0]), y = to_d(a[1]), z = to_d(a[2]);
+  return std::sqrt(x * x + y * y + z * z);
+}
+
+template <Kernel K>
+std::array<double, 3> unit_double(const Vec3<K>& v) {
+  const auto d = v.to_double();
+  const double n = v.approx_norm();
+  return {d[0] / n, d[1] / n, d[2] / n};
+}
+
+std::string xyz_text(const std::array<double, 3>& p) {
+  std::ostringstream s;
+  s << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return s.str();
+}
+
+template <Kernel K>
+Vec3<K> to_vec(const R3<typename K::Rational>& r) {
+  return Vec3<K>(K::from_rational(r[0]), K::from_rational(r[1]), K::from_rational(r[2]));
+}
+
+template <Kernel K>
+double rdbl(const typename K::Rational& q) {
+  return K::rational_to_double(q);
+}
+
+// The closest point of triangle f to p, with its barycentric coordinates over f's corners.
+template <Kernel K>
+struct Nearest {
+  using R = typename K::Rational;
+  R3<R> point{};
+  R3<R> bary{};
+  R dist2{};
+};
+
+template <Kernel K>
+Nearest<K> nearest_on_face(const Mesh<K>& mesh, int f, const R3<typename K::Rational>& p) {
+  using R = typename K::Rational;
+  const auto& t = mesh.face(f);
+  const R3<R>& a = mesh.rational_point(t[0]);
+  const R3<R>& b = mesh.rational_point(t[1]);
+  const R3<R>& c = mesh.rational_point(t[2]);
+  const R3<R> n = cross3(sub(b, a), sub(c, a));
+  const R nn = dot3(n, n);
+  const R3<R> q = add_scaled(p, R(-(dot3(sub(p, a), n) / nn)), n);
+  const R alpha = dot3(cross3(sub(b, q), sub(c, q)), n) / nn;
+  const R beta = dot3(cross3(sub(c, q), sub(a, q)), n) / nn;
+  const R gamma = R(1) - alpha - beta;
+  auto dist2 = [&](const R3<R>& x) {
+    const R3<R> d = sub(x, p);
+    return dot3(d, d);
+  };
+  if (!(alpha < 0) && !(beta < 0) && !(gamma < 0)) return {q, {alpha, beta, gamma}, dist2(q)};
+  Nearest<K> best;
+  bool have = false;
+  const R3<R>* corner[3] = {&a, &b, &c};
+  for (int i = 0; i < 3; ++i) {
+    const R3<R>& x = *corner[i];
+    const R3<R>& y = *corner[(i + 1) % 3];
+    const R3<R> e = sub(y, x);
+    R s = dot3(sub(p, x), e) / dot3(e, e);
+    if (s < 0) s = R(0);
+    if (s > 1) s = R(1);
+    const R3<R> on = add_scaled(x, s, e);
+    const R d2 = dist2(on);
+    if (!have || d2 < best.dist2) {
+      R3<R> bary{R(0), R(0), R(0)};
+      bary[i] = R(1) - s;
+      bary[(i + 1) % 3] = s;
+      best = {on, bary, d2};
+      have = true;
+    }
+  }
+  return best;
+}
+
+// Segments of the walk already laid in each face, to refuse a walk that crosses or touches
+// itself. `order` numbers segments along the curve (forward half 0, 1, 2, ..., backward half
+// −1, −2, ...), so that the two segments meeting at a shared point are not reported.
+template <Kernel K>
+class SelfIntersectionGuard {
+ public:
+  explicit SelfIntersectionGuard(const Mesh<K>& mesh)
+      : mesh_(mesh), segments_(mesh.num_faces()), visited_(mesh.num_vertices(), 0) {}
+
+  void add(int face, const Vec3<K>& a, const Vec3<K>& b, long order) {
+    for (const Segment& s : segments_[face]) {
+      if (s.order == order + 1 || s.order == order - 1) continue;
+      if (intersect(face, a, b, s.a, s.b)) {
+        throw WalkError("the source geodesic crosses itself in face " + std::to_string(face) +
+                        " near " + xyz_text(b.to_double()) +
+                        ": choose another point or direction");
+      }
+    }
+    segments_[face].push_back({a, b, order});
+  }
+
+  void visit_vertex(int v) {
+    if (visited_[v]) {
+      throw WalkError("the source geodesic passes through vertex " + std::to_string(v) +
+                      " twice: choose another point or direction");
+    }
+    visited_[v] = 1;
+  }
+
+ private:
+  struct Segment {
+    Vec3<K> a, b;
+    long order;
+  };
+
+  Sign orient(int face, const Vec3<K>& p, const Vec3<K>& q, const Vec3<K>& r) const {
+    const Vec3<K>& n = mesh_.normal(face);
+    const double scale = (q - p).approx_norm() * (r - p).approx_norm() * n.approx_norm();
+    return K::sign(orientation_value<K>(p, q, r, n), scale);
+  }
+
+  // Closed segments ab and cd of one face: do they share a point?
+  bool intersect(int face, const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c, const Vec3<K>& d) const {
+    const Sign o1 = orient(face, a, b, c), o2 = orient(face, a, b, d);
+    const Sign o3 = orient(face, c, d, a), o4 = orient(face, c, d, b);
+    if (o1 != Sign::zero && o1 == o2) return false;
+    if (o3 != Sign::zero && o3 == o4) return false;
+    if (o1 != Sign::zero || o2 != Sign::zero) return true;
+    // Collinear: do the parameter intervals along ab overlap?
+    const Vec3<K> ab = b - a;
+    const double scale = ab.approx_norm() * ab.approx_norm() + (c - a).approx_norm() * ab.approx_norm() +
+                         (d - a).approx_norm() * ab.approx_norm();
+    const auto tc = dot<K>(c - a, ab), td = dot<K>(d - a, ab), tb = dot<K>(ab, ab);
+    const bool c_before = K::sign(tc, scale) == Sign::negative, d_before = K::sign(td, scale) == Sign::negative;
+    const bool c_after = K::sign(tc - tb, scale) == Sign::positive, d_after = K::sign(td - tb, scale) == Sign::positive;
+    return !((c_before && d_before) || (c_after && d_after));
+  }
+
+  const Mesh<K>& mesh_;
+  std::vector<std::vector<Segment>> segments_;
+  std::vector<char> visited_;
+};
+
+template <Kernel K>
+struct WalkState {
+  int face = -1;
+  Vec3<K> x;                  // current position
+  PointKind where = PointKind::face;
+  int element = -1;           // the vertex (where == vertex) or halfedge of `face` (edge)
+  Vec3<K> direction;          // unit tangent of `face`
+};
+
+template <Kernel K>
+SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v, int face) {
+  SurfacePoint<K> p;
+  p.kind = PointKind::vertex;
+  p.vertex = v;
+  p.face = face;
+  p.xyz = mesh.point(v);
+  return p;
+}
+
+// At a flat vertex the straightest continuation is the straight one, θl = θr = π: carry −b
+// round the vertex by hinge maps until a face's closed corner holds it. No angle, no root:
+// on a planar mesh this stays rational.
+template <Kernel K>
+Ray<K> straight_through_flat_vertex(const Mesh<K>& mesh, int v, int h0, const Ray<K>& back, DegeneracyLog& log) {
+  Vec3<K> d = -back.direction;
+  int h = h0;
+  for (int turns = 0;; ++turns) {
+    const int f = Mesh<K>::face_of(h);
+    const Vec3<K>& n = mesh.normal(f);
+    const Vec3<K> e1 = mesh.edge_vector(h);
+    const Vec3<K> e2 = mesh.point(mesh.source(Mesh<K>::prev(h))) - mesh.point(v);
+    const double dn = d.approx_norm() * n.approx_norm();
+    const Sign s1 = K::sign(dot<K>(cross<K>(e1, d), n), e1.approx_norm() * dn);
+    const Sign s2 = K::sign(dot<K>(cross<K>(d, e2), n), e2.approx_norm() * dn);
+    if (s1 != Sign::negative && s2 != Sign::negative) {  // enough: corners are below π
+      if (s1 == Sign::zero || s2 == Sign::zero) {
+        log.record({DegeneracyKind::walk_along_edge, {v}, {f}, "left the flat vertex along an edge"});
+      }
+      return Ray<K>{f, d};
+    }
+    const int p = Mesh<K>::prev(h);
+    if (turns > mesh.num_faces() || mesh.twin(p) < 0)
+      throw std::logic_error("straight_through_flat_vertex: no face holds the continuation");
+    d = mesh.unfold_across(p, d);
+    h = mesh.twin(p);
+  }
+}
+
+// Walks from `state` until the boundary, appending every point after the start to `out`.
+template <Kernel K>
+void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfIntersectionGuard<K>& guard,
+               std::vector<SurfacePoint<K>>& out, WalkStats& stats, long max_steps, DegeneracyLog& log) {
+  using FT = typename K::FT;
+  long order = order_step > 0 ? 0 : -1;
+  for (;;) {
+    if (++stats.steps > max_steps) {
+      throw WalkError("the source geodesic did not reach the boundary within " + std::to_string(max_steps) +
+                      " steps (last in face " + std::to_string(state.face) +
+                      "): it may wind forever; choose another direction or raise --max-steps");
+    }
+    const int f = state.face;
+    const auto& tri = mesh.face(f);
+    const Vec3<K>& n = mesh.normal(f);
+    const double dn = state.direction.approx_norm() * n.approx_norm();
+    const int skip = state.where == PointKind::vertex ? state.element : -1;
+
+    Sign side[3];
+    FT sigma[3];
+    int hit = -1;
+    FT hit_front{0};
+    for (int i = 0; i < 3; ++i) {
+      if (tri[i] == skip) {
+        side[i] = Sign::zero;
+        continue;
+      }
+      const Vec3<K> r = mesh.point(tri[i]) - state.x;
+      const double rn = r.approx_norm();
+      sigma[i] = dot<K>(cross<K>(r, state.direction), n);
+      side[i] = K::sign(sigma[i], rn * dn);
+      if (side[i] != Sign::zero) continue;
+      const FT front = dot<K>(r, state.direction);
+      if (K::sign(front, rn * state.direction.approx_norm()) != Sign::positive) continue;
+      if (hit < 0 || K::sign(front - hit_front, rn * state.direction.approx_norm()) == Sign::negative) {
+        hit = i;
+        hit_front = front;
+      }
+    }
+
+    if (hit >= 0) {
+      const int v = tri[hit];
+      guard.add(f, state.x, mesh.point(v), order);
+      order += order_step;
+      out.push_back(vertex_point(mesh, v, f));
+      ++stats.vertices_crossed;
+      if (mesh.is_boundary_vertex(v)) {
+        log.record({DegeneracyKind::walk_through_vertex, {v}, {f}, "ended at boundary vertex"});
+        return;
+      }
+      guard.visit_vertex(v);
+      const Ray<K> exit = straightest_exit(mesh, v, Ray<K>{f, -state.direction}, log);
+      log.record({DegeneracyKind::walk_through_vertex, {v}, {f, exit.face},
+                  std::string("continued by the straightest rule (") + std::string(to_string(mesh.kind(v))) +
+                      " vertex)"});
+      state = WalkState<K>{exit.face, mesh.point(v), PointKind::vertex, v, exit.direction};
+      continue;
+    }
+
+    int exit = -1;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if (tri[i] == skip || tri[j] == skip) continue;
+      if (side[i] == Sign::positive && side[j] == Sign::negative) exit = i;
+    }
+    if (exit < 0) {
+      throw std::logic_error("straightest walk: no exit from face " + std::to_string(f) + " at " +
+                             xyz_text(state.x.to_double()));
+    }
+    const int h = 3 * f + exit;
+    const FT t = sigma[exit] / (sigma[exit] - sigma[(exit + 1) % 3]);
+    const Vec3<K> a = mesh.point(mesh.source(h));
+    const Vec3<K> x = a + t * (mesh.point(mesh.target(h)) - a);
+    guard.add(f, state.x, x, order);
+    order += order_step;
+    SurfacePoint<K> p;
+    p.kind = PointKind::edge;
+    p.halfedge = h;
+    p.t = t;
+    p.face = f;
+    p.xyz = x;
+    out.push_back(p);
+    ++stats.edge_crossings;
+    if (mesh.twin(h) < 0) return;
+    const Vec3<K> d = mesh.unfold_across(h, state.direction);
+    state = WalkState<K>{Mesh<K>::face_of(mesh.twin(h)), x, PointKind::edge, mesh.twin(h), d};
+  }
+}
+
+}  // namespace
+
+template <Kernel K>
+SnappedPoint<K> snap_to_mesh(const Mesh<K>& mesh, const std::array<InputNumber, 3>& input, DegeneracyLog& log) {
+  using R = typename K::Rational;
+  const R3<R> p{K::rational_from_input(input[0]), K::rational_from_input(input[1]),
+                K::rational_from_input(input[2])};
+  int best_face = -1;
+  Nearest<K> best;
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    Nearest<K> c = nearest_on_face(mesh, f, p);
+    if (best_face < 0 || c.dist2 < best.dist2) {
+      best = c;
+      best_face = f;
+    }
+  }
+  SnappedPoint<K> out;
+  out.distance = std::sqrt(std::max(0.0, K::rational_to_double(best.dist2)));
+  SurfacePoint<K>& sp = out.point;
+  sp.face = best_face;
+  sp.xyz = to_vec<K>(best.point);
+  const auto& tri = mesh.face(best_face);
+  int zeros = 0, nonzero_corner = -1, zero_corner = -1;
+  for (int i = 0; i < 3; ++i) {
+    // Barycentric coordinates are dimensionless, in [0, 1].
+    if (K::rational_sign(best.bary[i], 1.0) == Sign::zero) {
+      ++zeros;
+      zero_corner = i;
+    } else {
+      nonzero_corner = i;
+    }
+  }
+  if (zeros >= 2) {
+    sp.kind = PointKind::vertex;
+    sp.vertex = tri[nonzero_corner];
+    sp.xyz = mesh.point(sp.vertex);
+    log.record({DegeneracyKind::user_point_on_vertex, {sp.vertex}, {best_face}, "started at the vertex"});
+  } else if (zeros == 1) {
+    const int i = (zero_corner + 1) % 3;  // the edge opposite the zero corner
+    sp.kind = PointKind::edge;
+    sp.halfedge = 3 * best_face + i;
+    sp.t = K::from_rational(best.bary[(i + 1) % 3]);
+    log.record({DegeneracyKind::user_point_on_edge, {tri[i], tri[(i + 1) % 3]}, {best_face},
+                "started on the edge"});
+  } else {
+    sp.kind = PointKind::face;
+    for (int i = 0; i < 3; ++i) sp.bary[i] = K::from_rational(best.bary[i]);
+  }
+  return out;
+}
+
+template <Kernel K>
+Ray<K> straightest_exit(const Mesh<K>& mesh, int v, const Ray<K>& back, DegeneracyLog& log) {
+  using FT = typename K::FT;
+  const int h0 = mesh.halfedge_from(back.face, v);
+  if (h0 < 0) throw std::logic_error("straightest_exit: vertex is not a corner of the ray's face");
+  if (mesh.kind(v) == VertexKind::flat) return straight_through_flat_vertex(mesh, v, h0, back, log);
+
+  // The angle β from the corner's first edge to the backward ray.
+  const Vec3<K> e1 = mesh.edge_vector(h0);
+  const FT inv_e1b = mesh.inverse_length(mesh.length2(h0)) / K::sqrt(dot<K>(back.direction, back.direction));
+  const Vec3<K>& n0 = mesh.normal(back.face);
+  FT c = dot<K>(e1, back.direction) * inv_e1b;
+  FT s = dot<K>(cross<K>(e1, back.direction), n0) * inv_e1b * mesh.inverse_length(mesh.normal_norm2(back.face));
+  // The backward ray lies in the closed corner; only rounding (double kernel) can put it a
+  // hair outside, which is read as lying on the edge.
+  if (K::sign(s, 1.0) == Sign::negative) s = FT(0);
+  const Turn<K> beta{0, c, s};
+
+  const Turn<K>& theta = mesh.total_turn(v);
+  Turn<K> target = beta + half_of(theta);
+  if (compare(target, theta) != Sign::negative) target = target - theta;
+
+  Turn<K> swept = Turn<K>::zero();
+  int h = h0;
+  for (;;) {
+    const Turn<K> next = swept + mesh.corner(h);
+    if (compare(target, next) == Sign::negative) break;
+    swept = next;
+    h = mesh.topology().ccw_around_source(h);
+    if (h < 0 || h == h0) throw std::logic_error("straightest_exit: target angle beyond Θ(v)");
+  }
+  const Turn<K> psi = target - swept;
+  const int f = Mesh<K>::face_of(h);
+  if (K::sign(psi.s, 1.0) == Sign::zero) {
+    log.record({DegeneracyKind::walk_along_edge, {v, mesh.target(h)}, {f}, "left the vertex along the edge"});
+  }
+  const Vec3<K> e = mesh.edge_vector(h);
+  const FT inv_e = mesh.inverse_length(mesh.length2(h));
+  const FT inv_ne = inv_e * mesh.inverse_length(mesh.normal_norm2(f));
+  const Vec3<K> d = (psi.c * inv_e) * e + (psi.s * inv_ne) * cross<K>(mesh.normal(f), e);
+  return Ray<K>{f, d};
+}
+
+namespace {
+
+// The launch: which face the direction points into at the snapped point, and the unit
+// tangent there. Returns face −1 when the direction leaves M at once (a boundary point with
+// an outward direction), so that half of the walk is empty.
+template <Kernel K>
+Ray<K> launch(const Mesh<K>& mesh, const SurfacePoint<K>& at, const R3<typename K::Rational>& v, DegeneracyLog& log) {
+  using R = typename K::Rational;
+  auto project = [&](int f) {
+    const auto& t = mesh.face(f);
+    const R3<R>& a = mesh.rational_point(t[0]);
+    const R3<R> n = cross3(sub(mesh.rational_point(t[1]), a), sub(mesh.rational_point(t[2]), a));
+    return add_scaled(v, R(-(dot3(v, n) / dot3(n, n))), n);
+  };
+  // Not normalised: a unit vector would bring in a square root at the very start, and on a
+  // flat mesh the walk is otherwise rational throughout.
+  auto unit = [&](int f, const R3<R>& d) { return Ray<K>{f, to_vec<K>(d)}; };
+  auto vanishes = [&](const R3<R>& d) {
+    const double scale = norm_d<R>(v, &rdbl<K>) * norm_d<R>(v, &rdbl<K>);
+    return K::rational_sign(dot3(d, d), scale) == Sign::zero;
+  };
+  // orient(x, y) in face f: (x × y)·n_f, the side of y relative to x.
+  auto orient = [&](int f, const R3<R>& x, const R3<R>& y) {
+    const auto& t = mesh.face(f);
+    const R3<R>& a = mesh.rational_point(t[0]);
+    const R3<R> n = cross3(sub(mesh.rational_point(t[1]), a), sub(mesh.rational_point(t[2]), a));
+    const double scale = norm_d<R>(x, &rdbl<K>) * norm_d<R>(y, &rdbl<K>) * norm_d<R>(n, &rdbl<K>);
+    return K::rational_sign(dot3(cross3(x, y), n), scale);
+  };
+  auto edge_r = [&](int h) { return sub(mesh.rational_point(mesh.target(h)), mesh.rational_point(mesh.source(h))); };
+
+  if (at.kind == PointKind::face) {
+    const R3<R> d = project(at.face);
+    if (vanishes(d)) {
+      throw InputError("the direction is perpendicular to face " + std::to_string(at.face) +
+                       " at the point: give a direction along the surface");
+    }
+    return unit(at.face, d);
+  }
+  if (at.kind == PointKind::edge) {
+    bool any = false;
+    for (int h : {at.halfedge, mesh.twin(at.halfedge)}) {
+      if (h < 0) continue;
+      const int f = Mesh<K>::face_of(h);
+      const R3<R> d = project(f);
+      if (vanishes(d)) continue;
+      any = true;
+      const Sign inward = orient(f, edge_r(h), d);  // left of the halfedge is inside f
+      if (inward == Sign::zero) {
+        log.record({DegeneracyKind::walk_along_edge, {mesh.source(h), mesh.target(h)}, {f},
+                    "the direction runs along the edge through the user point"});
+      }
+      if (inward != Sign::negative) return unit(f, d);
+    }
+    if (!any) {
+      throw InputError("the direction is perpendicular to the faces at the point (edge " +
+                       std::to_string(mesh.source(at.halfedge)) + "-" + std::to_string(mesh.target(at.halfedge)) +
+                       "): give a direction along the surface");
+    }
+    return Ray<K>{-1, {}};
+  }
+  // A vertex: the first face, counter-clockwise from the vertex's halfedge, whose closed
+  // corner contains the projected direction.
+  const int start = mesh.vertex_halfedge(at.vertex);
+  bool any = false;
+  for (int h = start;;) {
+    const int f = Mesh<K>::face_of(h);
+    const R3<R> d = project(f);
+    if (!vanishes(d)) {
+      any = true;
+      const R3<R> e1 = edge_r(h);
+      const R3<R> e2 = sub(mesh.rational_point(mesh.source(Mesh<K>::prev(h))), mesh.rational_point(at.vertex));
+      const Sign s1 = orient(f, e1, d), s2 = orient(f, d, e2);
+      if (s1 != Sign::negative && s2 != Sign::negative) {
+        if (s1 == Sign::zero || s2 == Sign::zero) {
+          log.record({DegeneracyKind::walk_along_edge, {at.vertex}, {f},
+                      "the direction at the user vertex runs along an edge"});
+        }
+        return unit(f, d);
+      }
+    }
+    h = mesh.topology().ccw_around_source(h);
+    if (h < 0 || h == start) break;
+  }
+  if (!any) {
+    throw InputError("the direction is perpendicular to every face at vertex " + std::to_string(at.vertex) +
+                     ": give a direction along the surface");
+  }
+  if (mesh.is_boundary_vertex(at.vertex)) return Ray<K>{-1, {}};
+  throw InputError("the direction at vertex " + std::to_string(at.vertex) +
+                   " points into none of its faces once projected: give a direction in the tangent plane of one "
+                   "of them");
+}
+
+}  // namespace
+
+template <Kernel K>
+SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<InputNumber, 3>& point,
+                                        const std::array<InputNumber, 3>& direction, DegeneracyLog& log,
+                                        const WalkOptions& options) {
+  using R = typename K::Rational;
+  const R3<R> v{K::rational_from_input(direction[0]), K::rational_from_input(direction[1]),
+                K::rational_from_input(direction[2])};
+  if (K::rational_sign(dot3(v, v), 0.0) == Sign::zero) throw InputError("the direction is the zero vector");
+
+  const SnappedPoint<K> snapped = snap_to_mesh(mesh, point, log);
+  const SurfacePoint<K>& start = snapped.point;
+  const long max_steps = options.max_steps > 0 ? options.max_steps : 16L * mesh.num_faces() + 64;
+
+  SourceGeodesic<K> result;
+  result.snap_distance = snapped.distance;
+  SelfIntersectionGuard<K> guard(mesh);
+  if (start.kind == PointKind::vertex) guard.visit_vertex(start.vertex);
+
+  const Ray<K> forward = launch(mesh, start, v, log);
+  const R3<R> minus_v{R(-v[0]), R(-v[1]), R(-v[2])};
+
+  // The backward ray: −D in the same face, carried across the edge or round the vertex
+  // when the user point lies on one, so that the two halves meet straight (θl = θr).
+  Ray<K> backward{-1, {}};
+  auto state_at = [&](const Ray<K>& ray) {
+    WalkState<K> s{ray.face, start.xyz, start.kind, -1, ray.direction};
+    if (start.kind == PointKind::vertex) s.element = start.vertex;
+    if (start.kind == PointKind::edge) {
+      const int h = start.halfedge;
+      s.element = Mesh<K>::face_of(h) == ray.face ? h : mesh.twin(h);
+    }
+    return s;
+  };
+  if (forward.face >= 0) {
+    result.start_face = forward.face;
+    result.direction = unit_double(forward.direction);
+    if (start.kind == PointKind::face) {
+      backward = Ray<K>{forward.face, -forward.direction};
+    } else if (start.kind == PointKind::edge) {
+      const int h_here = Mesh<K>::face_of(start.halfedge) == forward.face ? start.halfedge : mesh.twin(start.halfedge);
+      // −D leaves the forward face through the edge (or runs along it).
+      const int across = mesh.twin(h_here);
+      const Vec3<K> u = mesh.edge_vector(h_here);
+      const Vec3<K>& n = mesh.normal(forward.face);
+      const Sign into = K::sign(dot<K>(cross<K>(u, -forward.direction), n),
+                                u.approx_norm() * n.approx_norm());
+      if (into == Sign::zero) {
+        backward = Ray<K>{forward.face, -forward.direction};
+      } else if (across >= 0) {
+        backward = Ray<K>{Mesh<K>::face_of(across), mesh.unfold_across(h_here, -forward.direction)};
+      }
+    } else if (!mesh.is_boundary_vertex(start.vertex)) {
+      backward = straightest_exit(mesh, start.vertex, forward, log);
+    }
+  } else {
+    // The direction leaves M at once: walk the other way only.
+    const Ray<K> other = launch(mesh, start, minus_v, log);
+    if (other.face < 0) {
+      throw InputError("the direction leaves the mesh on both sides of the boundary point: give a direction "
+                       "along the surface");
+    }
+    backward = other;
+    result.start_face = other.face;
+    result.direction = unit_double(-other.direction);
+  }
+
+  std::vector<SurfacePoint<K>> ahead, behind;
+  if (forward.face >= 0) half_walk(mesh, state_at(forward), +1, guard, ahead, result.stats, max_steps, log);
+  if (backward.face >= 0) half_walk(mesh, state_at(backward), -1, guard, behind, result.stats, max_steps, log);
+
+  auto& pts = result.curve.points;
+  pts.assign(behind.rbegin(), behind.rend());
+  result.user_index = pts.size();
+  pts.push_back(start);
+  pts.insert(pts.end(), ahead.begin(), ahead.end());
+  return result;
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_WALK(K)                                                                   \
+  template SnappedPoint<K> snap_to_mesh<K>(const Mesh<K>&, const std::array<InputNumber, 3>&, DegeneracyLog&); \
+  template Ray<K> straightest_exit<K>(const Mesh<K>&, int, const Ray<K>&, DegeneracyLog&);                   \
+  template SourceGeodesic<K> trace_source_geodesic<K>(const Mesh<K>&, const std::array<InputNumber, 3>&,     \
+                                                      const std::array<InputNumber, 3>&, DegeneracyLog&,     \
+                                                      const WalkOptions&);
+STRAIGHTSTRIP_INSTANTIATE_WALK(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_WALK(ExactKernel)
+
+}  // namespace straightstrip

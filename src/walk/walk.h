@@ -1,0 +1,87 @@
+// The straightest-geodesic walk: the source geodesic S (thesis 3.1; ALGORITHM.md §2), with
+// Polthier & Schmies' rule at vertices ("Straightest geodesics on polyhedral surfaces",
+// 1998: leave a vertex so that the angles on the left and on the right are equal, θl = θr
+// = Θ(v)/2) and straight unfolding across edges (angles to the edge are preserved).
+//
+// The user's point is snapped to the nearest point of M (exactly: nearest points on
+// triangles are rational in the input), the direction projected into the tangent plane of
+// the face it points into, and the walk goes both ways until it reaches the boundary. Edge
+// crossings, vertex hits and the exit direction at a vertex are all decided by K::sign, so
+// under the exact kernel a walk that meets a vertex meets it exactly, and says so to the
+// degeneracy log.
+#pragma once
+
+#include "kernel/degeneracy.h"
+#include "kernel/input_number.h"
+#include "mesh/mesh.h"
+#include "mesh/surface_point.h"
+
+#include <array>
+#include <stdexcept>
+
+namespace straightstrip {
+
+// The walk cannot produce a source geodesic for these inputs (it crosses itself, or it
+// does not reach the boundary within the step bound). The message says where.
+class WalkError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WalkOptions {
+  // Faces entered, summed over both halves, before the walk is declared endless;
+  // 0 means 16·faces + 64 (a geodesic that does not cross itself enters a face rarely more
+  // than a few times; one that winds forever is caught here).
+  long max_steps = 0;
+};
+
+struct WalkStats {
+  long steps = 0;
+  long edge_crossings = 0;
+  long vertices_crossed = 0;
+};
+
+template <Kernel K>
+struct SnappedPoint {
+  SurfacePoint<K> point;
+  double distance = 0;  // from the user's point to M, in mesh units
+};
+
+// The point of M nearest to p (the lowest face id on ties), classified as on a vertex, on an
+// edge or inside a face.
+template <Kernel K>
+SnappedPoint<K> snap_to_mesh(const Mesh<K>& mesh, const std::array<InputNumber, 3>& p,
+                             DegeneracyLog& log);
+
+// A ray leaving a vertex into one face's corner (closed): `direction` is a tangent vector of
+// `face`, of any length.
+template <Kernel K>
+struct Ray {
+  int face = -1;
+  Vec3<K> direction;
+};
+
+// Polthier–Schmies: the curve arrives at interior vertex v along the ray `back` (pointing
+// from v back along the curve); returns the ray that leaves v with equal angles Θ(v)/2 on
+// both sides. Flat vertices continue straight.
+template <Kernel K>
+Ray<K> straightest_exit(const Mesh<K>& mesh, int v, const Ray<K>& back, DegeneracyLog& log);
+
+template <Kernel K>
+struct SourceGeodesic {
+  Polyline<K> curve;             // from the boundary, through the user point, to the boundary
+  std::size_t user_index = 0;    // index of the (snapped) user point in curve.points
+  double snap_distance = 0;
+  std::array<double, 3> direction{};  // the unit tangent actually used, in double
+  int start_face = -1;
+  WalkStats stats;
+};
+
+// Throws InputError for a direction that vanishes in the tangent plane (or points into no
+// face at a vertex) and WalkError for a walk that crosses itself or never ends.
+template <Kernel K>
+SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<InputNumber, 3>& point,
+                                        const std::array<InputNumber, 3>& direction,
+                                        DegeneracyLog& log, const WalkOptions& options = {});
+
+}  // namespace straightstrip

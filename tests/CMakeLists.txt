@@ -1,0 +1,23 @@
+# Unit and property tests (Catch2 2.13), one executable, every TEST_CASE its own ctest test.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+file(GLOB STRAIGHTSTRIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(straightstrip_tests main.cpp ${STRAIGHTSTRIP_TEST_SOURCES})
+target_link_libraries(straightstrip_tests PRIVATE straightstrip_lib Catch2::Catch2 straightstrip_warnings)
+target_compile_definitions(straightstrip_tests PRIVATE
+  STRAIGHTSTRIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  STRAIGHTSTRIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  STRAIGHTSTRIP_BINARY="$<TARGET_FILE:straightstrip>")
+add_dependencies(straightstrip_tests straightstrip)
+catch_discover_tests(straightstrip_tests PROPERTIES TIMEOUT 600)
+
+# Command-line tests: each script in cli/ runs the built binary and checks exit codes,
+# messages and files.
+file(GLOB STRAIGHTSTRIP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${STRAIGHTSTRIP_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name}
+           COMMAND bash ${script} $<TARGET_FILE:straightstrip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
+endforeach()
