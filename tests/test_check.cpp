@@ -555,6 +555,128 @@ TEST_CASE("check: touching curves fail without severing", "[check]") {
   CHECK(r.crossings.failures.front().find("touch") != std::string::npos);
 }
 
+TEST_CASE("check: severed ends on another curve pass only with severing", "[check]") {
+  FlatCase c;
+  std::vector<json> lines;
+  json base = family_tiling(c.g, c.width, c.fam, &lines);
+  // Curve 3 becomes two segments: one from a point of the source inside a face (5.5, 3.25)
+  // to the top at (9.5, 10) (where curve 4 ends too), one from the bottom (7.5, 0) to the
+  // source's edge point (5.5, 2).
+  const json upper = trace(c.g, 5.5, 3.25, 9.5, 10);
+  const json lower = trace(c.g, 7.5, 0, 5.5, 2);
+  REQUIRE(upper.front().contains("face"));
+  REQUIRE(lower.back().contains("edge"));
+  for (const bool severing : {true, false}) {
+    json t = base;
+    t["parameters"]["severing"] = severing;
+    t["curves"][3]["segments"] = {upper, lower};
+    const double len = polyline_length(upper) + polyline_length(lower);
+    t["curves"][3]["length"] = len;
+    double sum = 0;
+    for (auto& s : t["strips"]) {
+      if (s["inner"] == 3) {
+        s["inner_length"] = len;
+        s["usage"] = s["area"].get<double>() / (c.width * len);
+      }
+      sum += s["inner_length"].get<double>();
+    }
+    t["material_usage"] = 1.0 / (c.width * sum);
+    CheckOptions options;
+    options.run_width = false;
+    const CheckReport r = check_tiling(c.g.mesh, c.g.topology, t, options);
+    CHECK(r.geodesic.passed);
+    CHECK(r.usage.passed);
+    CHECK(r.crossing_figures.crossings == 0);
+    CHECK(r.crossing_figures.touchings == 2);  // one inside a face, one at an edge point
+    CHECK(r.crossing_figures.boundary_contacts == 1);
+    if (severing) {
+      CHECK(r.structure.passed);
+      CHECK(r.crossings.passed);
+    } else {
+      CHECK_FALSE(r.structure.passed);
+      CHECK(r.structure.failure_count == 3);  // two ends off the boundary, two polylines
+      CHECK_FALSE(r.crossings.passed);
+    }
+  }
+}
+
+TEST_CASE("check: the cone condition at a spherical vertex", "[check]") {
+  // A 2 × 2 grid of 0.5 cells whose centre vertex (1, 1) is lifted: Θ < 2π there.
+  Grid g;
+  g.nx = g.ny = 2;
+  g.du = g.dv = 0.5;
+  g.position = [](int i, int j) {
+    return std::array<double, 3>{0.5 * i, 0.5 * j, i == 1 && j == 1 ? 0.25 : 0.0};
+  };
+  g.build();
+  auto vertex = [&](int i, int j) { return json{{"vertex", g.vid(i, j)}, {"xyz", g.P(i, j)}}; };
+  auto tiling_of = [&](const json& line) {
+    return tiling_json(g, 1.0, {{0, -1, 0, {line}}}, {{0, -1, 0.5}, {0, -1, 0.5}});
+  };
+  CheckOptions options;
+  options.run_width = false;
+  auto angle = [&](std::array<int, 2> p, std::array<int, 2> q) {
+    const auto c = g.P(1, 1), a = g.P(p[0], p[1]), b = g.P(q[0], q[1]);
+    double d = 0, na = 0, nb = 0;
+    for (int k = 0; k < 3; ++k) {
+      d += (a[k] - c[k]) * (b[k] - c[k]);
+      na += (a[k] - c[k]) * (a[k] - c[k]);
+      nb += (b[k] - c[k]) * (b[k] - c[k]);
+    }
+    return std::acos(d / std::sqrt(na * nb));
+  };
+  // The fan around the centre, counter-clockwise: (1,0), (2,1), (2,2), (1,2), (0,1), (0,0).
+  const double theta = angle({1, 0}, {2, 1}) + angle({2, 1}, {2, 2}) + angle({2, 2}, {1, 2}) +
+                       angle({1, 2}, {0, 1}) + angle({0, 1}, {0, 0}) + angle({0, 0}, {1, 0});
+  REQUIRE(theta < 2 * std::numbers::pi);
+  SECTION("through the apex with equal sides: allowed") {
+    const CheckReport r = check_tiling(g.mesh, g.topology, tiling_of({vertex(0, 1), vertex(1, 1), vertex(2, 1)}), options);
+    CHECK(r.geodesic.passed);
+    CHECK(r.geodesic_figures.vertex_passages == 1);
+    CHECK(r.geodesic_figures.max_cone_violation == 0);
+  }
+  SECTION("turning to the corner: one side exceeds π") {
+    const CheckReport r = check_tiling(g.mesh, g.topology, tiling_of({vertex(0, 1), vertex(1, 1), vertex(2, 2)}), options);
+    CHECK_FALSE(r.geodesic.passed);
+    const double left = angle({2, 2}, {1, 2}) + angle({1, 2}, {0, 1});
+    CHECK(r.geodesic_figures.max_cone_violation == Approx(theta - left - std::numbers::pi).epsilon(1e-9));
+    CHECK(r.geodesic.failures.front().find("spherical") != std::string::npos);
+  }
+}
+
+TEST_CASE("check: trees on ellipses, balls and the whole mesh give the same widths", "[check]") {
+  // A curved, non-developable grid: z = 0.15 sin(πx) sin(πy) over the unit square. Distances
+  // are not planar, and the lines below are not geodesics (only the width check matters here).
+  Grid g;
+  g.nx = g.ny = 12;
+  g.du = g.dv = 1.0 / 12;
+  g.position = [](int i, int j) {
+    return std::array<double, 3>{i / 12.0, j / 12.0,
+                                 0.15 * std::sin(std::numbers::pi * i / 12) * std::sin(std::numbers::pi * j / 12)};
+  };
+  g.build();
+  Family fam;
+  fam.bottom = {1.5, 4.25, 7, 9.5};
+  fam.top = {2.5, 5.0, 7, 10.75};
+  fam.source = 1;
+  const json t = family_tiling(g, 0.24, fam);
+  std::vector<CheckReport> reports;
+  for (auto region : {CheckOptions::TreeRegion::ellipses, CheckOptions::TreeRegion::balls,
+                      CheckOptions::TreeRegion::whole_mesh}) {
+    CheckOptions options;
+    options.tree_region = region;
+    reports.push_back(check_tiling(g.mesh, g.topology, t, options));
+  }
+  INFO(reports[0].width.summary);
+  CHECK_FALSE(reports[0].width.passed);  // the bump widens the middle strips beyond δ
+  CHECK(reports[0].width_figures.worst_ratio > 1.0);
+  for (size_t k = 1; k < reports.size(); ++k) {
+    INFO(reports[k].width.summary);
+    CHECK(reports[k].width_figures.worst_ratio == Approx(reports[0].width_figures.worst_ratio).epsilon(1e-12));
+    CHECK(reports[k].width.failures == reports[0].width.failures);
+  }
+}
+
 TEST_CASE("check: malformed tilings are refused with the JSON path", "[check]") {
   FlatCase c;
   const json good = family_tiling(c.g, c.width, c.fam);

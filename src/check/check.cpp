@@ -290,13 +290,16 @@ void check_geodesic(const CheckMesh& mesh, const Tiling& tiling, CheckReport& re
       }
     }
   }
+  auto at = [](const CheckReport::Where& w) {
+    return w.curve < 0 ? std::string("nowhere")
+                       : fmt("curve %ld segments[%d][%ld]", w.curve, w.polyline, w.point);
+  };
   report.geodesic.summary =
-      fmt("max straightness deviation %.3g rad (curve %ld segments[%d][%ld]) over %ld edge crossings "
-          "and %ld face points; max cone violation %.3g rad (curve %ld segments[%d][%ld]) over %ld "
-          "vertices; tolerance %.0e rad + 2η/segment length (η = %.2g)",
-          fig.max_straightness_deviation, fig.straightness_where.curve, fig.straightness_where.polyline,
-          fig.straightness_where.point, fig.edge_crossings, fig.face_points, fig.max_cone_violation,
-          fig.cone_where.curve, fig.cone_where.polyline, fig.cone_where.point, fig.vertex_passages,
+      fmt("max straightness deviation %.3g rad (%s) over %ld edge crossings and %ld face points; "
+          "max cone violation %.3g rad (%s) over %ld interior vertices; a point passes within "
+          "%.0e rad + 2η/length of each adjacent segment (η = %.2g)",
+          fig.max_straightness_deviation, at(fig.straightness_where).c_str(), fig.edge_crossings,
+          fig.face_points, fig.max_cone_violation, at(fig.cone_where).c_str(), fig.vertex_passages,
           kAngleTolerance, mesh.eta);
 }
 

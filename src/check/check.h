@@ -37,6 +37,10 @@ struct CheckOptions {
   // Distances are resolved exactly up to `search_radius · δ`; beyond it a sample only
   // reports "farther than search_radius · δ" (and fails).
   double search_radius = 3.0;
+  // The faces each shortest-path tree is built on (check_width.cpp). All three give the same
+  // distances; the default is the fastest, the others are references for tests.
+  enum class TreeRegion { ellipses, balls, whole_mesh };
+  TreeRegion tree_region = TreeRegion::ellipses;
   // At most this many failure lines are listed per check (the count is always exact).
   int max_failures_listed = 50;
   // Turns checks off (tests of one check on a large file, or a quick structural pass).

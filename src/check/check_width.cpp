@@ -366,11 +366,14 @@ class WidthChecker {
     ++stamp_;
     region.clear();
     const double slack = 0.5 * kThinning * hn_;
+    const auto mode = options_.tree_region;
     auto keep = [&](int f) {
+      if (mode == CheckOptions::TreeRegion::whole_mesh) return true;
       const V3 a = mesh_.P[mesh_.F[f][0]], b = mesh_.P[mesh_.F[f][1]], c = mesh_.P[mesh_.F[f][2]];
       const double dx = point_triangle_distance(x.pos, a, b, c);
       for (const SideState& st : sides) {
         if (st.resolved || dx > st.U + slack) continue;
+        if (mode == CheckOptions::TreeRegion::balls) return true;  // the ball of radius U
         for (const V3& y : st.thinned)
           if (dx + point_triangle_distance(y, a, b, c) <= st.U + slack) return true;
       }

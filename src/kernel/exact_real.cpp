@@ -16,7 +16,10 @@ int ExactReal::sign() const {
 
 double ExactReal::to_double() const {
   if (rational_) return q_.get_d();
-  return CGAL::to_double(e_);
+  // The filter interval's midpoint, never a refinement: CGAL::to_double would evaluate the
+  // CORE expression whenever the interval is relatively wide (a coordinate near zero), and
+  // doubles are only wanted for output and for the double kernel's tolerance scales.
+  return CGAL::to_double(e_.approx());
 }
 
 ExactReal ExactReal::sqrt() const {

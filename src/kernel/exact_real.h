@@ -30,7 +30,7 @@ class ExactReal {
   const mpq_class& rational() const { return q_; }  // only when is_rational()
   Expr expr() const;                                // any value, as an expression
   int sign() const;                                 // exact
-  double to_double() const;
+  double to_double() const;                         // near, not necessarily nearest
   ExactReal sqrt() const;                           // of a non-negative value
 
   friend ExactReal operator+(const ExactReal& a, const ExactReal& b);

@@ -4,6 +4,7 @@
 #include "kernel/exact_kernel.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace straightstrip {
 
@@ -65,46 +66,75 @@ Mesh<K>::Mesh(RawMesh raw, Topology topology) : raw_(std::move(raw)), topology_(
     }
   }
 
-  unfold_factor_.assign(3 * static_cast<size_t>(nf), FT(0));
+  unfold_factor_.resize(3 * static_cast<size_t>(nf));
+  have_unfold_factor_.assign(3 * static_cast<size_t>(nf), 0);
   corners_.resize(3 * static_cast<size_t>(nf));
-  for (int h = 0; h < 3 * nf; ++h) {
+  have_corner_.assign(3 * static_cast<size_t>(nf), 0);
+  total_turns_.resize(nv);
+  have_total_turn_.assign(nv, 0);
+  kinds_.resize(nv);
+  have_kind_.assign(nv, 0);
+}
+
+template <Kernel K>
+const typename K::FT& Mesh<K>::unfold_factor(int h) const {
+  if (!have_unfold_factor_[h]) {
     const int g = topology_.twin[h];
-    const int f = face_of(h);
-    if (g >= 0) {
-      unfold_factor_[h] = K::sqrt_of_rational(Rational(1) / (normal_norm2_[f] * normal_norm2_[face_of(g)]));
-    }
-    // Corner at source(h): cos = e1·e2 / (|e1||e2|), sin = |n_f| / (|e1||e2|).
+    if (g < 0) throw std::logic_error("unfold_factor of a boundary halfedge");
+    unfold_factor_[h] = K::sqrt_of_rational(Rational(1) / (normal_norm2_[face_of(h)] * normal_norm2_[face_of(g)]));
+    have_unfold_factor_[h] = 1;
+  }
+  return unfold_factor_[h];
+}
+
+template <Kernel K>
+const Turn<K>& Mesh<K>::corner(int h) const {
+  if (!have_corner_[h]) {
+    // cos = e1·e2 / (|e1||e2|), sin = |n_f| / (|e1||e2|).
     const int v = source(h);
     const auto e1 = sub(rational_points_[target(h)], rational_points_[v]);
     const auto e2 = sub(rational_points_[source(prev(h))], rational_points_[v]);
     const Rational l1l2 = dot3(e1, e1) * dot3(e2, e2);
     corners_[h] = Turn<K>{0, K::from_rational(dot3(e1, e2)) * K::sqrt_of_rational(Rational(1) / l1l2),
-                          K::sqrt_of_rational(normal_norm2_[f] / l1l2)};
+                          K::sqrt_of_rational(normal_norm2_[face_of(h)] / l1l2)};
+    have_corner_[h] = 1;
   }
+  return corners_[h];
+}
 
-  total_turns_.resize(nv);
-  kinds_.resize(nv);
-  for (int v = 0; v < nv; ++v) {
+template <Kernel K>
+const Turn<K>& Mesh<K>::total_turn(int v) const {
+  if (!have_total_turn_[v]) {
     const int start = topology_.vertex_halfedge[v];
     Turn<K> sum = Turn<K>::zero();
     int h = start;
     do {
-      sum = sum + corners_[h];
+      sum = sum + corner(h);
       h = topology_.ccw_around_source(h);
     } while (h >= 0 && h != start);
     total_turns_[v] = sum;
+    have_total_turn_[v] = 1;
+  }
+  return total_turns_[v];
+}
+
+template <Kernel K>
+VertexKind Mesh<K>::kind(int v) const {
+  if (!have_kind_[v]) {
     if (topology_.is_boundary_vertex(v)) {
       kinds_[v] = VertexKind::boundary;
     } else if (coplanar_star(v)) {
       // Exact and rational: faces with one normal direction around v are flat, Θ = 2π.
       kinds_[v] = VertexKind::flat;
     } else {
-      const Sign s = compare(sum, Turn<K>::full());
+      const Sign s = compare(total_turn(v), Turn<K>::full());
       kinds_[v] = s == Sign::negative ? VertexKind::spherical
                   : s == Sign::zero   ? VertexKind::flat
                                       : VertexKind::saddle;
     }
+    have_kind_[v] = 1;
   }
+  return kinds_[v];
 }
 
 template <Kernel K>
@@ -149,7 +179,7 @@ typename Mesh<K>::Point Mesh<K>::unfold_across(int h, const Point& direction) co
   const Point u = edge_vector(h);
   const FT inv_len2 = FT(1) / K::from_rational(length2_[h]);
   const FT along = dot<K>(direction, u) * inv_len2;
-  const FT across = dot<K>(cross<K>(direction, u), normals_[face_of(h)]) * unfold_factor_[h] * inv_len2;
+  const FT across = dot<K>(cross<K>(direction, u), normals_[face_of(h)]) * unfold_factor(h) * inv_len2;
   return along * u + across * cross<K>(u, normals_[g]);
 }
 

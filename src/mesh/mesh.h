@@ -79,7 +79,7 @@ class Mesh {
   const Rational& length2(int h) const { return length2_[h]; }          // |target − source|²
   Point edge_vector(int h) const { return point(target(h)) - point(source(h)); }
   // 1 / (|n_f| |n_g|) for interior halfedge h of f with twin in g (see the file comment).
-  const FT& unfold_factor(int h) const { return unfold_factor_[h]; }
+  const FT& unfold_factor(int h) const;
   // The hinge isometry about interior halfedge h: a tangent vector of face(h) as a tangent
   // vector of the twin face once the two are unfolded into one plane. A direction leaving
   // face(h) through h becomes the same geodesic's direction in the twin face. Preserves
@@ -88,11 +88,11 @@ class Mesh {
 
   // The interior angle of face(h) at source(h), from edge h counter-clockwise to the
   // reversed edge prev(h), as an exact unit complex.
-  const Turn<K>& corner(int h) const { return corners_[h]; }
+  const Turn<K>& corner(int h) const;
   // Θ(v): the sum of v's corner angles (boundary vertices too).
-  const Turn<K>& total_turn(int v) const { return total_turns_[v]; }
-  VertexKind kind(int v) const { return kinds_[v]; }
-  double total_angle(int v) const { return total_turns_[v].approx_radians(); }
+  const Turn<K>& total_turn(int v) const;
+  VertexKind kind(int v) const;
+  double total_angle(int v) const { return total_turn(v).approx_radians(); }
   double area() const { return area_; }
   // 1 / |x| for x a Rational squared length, with the kernel's shared radicals.
   FT inverse_length(const Rational& length2) const;
@@ -108,10 +108,16 @@ class Mesh {
   std::vector<std::array<Rational, 3>> rational_normals_;
   std::vector<Rational> normal_norm2_;
   std::vector<Rational> length2_;
-  std::vector<FT> unfold_factor_;
-  std::vector<Turn<K>> corners_;
-  std::vector<Turn<K>> total_turns_;
-  std::vector<VertexKind> kinds_;
+  // Computed on first use: a radical costs tens of microseconds under the exact kernel,
+  // and a walk or a window front touches a small part of a large mesh.
+  mutable std::vector<FT> unfold_factor_;
+  mutable std::vector<char> have_unfold_factor_;
+  mutable std::vector<Turn<K>> corners_;
+  mutable std::vector<char> have_corner_;
+  mutable std::vector<Turn<K>> total_turns_;
+  mutable std::vector<char> have_total_turn_;
+  mutable std::vector<VertexKind> kinds_;
+  mutable std::vector<char> have_kind_;
   double area_ = 0;
 };
 
