@@ -296,7 +296,7 @@ void check_geodesic(const CheckMesh& mesh, const Tiling& tiling, CheckReport& re
   };
   report.geodesic.summary =
       fmt("max straightness deviation %.3g rad (%s) over %ld edge crossings and %ld face points; "
-          "max cone violation %.3g rad (%s) over %ld interior vertices; a point passes within "
+          "max cone violation %.3g rad (%s) over %ld vertex passages; a point passes within "
           "%.0e rad + 2η/length of each adjacent segment (η = %.2g)",
           fig.max_straightness_deviation, at(fig.straightness_where).c_str(), fig.edge_crossings,
           fig.face_points, fig.max_cone_violation, at(fig.cone_where).c_str(), fig.vertex_passages,

@@ -314,13 +314,13 @@ class CrossingChecker {
     }
     if (crossing) {
       ++fig.crossings;
-      log_.add(fmt("crossings: %s %s at %s", who.c_str(), x.c == y.c ? "crosses itself" : "cross",
+      log_.add(fmt("crossings: %s %s %s", who.c_str(), x.c == y.c ? "crosses itself" : "cross",
                    where.c_str()));
       return;
     }
     ++fig.touchings;
     if (!tiling_.severing)
-      log_.add(fmt("crossings: %s %s at %s; touching is allowed only with severing", who.c_str(),
+      log_.add(fmt("crossings: %s %s %s; touching is allowed only with severing", who.c_str(),
                    x.c == y.c ? "touches itself" : "touch", where.c_str()));
   }
 
@@ -393,9 +393,9 @@ class CrossingChecker {
   std::string where_location(const Location& l) const {
     const V3 p = l.at ? l.at->pos : V3{};
     switch (l.kind) {
-      case TPoint::Kind::vertex: return fmt("vertex %d, xyz %s", l.v, xyz_text(p).c_str());
-      case TPoint::Kind::edge: return fmt("edge (%d, %d), xyz %s", l.lo, l.hi, xyz_text(p).c_str());
-      case TPoint::Kind::face: return fmt("a point of face %d, xyz %s", l.f, xyz_text(p).c_str());
+      case TPoint::Kind::vertex: return fmt("at vertex %d, xyz %s", l.v, xyz_text(p).c_str());
+      case TPoint::Kind::edge: return fmt("at edge (%d, %d), xyz %s", l.lo, l.hi, xyz_text(p).c_str());
+      case TPoint::Kind::face: return fmt("at a point inside face %d, xyz %s", l.f, xyz_text(p).c_str());
     }
     return "";
   }
