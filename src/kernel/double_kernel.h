@@ -33,6 +33,7 @@ struct DoubleKernel {
   static FT from_rational(Rational q) { return q; }
   static FT from_int(long i) { return static_cast<double>(i); }
   static double to_double(FT a) { return a; }
+  static double approx(FT a) { return a; }
   static Sign sign(FT a, double scale) {
     if (std::fabs(a) <= kRelativeZero * std::fabs(scale)) return Sign::zero;
     return a < 0 ? Sign::negative : Sign::positive;

@@ -37,6 +37,7 @@ struct ExactKernel {
   static FT from_rational(const mpq_class& q);
   static FT from_int(long i) { return FT(mpq_class(i)); }
   static double to_double(const FT& a) { return a.to_double(); }
+  static double approx(const FT& a) { return a.approx(); }
   static Sign sign(const FT& a, double /*scale: exact kernels need none*/) {
     return static_cast<Sign>(a.sign());
   }

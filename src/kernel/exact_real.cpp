@@ -1,12 +1,37 @@
 #include "kernel/exact_real.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace straightstrip {
+namespace {
+
+// A rational leaf of the lazy DAG whose filter interval comes straight from GMP: mpq_get_d
+// truncates towards zero, so the value lies within one ulp of it on the far side. CGAL would
+// otherwise get the interval by asking CORE to approximate the quotient, which cost more
+// than the rest of a walk together.
+struct RationalLeaf final : CGAL::Lazy_exact_nt_rep<CORE::Expr> {
+  RationalLeaf(const CGAL::Interval_nt<false>& i, CORE::Expr&& e)
+      : CGAL::Lazy_exact_nt_rep<CORE::Expr>(i, std::move(e)) {}
+  void update_exact() const override {}
+};
+
+CGAL::Interval_nt<false> enclosing_interval(const mpq_class& q) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double d = q.get_d();
+  if (!std::isfinite(d)) return CGAL::Interval_nt<false>(-inf, inf);
+  if (sgn(q) >= 0) return CGAL::Interval_nt<false>(d, std::nextafter(d, inf));
+  return CGAL::Interval_nt<false>(std::nextafter(d, -inf), d);
+}
+
+}  // namespace
 
 ExactReal::Expr ExactReal::expr() const {
   if (!rational_) return e_;
-  return Expr(CORE::Expr(CORE::BigRat(q_.get_mpq_t())));
+  if (sgn(q_) == 0) return Expr(0);
+  return Expr(new RationalLeaf(enclosing_interval(q_), CORE::Expr(CORE::BigRat(q_.get_mpq_t()))));
 }
 
 int ExactReal::sign() const {
@@ -14,12 +39,20 @@ int ExactReal::sign() const {
   return static_cast<int>(CGAL::sign(e_));
 }
 
+double ExactReal::approx() const {
+  if (rational_) return q_.get_d();
+  return CGAL::to_double(e_.approx());
+}
+
 double ExactReal::to_double() const {
   if (rational_) return q_.get_d();
-  // The filter interval's midpoint, never a refinement: CGAL::to_double would evaluate the
-  // CORE expression whenever the interval is relatively wide (a coordinate near zero), and
-  // doubles are only wanted for output and for the double kernel's tolerance scales.
-  return CGAL::to_double(e_.approx());
+  // Interval filters widen along long chains of unfoldings (the wrapping effect of interval
+  // arithmetic under repeated rotations), so the midpoint alone can be far off; refine
+  // through CORE only then.
+  const auto i = e_.approx();
+  const double mid = CGAL::to_double(i);
+  if (i.sup() - i.inf() <= 1e-15 * std::max(std::fabs(i.inf()), std::fabs(i.sup()))) return mid;
+  return e_.exact().doubleValue();
 }
 
 ExactReal ExactReal::sqrt() const {

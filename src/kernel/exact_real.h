@@ -30,7 +30,8 @@ class ExactReal {
   const mpq_class& rational() const { return q_; }  // only when is_rational()
   Expr expr() const;                                // any value, as an expression
   int sign() const;                                 // exact
-  double to_double() const;                         // near, not necessarily nearest
+  double to_double() const;  // for output: within a few ulps (refines the filter if need be)
+  double approx() const;     // for tolerance scales: the filter's midpoint, never refined
   ExactReal sqrt() const;                           // of a non-negative value
 
   friend ExactReal operator+(const ExactReal& a, const ExactReal& b);

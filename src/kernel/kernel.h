@@ -18,7 +18,8 @@
 //   K::from_input(InputNumber)     an input coordinate (exact rational or nearest double)
 //   K::from_rational(Rational)     a Rational as an FT
 //   K::from_int(long)
-//   K::to_double(FT)               for output and for tolerance scales only
+//   K::to_double(FT)               for output (a few ulps from the value)
+//   K::approx(FT)                  for tolerance scales only (cheap, possibly coarse)
 //   K::sign(FT, scale)             sign of a value whose terms have magnitude <= scale
 //   K::sqrt(FT)                    square root of a non-negative FT
 //   K::sqrt_of_rational(Rational)  square root of a non-negative Rational; the exact
@@ -56,6 +57,7 @@ concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
   { K::from_rational(q) } -> std::same_as<typename K::FT>;
   { K::from_int(i) } -> std::same_as<typename K::FT>;
   { K::to_double(a) } -> std::same_as<double>;
+  { K::approx(a) } -> std::same_as<double>;
   { K::sign(a, scale) } -> std::same_as<Sign>;
   { K::sqrt(a) } -> std::same_as<typename K::FT>;
   { K::sqrt_of_rational(q) } -> std::same_as<typename K::FT>;

@@ -26,10 +26,10 @@ struct Vec3 {
   std::array<double, 3> to_double() const {
     return {K::to_double(x), K::to_double(y), K::to_double(z)};
   }
-  // Euclidean norm in double: used for tolerance scales and output, never for decisions.
+  // Euclidean norm, roughly: for tolerance scales, never for decisions or output.
   double approx_norm() const {
-    const auto d = to_double();
-    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double a = K::approx(x), b = K::approx(y), c = K::approx(z);
+    return std::sqrt(a * a + b * b + c * c);
   }
 };
 

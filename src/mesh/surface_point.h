@@ -34,7 +34,10 @@ struct Polyline {
   // on the mesh), in double.
   double length() const {
     double total = 0;
-    for (size_t i = 1; i < points.size(); ++i) total += (points[i].xyz - points[i - 1].xyz).approx_norm();
+    for (size_t i = 1; i < points.size(); ++i) {
+      const auto a = points[i - 1].xyz.to_double(), b = points[i].xyz.to_double();
+      total += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    }
     return total;
   }
 };

@@ -172,13 +172,20 @@ class SelfIntersectionGuard {
   std::vector<char> visited_;
 };
 
+// Where the walk is. The geodesic inside `face` is the line through `anchor` along
+// `direction`, both expressed in the plane of `face`; they are carried across edges by the
+// exact hinge isometry, never recomputed from the previous crossing point. Feeding each
+// crossing into the next makes interval filters widen geometrically (a walk 180 faces long
+// left intervals of width 1e-4 around values of size 1) and CORE then evaluates every sign;
+// carried by rotations alone, errors grow additively.
 template <Kernel K>
 struct WalkState {
   int face = -1;
-  Vec3<K> x;                  // current position
+  Vec3<K> x;                  // current position (output only)
   PointKind where = PointKind::face;
   int element = -1;           // the vertex (where == vertex) or halfedge of `face` (edge)
-  Vec3<K> direction;          // unit tangent of `face`
+  Vec3<K> direction;          // tangent of `face`
+  Vec3<K> anchor;             // a point of the line, in the plane of `face`
 };
 
 template <Kernel K>
@@ -247,11 +254,12 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
         side[i] = Sign::zero;
         continue;
       }
+      const Vec3<K> ra = mesh.point(tri[i]) - state.anchor;
+      sigma[i] = dot<K>(cross<K>(ra, state.direction), n);
+      side[i] = K::sign(sigma[i], ra.approx_norm() * dn);
+      if (side[i] != Sign::zero) continue;
       const Vec3<K> r = mesh.point(tri[i]) - state.x;
       const double rn = r.approx_norm();
-      sigma[i] = dot<K>(cross<K>(r, state.direction), n);
-      side[i] = K::sign(sigma[i], rn * dn);
-      if (side[i] != Sign::zero) continue;
       const FT front = dot<K>(r, state.direction);
       if (K::sign(front, rn * state.direction.approx_norm()) != Sign::positive) continue;
       if (hit < 0 || K::sign(front - hit_front, rn * state.direction.approx_norm()) == Sign::negative) {
@@ -275,7 +283,7 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
       log.record({DegeneracyKind::walk_through_vertex, {v}, {f, exit.face},
                   std::string("continued by the straightest rule (") + std::string(to_string(mesh.kind(v))) +
                       " vertex)"});
-      state = WalkState<K>{exit.face, mesh.point(v), PointKind::vertex, v, exit.direction};
+      state = WalkState<K>{exit.face, mesh.point(v), PointKind::vertex, v, exit.direction, mesh.point(v)};
       continue;
     }
 
@@ -305,7 +313,8 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
     ++stats.edge_crossings;
     if (mesh.twin(h) < 0) return;
     const Vec3<K> d = mesh.unfold_across(h, state.direction);
-    state = WalkState<K>{Mesh<K>::face_of(mesh.twin(h)), x, PointKind::edge, mesh.twin(h), d};
+    const Vec3<K> anchor = a + mesh.unfold_across(h, state.anchor - a);
+    state = WalkState<K>{Mesh<K>::face_of(mesh.twin(h)), x, PointKind::edge, mesh.twin(h), d, anchor};
   }
 }
 
@@ -524,7 +533,7 @@ SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<In
   // when the user point lies on one, so that the two halves meet straight (θl = θr).
   Ray<K> backward{-1, {}};
   auto state_at = [&](const Ray<K>& ray) {
-    WalkState<K> s{ray.face, start.xyz, start.kind, -1, ray.direction};
+    WalkState<K> s{ray.face, start.xyz, start.kind, -1, ray.direction, start.xyz};
     if (start.kind == PointKind::vertex) s.element = start.vertex;
     if (start.kind == PointKind::edge) {
       const int h = start.halfedge;

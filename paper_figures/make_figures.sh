@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates the figures in paper_figures/out/ from a built tree (run ./setup.sh first).
+# Each figure records the commit and command beside it (figures.txt).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${STRAIGHTSTRIP_BIN:-build/straightstrip}
+out=paper_figures/out
+mkdir -p "$out"
+log="$out/figures.txt"
+echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown), $(date -u +%F)" > "$log"
+run() { echo "+ $*" >> "$log"; "$@" >> "$log"; }
+
+# Source geodesics on the synthetic roof (thesis Fig. 5.1 setting), double and exact.
+run $bin gen roof --faces 4000 -o "$out/roof4k.off"
+run $bin walk "$out/roof4k.off" --point 2,3,0 --direction 1,0.35,0 -o "$out/roof_walk.json"
+run $bin walk "$out/roof4k.off" --point 2,3,0 --direction 1,0.35,0 --kernel exact -o "$out/roof_walk_exact.json"
+python3 paper_figures/render.py "$out/roof4k.off" "$out/roof_walk.json" -o "$out/roof_source_geodesic.svg"
+
+# A straightest geodesic on the hat: converges to a great circle (ORACLES.md).
+run $bin gen hat --faces 4000 -o "$out/hat4k.off"
+run $bin walk "$out/hat4k.off" --point 0.3,0.2,0.93 --direction 1,-0.5,0 -o "$out/hat_walk.json"
+python3 paper_figures/render.py "$out/hat4k.off" "$out/hat_walk.json" -o "$out/hat_source_geodesic.svg"
+echo "wrote $(ls "$out"/*.svg | tr '\n' ' ')"
