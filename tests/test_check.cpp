@@ -416,6 +416,25 @@ TEST_CASE("check: generators of a cylinder patch pass", "[check]") {
   CHECK(r.width_figures.worst_ratio == Approx(1.0).margin(r.width_figures.tolerance / width));
 }
 
+TEST_CASE("check: curves fanning out of one boundary vertex", "[check]") {
+  // Five lines from the bottom vertex (5, 0) to the top at x = 1, 3, 5, 7, 9 (cells of 0.1).
+  // Every pair meets on the boundary (allowed); each curve's sides are told apart by the order
+  // of the directions around the shared vertex, so no side falls back to the whole boundary.
+  Grid g = flat_grid(10, 10, 100);
+  Family fam;
+  fam.bottom = {5, 5, 5, 5, 5};
+  fam.top = {1, 3, 5, 7, 9};
+  fam.source = 2;
+  const double width = 0.4;
+  const CheckReport r = check_tiling(g.mesh, g.topology, family_tiling(g, width, fam));
+  require_all_pass(r);
+  CHECK(r.crossing_figures.boundary_contacts == 10);
+  CHECK(r.width_figures.sides_with_whole_boundary == 0);
+  // The widest point: the outer lines against the side and bottom boundary, at
+  // min(0.5 − 0.4 t, t) (t the height), largest at t = 5/14.
+  CHECK(r.width_figures.worst_ratio == Approx((5.0 / 14) / width).margin(r.width_figures.tolerance / width));
+}
+
 TEST_CASE("check: a line spaced 1.5 δ fails the width check with ratio 1.5", "[check]") {
   FlatCase c;
   Family bad = c.fam;

@@ -34,12 +34,10 @@ double point_segment_distance(V3 p, V3 a, V3 b) {
 }
 
 bool relative_mismatch(double a, double b, double tolerance) {
-  const double scale = std::max({std::fabs(a), std::fabs(b), 1e-300});
-  return std::fabs(a - b) > tolerance * scale;
+  return std::fabs(a - b) > tolerance * std::max(std::fabs(a), std::fabs(b));
 }
 
-std::string point_name(const CheckMesh& mesh, const TPoint& p) {
-  (void)mesh;
+std::string point_name(const TPoint& p) {
   switch (p.kind) {
     case TPoint::Kind::vertex: return "vertex " + std::to_string(p.v);
     case TPoint::Kind::edge:
@@ -111,7 +109,7 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
       for (size_t i = 0; i < pts.size(); ++i) {
         ++fig.points;
         const TPoint& p = pts[i];
-        const std::string where = point_path(tiling, static_cast<int>(c), static_cast<int>(k),
+        const std::string where = point_path(static_cast<int>(c), static_cast<int>(k),
                                              static_cast<long>(i)) + " " + xyz_text(p.pos);
         if (p.kind == TPoint::Kind::edge && !(p.t > 0 && p.t < 1))
           log.add(fmt("structure: %s: edge parameter t = %.17g is not inside (0, 1)", where.c_str(), p.t));
@@ -127,11 +125,11 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
         fig.max_xyz_error = std::max(fig.max_xyz_error, err);
         if (err > mesh.eta)
           log.add(fmt("structure: %s: xyz %s is %.3g away from the point the mesh gives for %s",
-                      where.c_str(), xyz_text(p.xyz).c_str(), err, point_name(mesh, p).c_str()));
+                      where.c_str(), xyz_text(p.xyz).c_str(), err, point_name(p).c_str()));
         if (i > 0) {
           if (common_faces(pts[i - 1], p).empty())
             log.add(fmt("structure: %s: points %zu (%s) and %zu (%s) share no face", kp.c_str(), i - 1,
-                        point_name(mesh, pts[i - 1]).c_str(), i, point_name(mesh, p).c_str()));
+                        point_name(pts[i - 1]).c_str(), i, point_name(p).c_str()));
           else if (distance(pts[i - 1].pos, p.pos) <= mesh.eta)
             log.add(fmt("structure: %s: repeats the previous point", where.c_str()));
         }
@@ -139,13 +137,13 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
         if (!end && p.on_boundary)
           log.add(fmt("structure: %s: an interior point of the polyline is on the mesh boundary (%s); "
                       "a curve ends there",
-                      where.c_str(), point_name(mesh, p).c_str()));
+                      where.c_str(), point_name(p).c_str()));
         if (end && !p.on_boundary) {
           const bool severed_end = tiling.severing && on_another_polyline(static_cast<int>(c),
                                                                           static_cast<int>(k), p);
           if (!severed_end)
             log.add(fmt("structure: %s: the polyline ends at %s, %.6g from the mesh boundary%s",
-                        where.c_str(), point_name(mesh, p).c_str(), boundary_distance(p.pos),
+                        where.c_str(), point_name(p).c_str(), boundary_distance(p.pos),
                         tiling.severing ? " and not on another curve" : " (severing is off)"));
         }
       }
@@ -188,7 +186,7 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
       log.add(fmt("structure: strips[%zu]: outer curve %ld is not a child of inner curve %ld", s,
                   strip.outer_id, strip.inner_id));
   }
-  for (size_t c = 0; c < tiling.curves.size(); ++c) {
+  for (size_t c = 0; c < tiling.curves.size() && tiling.has_width; ++c) {
     const int expected = tiling.curves[c].parent < 0 ? 2 : 1;
     if (inner_count[c] != expected)
       log.add(fmt("structure: curve %ld is the inner curve of %d strips (expected %d)",
@@ -239,7 +237,7 @@ void check_geodesic(const CheckMesh& mesh, const Tiling& tiling, CheckReport& re
         const double tolerance = kAngleTolerance + 2 * mesh.eta * (1 / len_in + 1 / len_out);
         const CheckReport::Where where{curve.id, static_cast<int>(k), static_cast<long>(i), 0,
                                        to_array(p.pos)};
-        const std::string name = point_path(tiling, static_cast<int>(c), static_cast<int>(k),
+        const std::string name = point_path(static_cast<int>(c), static_cast<int>(k),
                                             static_cast<long>(i)) + " " + xyz_text(p.pos);
         if (p.kind == TPoint::Kind::vertex) {
           ++fig.vertex_passages;
@@ -372,6 +370,13 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
   check_structure(m, tiling, report, options);
   check_geodesic(m, tiling, report, options);
   check_crossings(m, tiling, report, options);
+  if (!tiling.has_width) {
+    for (CheckReport::Check* c : {&report.width, &report.usage}) {
+      c->skipped = true;
+      c->summary = "not applicable: a curve file (width null, no strips)";
+    }
+    return report;
+  }
   if (options.run_width) {
     check_width(m, tiling, report, options);
   } else {

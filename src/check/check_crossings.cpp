@@ -289,12 +289,11 @@ class CrossingChecker {
 
   // Position on the face's boundary circle: corner k is k, a point on the edge from corner k
   // to corner k + 1 at fraction s is k + s.
-  double circle_position(int f, const PieceInfo& piece, const TPoint& x, int loc) const {
+  double circle_position(int f, const TPoint& x, int loc) const {
     const Location& l = locations_[loc];
     if (l.kind == TPoint::Kind::vertex) return mesh_.corner(f, l.v);
     const int lo = std::min(x.a, x.b), hi = std::max(x.a, x.b);
     const int i = mesh_.corner(f, lo), j = mesh_.corner(f, hi);
-    (void)piece;
     const double s = edge_param(x, lo);
     return j == (i + 1) % 3 ? i + s : j + (1 - s);
   }
@@ -345,9 +344,9 @@ class CrossingChecker {
           const bool y_inner = y.p->kind == TPoint::Kind::face || y.q->kind == TPoint::Kind::face;
           if (!x_inner && !y_inner) {
             if (x.along_edge || y.along_edge) continue;  // along-edge pieces: by location
-            double pa = circle_position(f, x, *x.p, x.loc_p), pb = circle_position(f, x, *x.q, x.loc_q);
+            double pa = circle_position(f, *x.p, x.loc_p), pb = circle_position(f, *x.q, x.loc_q);
             if (pa > pb) std::swap(pa, pb);
-            const double pc = circle_position(f, y, *y.p, y.loc_p), pd = circle_position(f, y, *y.q, y.loc_q);
+            const double pc = circle_position(f, *y.p, y.loc_p), pd = circle_position(f, *y.q, y.loc_q);
             const bool c_in = pa < pc && pc < pb, d_in = pa < pd && pd < pb;
             if (c_in != d_in) record(x, y, where_inside(f, x, y, plane), true, false);
             continue;
@@ -363,17 +362,15 @@ class CrossingChecker {
             continue;
           }
           // Contacts of a face point with the other piece become visits at its location.
-          auto contact = [&](const PieceInfo& end_owner, const TPoint& e, int loc, const PieceInfo& other,
-                             P2 e2, P2 o_a, P2 o_b) {
+          auto contact = [&](const TPoint& e, int loc, const PieceInfo& other, P2 e2, P2 o_a, P2 o_b) {
             if (e.kind != TPoint::Kind::face) return;
             if (segment_point_distance(o_a, o_b, e2) > eta) return;
-            (void)end_owner;
             add_piece_visit(other, loc, &e);
           };
-          contact(x, *x.p, x.loc_p, y, A, C, D);
-          contact(x, *x.q, x.loc_q, y, B, C, D);
-          contact(y, *y.p, y.loc_p, x, C, A, B);
-          contact(y, *y.q, y.loc_q, x, D, A, B);
+          contact(*x.p, x.loc_p, y, A, C, D);
+          contact(*x.q, x.loc_q, y, B, C, D);
+          contact(*y.p, y.loc_p, x, C, A, B);
+          contact(*y.q, y.loc_q, x, D, A, B);
         }
     }
   }
@@ -386,8 +383,8 @@ class CrossingChecker {
     const double u = den != 0 ? orient(C, D, A) / den : 0.5;
     const V3 p = (1 - u) * x.p->pos + u * x.q->pos;
     return fmt("inside face %d, xyz %s (%s and %s)", f, xyz_text(p).c_str(),
-               point_path(tiling_, x.ref.c, x.ref.k, x.ref.i).c_str(),
-               point_path(tiling_, y.ref.c, y.ref.k, y.ref.i).c_str());
+               point_path(x.ref.c, x.ref.k, x.ref.i).c_str(),
+               point_path(y.ref.c, y.ref.k, y.ref.i).c_str());
   }
 
   std::string where_location(const Location& l) const {
@@ -468,9 +465,10 @@ class CrossingChecker {
           const Visit& x = vs[m];
           const Visit& y = vs[n];
           if (x.c == y.c && x.k == y.k && std::max(x.lo, y.lo) - std::min(x.hi, y.hi) <= 1) continue;
-          const auto key = std::minmax(std::make_pair(x.c, x.k), std::make_pair(y.c, y.k));
+          const std::pair<int, int> a{x.c, x.k}, b{y.c, y.k};
           const bool crossing = !l.boundary && crosses(l, x, y);
-          auto [it, fresh] = pairs.insert({{key.first, key.second}, {crossing, {{x.c, x.k, x.lo}, {y.c, y.k, y.lo}}}});
+          auto [it, fresh] = pairs.insert(
+              {{std::min(a, b), std::max(a, b)}, {crossing, {{x.c, x.k, x.lo}, {y.c, y.k, y.lo}}}});
           if (!fresh) it->second.first = it->second.first || crossing;
         }
       for (const auto& [key, verdict] : pairs)

@@ -168,6 +168,9 @@ struct TStrip {
 };
 
 struct Tiling {
+  // false for a curve file (e.g. from `walk`): width null and no strips. The structure and
+  // geodesic checks still apply; width and usage have nothing to measure.
+  bool has_width = true;
   double width = 0;
   bool severing = false;
   std::vector<TCurve> curves;
@@ -181,7 +184,7 @@ struct Tiling {
 Tiling read_tiling(const CheckMesh& mesh, const nlohmann::json& tiling);
 
 // "curves[3].segments[0][7]" — how failures name a point.
-std::string point_path(const Tiling& tiling, int curve, int polyline, long point);
+std::string point_path(int curve, int polyline, long point);
 std::string xyz_text(V3 p);
 
 // Faces shared by two points of the file (usually one; two along an edge).

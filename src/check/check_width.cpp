@@ -41,6 +41,9 @@ namespace {
 // on a developable patch the geodesic distance equals it, and on a smooth curved one it
 // exceeds it by a factor 1 + O((κδ)²); larger excesses only cost a second tree.
 constexpr double kFirstTrialSlack = 0.05;
+// Targets are first gathered within this many δ of a sample (a tiling's neighbours are within
+// δ); only when the nearest lies beyond it are they gathered to the full search radius.
+constexpr double kFirstSearchRadius = 1.25;
 // Thinning of candidate targets for the region test: every this-many-th sample of a run is
 // used, and the test is widened by (this / 2) · h_N to stay a superset.
 constexpr int kThinning = 8;
@@ -81,7 +84,6 @@ struct Sample {
 struct Group {  // the target samples of one curve, or of the boundary
   std::vector<Sample> samples;
   std::unordered_map<std::uint64_t, std::vector<int>> cells;
-  long loop_samples = 0;
 };
 
 struct Slot {  // one side of a curve
@@ -198,7 +200,28 @@ class WidthChecker {
         boundary.samples.push_back(s);
       }
     }
-    boundary.loop_samples = index;
+    // The curves' ends on the boundary delimit the boundary parts of their sides: sample them
+    // too, so that every point of such a part is within h_N / 2 of a sample of the part.
+    long extra = -2;  // indices that are never adjacent to another sample's
+    for (const TCurve& curve : tiling_.curves)
+      for (const TPolyline& line : curve.polylines) {
+        if (line.points.empty()) continue;
+        for (const TPoint* e : {&line.points.front(), &line.points.back()}) {
+          const auto q = loop_position(*e);
+          if (!q) continue;
+          const long k = std::min(static_cast<long>(*q), static_cast<long>(mesh_.loop.size()) - 1);
+          const double u = std::clamp(*q - static_cast<double>(k), 0.0, 1.0);
+          const int h = mesh_.loop[k];
+          Bary b{0, 0, 0};
+          b[h % 3] = 1 - u;
+          b[(h + 1) % 3] = u;
+          Sample smp = nudged(CheckMesh::face_of(h), b);
+          smp.index = extra;
+          extra -= 2;
+          smp.loop_pos = *q;
+          boundary.samples.push_back(smp);
+        }
+      }
     index_group(boundary);
   }
 
@@ -230,23 +253,49 @@ class WidthChecker {
   }
   bool in_arc(double q, double from, double to) const { return forward(from, q) <= forward(from, to); }
 
-  // +1 if curve n lies on the left of curve c (the loop arc from c's end to its start),
-  // −1 on the right, 0 if its ends do not tell.
-  int which_arc(double p0, double p1, int n) const {
-    int left = 0, right = 0;
-    constexpr double kApart = 1e-9;  // loop positions closer than this are the same point
-    for (const TPolyline& line : tiling_.curves[n].polylines) {
-      if (line.points.empty()) continue;
-      for (const TPoint* e : {&line.points.front(), &line.points.back()}) {
-        const auto q = loop_position(*e);
-        if (!q) continue;
-        if (std::min(forward(*q, p0), forward(p0, *q)) < kApart ||
-            std::min(forward(*q, p1), forward(p1, *q)) < kApart)
-          continue;
-        (in_arc(*q, p1, p0) ? left : right)++;
+  // Angular position of q around a boundary point E, counter-clockwise from the boundary
+  // running forward out of E (the loop direction), for q on a face shared with E.
+  std::optional<double> boundary_angle(const TPoint& e, const TPoint& q) const {
+    const std::vector<int> faces = common_faces(e, q);
+    if (faces.empty()) return std::nullopt;
+    if (e.kind == TPoint::Kind::vertex) return fan_angle(mesh_, e.v, faces.front(), q.pos);
+    if (e.kind != TPoint::Kind::edge) return std::nullopt;
+    int h = mesh_.halfedge(e.a, e.b);
+    if (h < 0 || mesh_.twin[h] >= 0) h = mesh_.halfedge(e.b, e.a);
+    if (h < 0) return std::nullopt;
+    return angle_between(mesh_.P[mesh_.target(h)] - e.pos, q.pos - e.pos);
+  }
+
+  // +1 if curve n lies on the left of curve c (whose single polyline runs from loop position
+  // p0 to p1; its left is the loop arc from p1 forward to p0), −1 on the right, 0 if n's ends
+  // do not tell. An end of n on the boundary away from c's ends votes by its loop position;
+  // an end shared with c's (curves fanning out of one boundary point) by the order of the
+  // two curves' directions around that point.
+  int which_arc(int c, double p0, double p1, int n) const {
+    const auto& cp = tiling_.curves[c].polylines[0].points;
+    auto vote = [&](const TPoint& e, const TPoint& e_next) {
+      for (int c_end = 0; c_end < 2; ++c_end) {
+        const TPoint& ce = c_end == 0 ? cp.front() : cp.back();
+        if (distance(e.pos, ce.pos) > mesh_.eta) continue;
+        const TPoint& ce_next = c_end == 0 ? cp[1] : cp[cp.size() - 2];
+        const auto phi_c = boundary_angle(ce, ce_next), phi_n = boundary_angle(ce, e_next);
+        if (!phi_c || !phi_n || std::fabs(*phi_c - *phi_n) <= kAngleTolerance) return 0;
+        // Leaving the start of c, the forward boundary is on c's right; arriving at its end,
+        // on its left.
+        const bool before = *phi_n < *phi_c;
+        return before == (c_end == 0) ? -1 : 1;
       }
+      if (const auto q = loop_position(e)) return in_arc(*q, p1, p0) ? 1 : -1;
+      return 0;
+    };
+    int votes = 0;
+    for (const TPolyline& line : tiling_.curves[n].polylines) {
+      const size_t m = line.points.size();
+      if (m < 2) continue;
+      votes += vote(line.points.front(), line.points[1]);
+      votes += vote(line.points.back(), line.points[m - 2]);
     }
-    return left > right ? 1 : right > left ? -1 : 0;
+    return votes > 0 ? 1 : votes < 0 ? -1 : 0;
   }
 
   std::array<Slot, 2> slots_of(int c) {
@@ -276,12 +325,13 @@ class WidthChecker {
       p0 = loop_position(curve.polylines[0].points.front());
       p1 = loop_position(curve.polylines[0].points.back());
     }
-    if (p0 && p1 && forward(*p0, *p1) > 1e-9 && forward(*p1, *p0) > 1e-9) {
+    if (p0 && p1 &&
+        distance(curve.polylines[0].points.front().pos, curve.polylines[0].points.back().pos) > mesh_.eta) {
       int arc[2] = {0, 0};  // +1 left, −1 right, 0 unknown
       bool known = true;
       for (int k = 0; k < 2; ++k) {
         int votes = 0;
-        for (int n : slots[k].curves) votes += which_arc(*p0, *p1, n);
+        for (int n : slots[k].curves) votes += which_arc(c, *p0, *p1, n);
         arc[k] = votes > 0 ? 1 : votes < 0 ? -1 : 0;
         if (!slots[k].curves.empty() && arc[k] == 0) known = false;  // its ends do not tell
       }
@@ -397,7 +447,7 @@ class WidthChecker {
   }
 
   void measure(const Sample& x, const std::array<Slot, 2>& slots, std::array<SideState, 2>& sides) {
-    const double first_radius = std::min(rho_, 1.25 * delta_);
+    const double first_radius = std::min(rho_, kFirstSearchRadius * delta_);
     for (int k = 0; k < 2; ++k) {
       SideState& st = sides[k];
       st = SideState{};

@@ -118,8 +118,7 @@ std::string xyz_text(V3 p) {
   return buf;
 }
 
-std::string point_path(const Tiling& tiling, int curve, int polyline, long point) {
-  (void)tiling;
+std::string point_path(int curve, int polyline, long point) {
   return "curves[" + std::to_string(curve) + "].segments[" + std::to_string(polyline) + "][" +
          std::to_string(point) + "]";
 }
@@ -146,8 +145,14 @@ Tiling read_tiling(const CheckMesh& mesh, const json& root) {
   }
 
   const json& parameters = object(member(root, "", "parameters"), "parameters");
-  tiling.width = number(member(parameters, "parameters", "width"), "parameters.width");
-  if (!(tiling.width > 0)) fail("parameters.width", "the width must be positive");
+  const bool curve_file = member(parameters, "parameters", "width").is_null() && root.contains("strips") &&
+                          root["strips"].is_array() && root["strips"].empty();
+  if (curve_file) {
+    tiling.has_width = false;
+  } else {
+    tiling.width = number(member(parameters, "parameters", "width"), "parameters.width");
+    if (!(tiling.width > 0)) fail("parameters.width", "the width must be positive");
+  }
   if (parameters.contains("severing") && !parameters["severing"].is_null()) {
     if (!parameters["severing"].is_boolean())
       fail("parameters.severing", "expected true or false");
@@ -230,7 +235,7 @@ Tiling read_tiling(const CheckMesh& mesh, const json& root) {
     optional_number("usage", strip.has_usage, strip.usage);
     tiling.strips.push_back(strip);
   }
-  tiling.material_usage = number(member(root, "", "material_usage"), "material_usage");
+  if (tiling.has_width) tiling.material_usage = number(member(root, "", "material_usage"), "material_usage");
   return tiling;
 }
 

@@ -2,6 +2,7 @@
 // CLI over a library). Exit status: 0 success, 1 the computation failed for these inputs
 // (e.g. the source geodesic crosses itself), 2 bad input (unreadable or invalid files,
 // bad arguments), 3 an internal error (a bug: please report it).
+#include "check/check.h"
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
@@ -214,6 +215,14 @@ int main(int argc, char** argv) {
   walk->add_flag("--triangulate", wa.triangulate, "Split polygons into triangle fans instead of refusing them");
   walk->add_option("--max-steps", wa.max_steps, "Step bound for the walk (default 16*faces+64)");
 
+  // check
+  auto* check = app.add_subcommand(
+      "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
+  std::string check_mesh, check_tiling, check_report;
+  check->add_option("mesh", check_mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  check->add_option("tiling", check_tiling, "Tiling JSON (FORMAT.md)")->required();
+  check->add_option("--json", check_report, "Also write the report as JSON here");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -241,6 +250,7 @@ int main(int argc, char** argv) {
       std::cout << "wrote " << out << ": " << raw.points.size() << " vertices, " << raw.faces.size() << " faces\n";
       return 0;
     }
+    if (*check) return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr);
     if (*walk) {
       return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
     }

@@ -45,7 +45,7 @@ ExactKernel::FT ExactKernel::sqrt_of_rational(const mpq_class& q) {
   auto& table = radicals().by_square_free_part;
   auto it = table.find(r);
   if (it == table.end()) {
-    it = table.emplace(r, FT(ExactReal::Expr(CORE::sqrt(CORE::Expr(CORE::BigInt(r.get_mpz_t())))))).first;
+    it = table.emplace(r, ExactReal::radical(r)).first;
   }
   return from_rational(mpq_class(s, q.get_den())) * it->second;
 }

@@ -9,9 +9,9 @@
 //  - every radical of a rational is canonical: sqrt(q) is written s * sqrt(r) with s
 //    rational and r a square-free-reduced integer, and one shared node is kept per r;
 //    on a flat mesh all face-area radicals are then rational and the walk stays in Q;
-//  - values stay GMP rationals while they are rational (exact_real.h), and otherwise are
-//    Lazy_exact_nt: interval arithmetic decides every non-degenerate sign, and the CORE
-//    expression is evaluated only when the interval contains zero.
+//  - values stay GMP rationals while they are rational, and otherwise are expression DAGs
+//    whose signs are decided by double, then MPFR, intervals, and by CORE only when those
+//    cannot exclude zero (exact_real.h says why CGAL's Lazy_exact_nt is not used).
 #pragma once
 
 #include "kernel/kernel.h"

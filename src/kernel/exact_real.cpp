@@ -1,88 +1,341 @@
 #include "kernel/exact_real.h"
 
+#include <CGAL/CORE_Expr.h>
+#include <mpfr.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace straightstrip {
-namespace {
+namespace exact_detail {
 
-// A rational leaf of the lazy DAG whose filter interval comes straight from GMP: mpq_get_d
-// truncates towards zero, so the value lies within one ulp of it on the far side. CGAL would
-// otherwise get the interval by asking CORE to approximate the quotient, which cost more
-// than the rest of a walk together.
-struct RationalLeaf final : CGAL::Lazy_exact_nt_rep<CORE::Expr> {
-  RationalLeaf(const CGAL::Interval_nt<false>& i, CORE::Expr&& e)
-      : CGAL::Lazy_exact_nt_rep<CORE::Expr>(i, std::move(e)) {}
-  void update_exact() const override {}
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr long kFirstBits = 128;   // the first MPFR precision tried
+constexpr long kLastBits = 4096;   // beyond this a straddling interval is left to CORE
+
+enum class Op : unsigned char { rational, radical, add, sub, mul, div, neg, sqrt };
+
+// An MPFR interval [lo, hi] at some precision.
+struct BigInterval {
+  mpfr_t lo, hi;
+  long bits = 0;
+  BigInterval() = default;
+  BigInterval(const BigInterval&) = delete;
+  BigInterval& operator=(const BigInterval&) = delete;
+  ~BigInterval() {
+    if (bits > 0) {
+      mpfr_clear(lo);
+      mpfr_clear(hi);
+    }
+  }
+  void reset(long p) {
+    if (bits > 0) {
+      mpfr_set_prec(lo, p);
+      mpfr_set_prec(hi, p);
+    } else {
+      mpfr_init2(lo, p);
+      mpfr_init2(hi, p);
+    }
+    bits = p;
+  }
+  bool contains_zero() const { return mpfr_sgn(lo) <= 0 && mpfr_sgn(hi) >= 0; }
 };
 
-CGAL::Interval_nt<false> enclosing_interval(const mpq_class& q) {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  const double d = q.get_d();
-  if (!std::isfinite(d)) return CGAL::Interval_nt<false>(-inf, inf);
-  if (sgn(q) >= 0) return CGAL::Interval_nt<false>(d, std::nextafter(d, inf));
-  return CGAL::Interval_nt<false>(std::nextafter(d, -inf), d);
+struct Node {
+  Op op;
+  std::shared_ptr<const Node> a, b;
+  mpq_class q;  // rational: the value; radical: the integer radicand
+  double lo = -kInf, hi = kInf;
+  mutable BigInterval big;
+  mutable std::unique_ptr<CORE::Expr> core;
+};
+
+namespace {
+
+double down(double x) { return std::nextafter(x, -kInf); }
+double up(double x) { return std::nextafter(x, kInf); }
+
+// Round-to-nearest results widened by one ulp on each side enclose the exact results, since
+// each correctly rounded operation errs by at most half an ulp.
+void set_interval(Node& n, double l, double h) {
+  if (std::isnan(l) || std::isnan(h)) {
+    n.lo = -kInf;
+    n.hi = kInf;
+  } else {
+    n.lo = down(l);
+    n.hi = up(h);
+  }
+}
+
+void rational_interval(Node& n, const mpq_class& q) {
+  const double d = q.get_d();  // truncates towards zero
+  if (!std::isfinite(d)) {
+    n.lo = -kInf;
+    n.hi = kInf;
+  } else if (sgn(q) >= 0) {
+    n.lo = d;
+    n.hi = up(d);
+  } else {
+    n.lo = down(d);
+    n.hi = d;
+  }
+}
+
+void compute_double_interval(Node& n) {
+  const Node* a = n.a.get();
+  const Node* b = n.b.get();
+  switch (n.op) {
+    case Op::rational: rational_interval(n, n.q); break;
+    case Op::radical: {
+      const double d = n.q.get_d();
+      set_interval(n, std::sqrt(d), std::sqrt(up(d)));
+      break;
+    }
+    case Op::add: set_interval(n, a->lo + b->lo, a->hi + b->hi); break;
+    case Op::sub: set_interval(n, a->lo - b->hi, a->hi - b->lo); break;
+    case Op::neg:
+      n.lo = -a->hi;
+      n.hi = -a->lo;
+      break;
+    case Op::mul: {
+      const double p[4] = {a->lo * b->lo, a->lo * b->hi, a->hi * b->lo, a->hi * b->hi};
+      set_interval(n, *std::min_element(p, p + 4), *std::max_element(p, p + 4));
+      break;
+    }
+    case Op::div: {
+      if (b->lo <= 0 && b->hi >= 0) {
+        n.lo = -kInf;
+        n.hi = kInf;
+        break;
+      }
+      const double p[4] = {a->lo / b->lo, a->lo / b->hi, a->hi / b->lo, a->hi / b->hi};
+      set_interval(n, *std::min_element(p, p + 4), *std::max_element(p, p + 4));
+      break;
+    }
+    case Op::sqrt:
+      set_interval(n, std::sqrt(std::max(a->lo, 0.0)), std::sqrt(std::max(a->hi, 0.0)));
+      n.lo = std::max(n.lo, 0.0);
+      break;
+  }
+}
+
+void mpfr_minmax4(mpfr_t lo, mpfr_t hi, const BigInterval& x, const BigInterval& y,
+                  int (*f)(mpfr_ptr, mpfr_srcptr, mpfr_srcptr, mpfr_rnd_t), long bits) {
+  mpfr_t t;
+  mpfr_init2(t, bits);
+  bool first = true;
+  for (mpfr_srcptr u : {x.lo, x.hi}) {
+    for (mpfr_srcptr v : {y.lo, y.hi}) {
+      f(t, u, v, MPFR_RNDD);
+      if (first || mpfr_less_p(t, lo)) mpfr_set(lo, t, MPFR_RNDD);
+      f(t, u, v, MPFR_RNDU);
+      if (first || mpfr_greater_p(t, hi)) mpfr_set(hi, t, MPFR_RNDU);
+      first = false;
+    }
+  }
+  mpfr_clear(t);
+}
+
+// The node's value enclosed at `bits` bits of precision (memoised per node).
+const BigInterval& evaluate(const Node& n, long bits) {
+  if (n.big.bits >= bits) return n.big;
+  n.big.reset(bits);
+  mpfr_ptr lo = n.big.lo;
+  mpfr_ptr hi = n.big.hi;
+  switch (n.op) {
+    case Op::rational:
+      mpfr_set_q(lo, n.q.get_mpq_t(), MPFR_RNDD);
+      mpfr_set_q(hi, n.q.get_mpq_t(), MPFR_RNDU);
+      break;
+    case Op::radical:
+      mpfr_set_q(lo, n.q.get_mpq_t(), MPFR_RNDD);
+      mpfr_set_q(hi, n.q.get_mpq_t(), MPFR_RNDU);
+      mpfr_sqrt(lo, lo, MPFR_RNDD);
+      mpfr_sqrt(hi, hi, MPFR_RNDU);
+      break;
+    case Op::add: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& y = evaluate(*n.b, bits);
+      mpfr_add(lo, x.lo, y.lo, MPFR_RNDD);
+      mpfr_add(hi, x.hi, y.hi, MPFR_RNDU);
+      break;
+    }
+    case Op::sub: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& y = evaluate(*n.b, bits);
+      mpfr_sub(lo, x.lo, y.hi, MPFR_RNDD);
+      mpfr_sub(hi, x.hi, y.lo, MPFR_RNDU);
+      break;
+    }
+    case Op::neg: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      mpfr_neg(lo, x.hi, MPFR_RNDD);
+      mpfr_neg(hi, x.lo, MPFR_RNDU);
+      break;
+    }
+    case Op::mul: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& y = evaluate(*n.b, bits);
+      mpfr_minmax4(lo, hi, x, y, mpfr_mul, bits);
+      break;
+    }
+    case Op::div: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& y = evaluate(*n.b, bits);
+      if (y.contains_zero()) {
+        mpfr_set_inf(lo, -1);
+        mpfr_set_inf(hi, 1);
+      } else {
+        mpfr_minmax4(lo, hi, x, y, mpfr_div, bits);
+      }
+      break;
+    }
+    case Op::sqrt: {
+      const BigInterval& x = evaluate(*n.a, bits);
+      if (mpfr_sgn(x.lo) < 0) {
+        mpfr_set_zero(lo, 1);
+      } else {
+        mpfr_sqrt(lo, x.lo, MPFR_RNDD);
+      }
+      if (mpfr_sgn(x.hi) < 0) {
+        mpfr_set_zero(hi, 1);
+      } else {
+        mpfr_sqrt(hi, x.hi, MPFR_RNDU);
+      }
+      break;
+    }
+  }
+  return n.big;
+}
+
+const CORE::Expr& to_core(const Node& n) {
+  if (!n.core) {
+    CORE::Expr e;
+    switch (n.op) {
+      case Op::rational: e = CORE::Expr(CORE::BigRat(n.q.get_mpq_t())); break;
+      case Op::radical: e = CORE::sqrt(CORE::Expr(CORE::BigRat(n.q.get_mpq_t()))); break;
+      case Op::add: e = to_core(*n.a) + to_core(*n.b); break;
+      case Op::sub: e = to_core(*n.a) - to_core(*n.b); break;
+      case Op::mul: e = to_core(*n.a) * to_core(*n.b); break;
+      case Op::div: e = to_core(*n.a) / to_core(*n.b); break;
+      case Op::neg: e = -to_core(*n.a); break;
+      case Op::sqrt: e = CORE::sqrt(to_core(*n.a)); break;
+    }
+    n.core = std::make_unique<CORE::Expr>(std::move(e));
+  }
+  return *n.core;
+}
+
+long g_refined_signs = 0;
+long g_core_signs = 0;
+
+std::shared_ptr<const Node> make(Op op, std::shared_ptr<const Node> a, std::shared_ptr<const Node> b) {
+  auto n = std::make_shared<Node>();
+  n->op = op;
+  n->a = std::move(a);
+  n->b = std::move(b);
+  compute_double_interval(*n);
+  return n;
 }
 
 }  // namespace
+}  // namespace exact_detail
 
-ExactReal::Expr ExactReal::expr() const {
-  if (!rational_) return e_;
-  if (sgn(q_) == 0) return Expr(0);
-  return Expr(new RationalLeaf(enclosing_interval(q_), CORE::Expr(CORE::BigRat(q_.get_mpq_t()))));
+using exact_detail::Node;
+using exact_detail::Op;
+
+std::shared_ptr<const Node> ExactReal::as_node() const {
+  if (node_) return node_;
+  auto n = std::make_shared<Node>();
+  n->op = Op::rational;
+  n->q = q_;
+  exact_detail::compute_double_interval(*n);
+  return n;
+}
+
+ExactReal ExactReal::radical(const mpz_class& radicand) {
+  auto n = std::make_shared<Node>();
+  n->op = Op::radical;
+  n->q = mpq_class(radicand);
+  exact_detail::compute_double_interval(*n);
+  return ExactReal(std::shared_ptr<const Node>(std::move(n)));
 }
 
 int ExactReal::sign() const {
-  if (rational_) return sgn(q_);
-  return static_cast<int>(CGAL::sign(e_));
+  if (!node_) return sgn(q_);
+  if (node_->lo > 0) return 1;
+  if (node_->hi < 0) return -1;
+  ++exact_detail::g_refined_signs;
+  for (long bits = exact_detail::kFirstBits; bits <= exact_detail::kLastBits; bits *= 2) {
+    const auto& i = exact_detail::evaluate(*node_, bits);
+    if (mpfr_sgn(i.lo) > 0) return 1;
+    if (mpfr_sgn(i.hi) < 0) return -1;
+  }
+  ++exact_detail::g_core_signs;
+  return exact_detail::to_core(*node_).sign();
 }
 
 double ExactReal::approx() const {
-  if (rational_) return q_.get_d();
-  return CGAL::to_double(e_.approx());
+  if (!node_) return q_.get_d();
+  if (std::isfinite(node_->lo) && std::isfinite(node_->hi)) return 0.5 * (node_->lo + node_->hi);
+  return to_double();
 }
 
 double ExactReal::to_double() const {
-  if (rational_) return q_.get_d();
-  // Interval filters widen along long chains of unfoldings (the wrapping effect of interval
-  // arithmetic under repeated rotations), so the midpoint alone can be far off; refine
-  // through CORE only then.
-  const auto i = e_.approx();
-  const double mid = CGAL::to_double(i);
-  if (i.sup() - i.inf() <= 1e-15 * std::max(std::fabs(i.inf()), std::fabs(i.sup()))) return mid;
-  return e_.exact().doubleValue();
+  if (!node_) return q_.get_d();
+  const double lo = node_->lo, hi = node_->hi;
+  // Four ulps wide at most: the midpoint is then within two ulps of the value.
+  if (std::isfinite(lo) && std::isfinite(hi) &&
+      hi <= std::nextafter(std::nextafter(std::nextafter(std::nextafter(lo, hi), hi), hi), hi)) {
+    return 0.5 * (lo + hi);
+  }
+  for (long bits = exact_detail::kFirstBits; bits <= exact_detail::kLastBits; bits *= 2) {
+    const auto& i = exact_detail::evaluate(*node_, bits);
+    const double l = mpfr_get_d(i.lo, MPFR_RNDN), h = mpfr_get_d(i.hi, MPFR_RNDN);
+    if (std::isfinite(l) && std::isfinite(h) && (l == h || std::nextafter(l, h) == h)) return l;
+  }
+  return exact_detail::to_core(*node_).doubleValue();
 }
 
 ExactReal ExactReal::sqrt() const {
-  if (sign() < 0) throw std::domain_error("square root of a negative number");
-  return ExactReal(CGAL::sqrt(expr()));
+  if (node_ && node_->hi < 0) throw std::domain_error("square root of a negative number");
+  if (!node_ && sgn(q_) < 0) throw std::domain_error("square root of a negative number");
+  return ExactReal(exact_detail::make(Op::sqrt, as_node(), nullptr));
 }
 
 ExactReal operator+(const ExactReal& a, const ExactReal& b) {
-  if (a.rational_ && b.rational_) return ExactReal(mpq_class(a.q_ + b.q_));
-  return ExactReal(a.expr() + b.expr());
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ + b.q_));
+  if (!a.node_ && sgn(a.q_) == 0) return b;
+  if (!b.node_ && sgn(b.q_) == 0) return a;
+  return ExactReal(exact_detail::make(Op::add, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a, const ExactReal& b) {
-  if (a.rational_ && b.rational_) return ExactReal(mpq_class(a.q_ - b.q_));
-  return ExactReal(a.expr() - b.expr());
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ - b.q_));
+  if (!b.node_ && sgn(b.q_) == 0) return a;
+  return ExactReal(exact_detail::make(Op::sub, a.as_node(), b.as_node()));
 }
 ExactReal operator*(const ExactReal& a, const ExactReal& b) {
-  if (a.rational_ && b.rational_) return ExactReal(mpq_class(a.q_ * b.q_));
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ * b.q_));
   // 0 · anything is 0, and keeping it rational keeps later sums rational.
-  if ((a.rational_ && a.q_ == 0) || (b.rational_ && b.q_ == 0)) return ExactReal(0);
-  return ExactReal(a.expr() * b.expr());
+  if ((!a.node_ && sgn(a.q_) == 0) || (!b.node_ && sgn(b.q_) == 0)) return ExactReal(0);
+  if (!a.node_ && a.q_ == 1) return b;
+  if (!b.node_ && b.q_ == 1) return a;
+  return ExactReal(exact_detail::make(Op::mul, a.as_node(), b.as_node()));
 }
 ExactReal operator/(const ExactReal& a, const ExactReal& b) {
   if (b.sign() == 0) throw std::domain_error("division by zero");
-  if (a.rational_ && b.rational_) return ExactReal(mpq_class(a.q_ / b.q_));
-  if (a.rational_ && a.q_ == 0) return ExactReal(0);
-  return ExactReal(a.expr() / b.expr());
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ / b.q_));
+  if (!a.node_ && sgn(a.q_) == 0) return ExactReal(0);
+  return ExactReal(exact_detail::make(Op::div, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a) {
-  if (a.rational_) return ExactReal(mpq_class(-a.q_));
-  return ExactReal(-a.e_);
+  if (!a.node_) return ExactReal(mpq_class(-a.q_));
+  return ExactReal(exact_detail::make(Op::neg, a.node_, nullptr));
 }
+
+long ExactReal::refined_signs() { return exact_detail::g_refined_signs; }
+long ExactReal::core_signs() { return exact_detail::g_core_signs; }
 
 }  // namespace straightstrip

@@ -1,52 +1,66 @@
-// ExactReal: the exact kernel's number — a GMP rational while the value is rational, a CORE
-// expression (behind CGAL's interval-filtered lazy evaluation) once a square root that is
-// not rational has entered it (design card; ALGORITHM.md §7; thesis appendix A).
+// ExactReal: the exact kernel's number — a GMP rational while the value is rational, and
+// otherwise an expression DAG over rationals with +, −, ×, ÷ and √ (design card;
+// ALGORITHM.md §7; thesis appendix A).
 //
-// Why two representations. CORE decides the sign of an expression from a root bound that it
-// derives from the expression's shape, not its value. Along a walk every crossing point is
-// a rational function of the previous one, so that bound doubles in bit length per crossing
-// even when the true value is a small rational: an exact zero test 40 faces down a flat grid
-// did not finish. GMP rationals are reduced after every operation, so their size is the
-// value's own; on flat meshes (and wherever unfolding stays rational) no CORE expression is
-// ever built.
+// How a sign is decided, cheapest first:
+//  1. a rational: GMP, exactly;
+//  2. the node's double interval (outward rounded, computed when the node is made);
+//  3. MPFR intervals of the whole DAG at 128, 256, ... 4096 bits;
+//  4. CORE::Expr, whose root bounds decide exact zeros.
+// Why not CGAL's Lazy_exact_nt<CORE::Expr> alone. Along a walk every value is carried
+// through a chain of rotations; interval arithmetic then widens geometrically (the wrapping
+// effect: a 180-face walk left intervals 1e-4 wide around values of size 1), and CORE's own
+// bound arithmetic overflows on DAGs that deep ("extLong NaN" warnings), so its answers there
+// cannot be trusted. MPFR intervals need only ~2 bits more per rotation, so step 3 decides
+// every non-zero sign of a long walk in a few hundred bits; step 4 is left with true zeros,
+// which occur at symmetric configurations whose expressions are shallow.
+// GMP rationals are reduced after every operation, so on flat meshes (and wherever unfolding
+// stays rational) no DAG is built at all.
 #pragma once
 
-#include <CGAL/CORE_Expr.h>
-#include <CGAL/Lazy_exact_nt.h>
 #include <gmpxx.h>
+
+#include <memory>
 
 namespace straightstrip {
 
+namespace exact_detail {
+struct Node;
+}
+
 class ExactReal {
  public:
-  using Expr = CGAL::Lazy_exact_nt<CORE::Expr>;
+  ExactReal() = default;
+  ExactReal(int i) : q_(i) {}  // NOLINT: implicit, like a numeric literal
+  explicit ExactReal(const mpq_class& q) : q_(q) {}
 
-  ExactReal() : rational_(true) {}
-  ExactReal(int i) : rational_(true), q_(i) {}  // NOLINT: numeric literal conversions
-  explicit ExactReal(const mpq_class& q) : rational_(true), q_(q) {}
-  explicit ExactReal(const Expr& e) : rational_(false), e_(e) {}
-
-  bool is_rational() const { return rational_; }
+  bool is_rational() const { return node_ == nullptr; }
   const mpq_class& rational() const { return q_; }  // only when is_rational()
-  Expr expr() const;                                // any value, as an expression
   int sign() const;                                 // exact
-  double to_double() const;  // for output: within a few ulps (refines the filter if need be)
-  double approx() const;     // for tolerance scales: the filter's midpoint, never refined
-  ExactReal sqrt() const;                           // of a non-negative value
+  double to_double() const;  // for output: within an ulp or two of the value
+  double approx() const;     // for tolerance scales: the double interval's midpoint
+  ExactReal sqrt() const;    // of a non-negative value
 
   friend ExactReal operator+(const ExactReal& a, const ExactReal& b);
   friend ExactReal operator-(const ExactReal& a, const ExactReal& b);
   friend ExactReal operator*(const ExactReal& a, const ExactReal& b);
   friend ExactReal operator/(const ExactReal& a, const ExactReal& b);
   friend ExactReal operator-(const ExactReal& a);
-  ExactReal& operator+=(const ExactReal& b) { return *this = *this + b; }
-  ExactReal& operator-=(const ExactReal& b) { return *this = *this - b; }
-  ExactReal& operator*=(const ExactReal& b) { return *this = *this * b; }
+
+  // The square root of a positive integer as a shared leaf (exact_kernel.cpp keeps one per
+  // square-free radicand).
+  static ExactReal radical(const mpz_class& radicand);
+
+  // How many signs needed MPFR (step 3) and CORE (step 4) so far: for stats and tests.
+  static long refined_signs();
+  static long core_signs();
 
  private:
-  bool rational_;
-  mpq_class q_;
-  Expr e_;
+  explicit ExactReal(std::shared_ptr<const exact_detail::Node> n) : node_(std::move(n)) {}
+  std::shared_ptr<const exact_detail::Node> as_node() const;
+
+  mpq_class q_;                                   // the value, when node_ is null
+  std::shared_ptr<const exact_detail::Node> node_;
 };
 
 }  // namespace straightstrip
