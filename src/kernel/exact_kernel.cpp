@@ -40,14 +40,18 @@ ExactKernel::FT ExactKernel::sqrt_of_rational(const mpq_class& q) {
   if (mpz_perfect_square_p(r.get_mpz_t())) {
     mpz_class root;
     mpz_sqrt(root.get_mpz_t(), r.get_mpz_t());
-    return from_rational(mpq_class(s * root, q.get_den()));
+    mpq_class value(s * root, q.get_den());
+    value.canonicalize();  // GMP's arithmetic requires canonical fractions
+    return from_rational(value);
   }
   auto& table = radicals().by_square_free_part;
   auto it = table.find(r);
   if (it == table.end()) {
     it = table.emplace(r, ExactReal::radical(r)).first;
   }
-  return from_rational(mpq_class(s, q.get_den())) * it->second;
+  mpq_class factor(s, q.get_den());
+  factor.canonicalize();
+  return from_rational(factor) * it->second;
 }
 
 std::size_t ExactKernel::radical_count() { return radicals().by_square_free_part.size(); }

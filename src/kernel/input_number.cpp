@@ -78,14 +78,22 @@ std::string exact_text(const mpq_class& q) {
   mpz_class scaled = q.get_num() * ten_pow / q.get_den();  // exact division
   const bool negative = scaled < 0;
   if (negative) scaled = -scaled;
-  std::string s = scaled.get_str();
-  if (places > 0) {
-    if (s.size() <= places) s.insert(0, places - s.size() + 1, '0');
-    s.insert(s.size() - places, ".");
+  const std::string digits = scaled.get_str();
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on string insert and on `"-" + s`.
+  std::string out;
+  if (negative) out.push_back('-');
+  if (places == 0) {
+    out.append(digits);
+  } else if (digits.size() <= places) {
+    out.append("0.");
+    out.append(places - digits.size(), '0');
+    out.append(digits);
+  } else {
+    out.append(digits, 0, digits.size() - places);
+    out.push_back('.');
+    out.append(digits, digits.size() - places, places);
   }
-  // Inserted in place: GCC 12 warns falsely (-Wrestrict) on `"-" + s`.
-  if (negative) s.insert(s.begin(), '-');
-  return s;
+  return out;
 }
 
 std::string round_trip_text(double d) {

@@ -1,0 +1,101 @@
+// The kernels (ALGORITHM.md §7): exact input, canonical radicals, exact signs through every
+// stage of ExactReal (rational, double interval, MPFR, CORE), and the Turn arithmetic.
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+#include "kernel/turn.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace straightstrip;
+using K = ExactKernel;
+using FT = ExactKernel::FT;
+
+TEST_CASE("decimal text is read as the rational it denotes", "[kernel]") {
+  CHECK(parse_decimal("0.1")->exact == mpq_class(1, 10));
+  CHECK(parse_decimal("-1.25e-3")->exact == mpq_class(-1, 800));
+  CHECK(parse_decimal("7")->exact == 7);
+  CHECK(parse_decimal(".5")->exact == mpq_class(1, 2));
+  CHECK(parse_decimal("0.1")->nearest == 0.1);
+  for (const char* bad : {"nan", "inf", "-inf", "0x1p3", "1e", "1.2.3", "", "+", "1e99999"})
+    CHECK_FALSE(parse_decimal(bad).has_value());
+  CHECK(exact_text(mpq_class(3, 40)) == "0.075");
+  CHECK(exact_text(mpq_class(-1, 3)) == "-1/3");
+  CHECK(exact_text(mpq_class(12)) == "12");
+}
+
+TEST_CASE("rational arithmetic stays rational and exact", "[kernel]") {
+  const FT a = K::from_rational(mpq_class(1, 10)), b = K::from_rational(mpq_class(2, 10));
+  const FT c = a + b;
+  REQUIRE(c.is_rational());
+  CHECK(c.rational() == mpq_class(3, 10));
+  CHECK(K::sign(c - K::from_rational(mpq_class(3, 10)), 0) == Sign::zero);
+  // The double kernel cannot: 0.1 + 0.2 != 0.3 in binary.
+  CHECK(DoubleKernel::from_rational(0.1) + 0.2 != 0.3);
+}
+
+TEST_CASE("square roots of rationals are canonical and shared", "[kernel]") {
+  const FT r94 = K::sqrt_of_rational(mpq_class(9, 4));
+  REQUIRE(r94.is_rational());
+  CHECK(r94.rational() == mpq_class(3, 2));
+  const std::size_t before = K::radical_count();
+  const FT r8 = K::sqrt_of_rational(mpq_class(8));
+  const FT r2 = K::sqrt_of_rational(mpq_class(2));
+  const FT r_half = K::sqrt_of_rational(mpq_class(1, 2));
+  CHECK_FALSE(r2.is_rational());
+  CHECK(K::radical_count() <= before + 1);  // 8 = 2²·2 and 1/2 = 2/2² share the radical √2
+  CHECK(K::sign(r8 - FT(2) * r2, 0) == Sign::zero);
+  CHECK(K::sign(r_half * FT(2) - r2, 0) == Sign::zero);
+  CHECK(K::sign(r2 * r2 - FT(2), 0) == Sign::zero);
+  CHECK(K::sign(r2 - K::from_rational(mpq_class(14142, 10000)), 0) == Sign::positive);
+}
+
+TEST_CASE("a sign the double interval cannot decide is decided by MPFR, not CORE", "[kernel]") {
+  // √2 − p/q with p/q the continued-fraction convergent 665857/470832: |difference| ≈ 1.6e-12,
+  // then scaled by 1e-20 and pushed through a chain of rotations by 3-4-5 triangles and
+  // their inverses, which widens the double interval far past the value.
+  const FT r2 = K::sqrt_of_rational(mpq_class(2));
+  FT x = (r2 - K::from_rational(mpq_class(665857, 470832))) * K::from_rational(mpq_class(mpz_class(1), mpz_class("100000000000000000000")));
+  FT y = FT(0);
+  const FT c = K::from_rational(mpq_class(3, 5)), s = K::from_rational(mpq_class(4, 5));
+  for (int i = 0; i < 60; ++i) {
+    const FT nx = c * x - s * y, ny = s * x + c * y;
+    x = c * nx + s * ny;
+    y = -s * nx + c * ny;
+  }
+  const long core_before = FT::core_signs();
+  CHECK(K::sign(x, 0) == Sign::negative);  // √2 < 665857/470832
+  CHECK(FT::core_signs() == core_before);
+  // And the output conversion is accurate despite the wide filter.
+  // 665857² − 2·470832² = 1, so √2 − 665857/470832 = −1 / (470832 (665857 + 470832 √2)),
+  // which double arithmetic evaluates to full relative precision.
+  const double expected = -1e-20 / (470832.0 * (665857.0 + 470832.0 * std::sqrt(2.0)));
+  CHECK(K::to_double(x) == Approx(expected).epsilon(1e-9));
+}
+
+TEST_CASE("an exact zero behind nested radicals is decided by CORE", "[kernel]") {
+  const FT r2 = K::sqrt_of_rational(mpq_class(2));
+  const FT r3 = K::sqrt_of_rational(mpq_class(3));
+  // sqrt(5 + 2√6) = √2 + √3.
+  const FT nested = K::sqrt(FT(5) + FT(2) * r2 * r3);
+  CHECK(K::sign(nested - r2 - r3, 0) == Sign::zero);
+  CHECK(K::sign(nested - r2 - r3 - K::from_rational(mpq_class(1, 1000000)), 0) == Sign::negative);
+}
+
+TEMPLATE_TEST_CASE("turns add, subtract, halve and compare like angles", "[kernel]", DoubleKernel, ExactKernel) {
+  using KK = TestType;
+  using T = Turn<KK>;
+  // 3-4-5 angle: cos 3/5, sin 4/5 (≈ 0.9273 rad), rational in both kernels.
+  const T a{0, KK::from_rational(typename KK::Rational(3) / 5), KK::from_rational(typename KK::Rational(4) / 5)};
+  T sum = T::zero();
+  for (int i = 0; i < 7; ++i) sum = sum + a;  // ≈ 6.491 rad: past one full turn
+  CHECK(sum.half_turns == 2);
+  CHECK(sum.approx_radians() == Approx(7 * std::atan2(4.0, 3.0)).epsilon(1e-12));
+  CHECK(compare(sum, T::full()) == Sign::positive);
+  const T back = sum - a - a - a - a - a - a;
+  CHECK(compare(back, a) == Sign::zero);
+  const T h = half_of(sum);
+  CHECK(h.approx_radians() == Approx(3.5 * std::atan2(4.0, 3.0)).epsilon(1e-12));
+  CHECK(compare(h + h, sum) == Sign::zero);
+}
