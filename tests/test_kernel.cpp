@@ -99,3 +99,11 @@ TEMPLATE_TEST_CASE("turns add, subtract, halve and compare like angles", "[kerne
   CHECK(h.approx_radians() == Approx(3.5 * std::atan2(4.0, 3.0)).epsilon(1e-12));
   CHECK(compare(h + h, sum) == Sign::zero);
 }
+
+TEST_CASE("a very deep expression is built, decided and destroyed without exhausting the stack", "[kernel]") {
+  const FT r2 = K::sqrt_of_rational(mpq_class(2));
+  FT x = r2;
+  for (int i = 0; i < 1000000; ++i) x = x + r2;  // (10^6 + 1)·√2, a million nodes deep
+  CHECK(K::sign(x, 0) == Sign::positive);         // decided by the double interval
+  CHECK(K::to_double(x) == Approx(1000001 * std::sqrt(2.0)).epsilon(1e-12));
+}

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace straightstrip {
 namespace exact_detail {
@@ -50,6 +51,30 @@ struct Node {
   double lo = -kInf, hi = kInf;
   mutable BigInterval big;
   mutable std::unique_ptr<CORE::Expr> core;
+
+  Node() = default;
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+  // A walk or a window front builds chains hundreds of thousands of nodes deep; destroying
+  // them recursively would overflow the stack, so children that die with this node are
+  // released from an explicit stack.
+  ~Node() {
+    std::vector<std::shared_ptr<const Node>> dying;
+    auto release = [&dying](std::shared_ptr<const Node>& p) {
+      if (p && p.use_count() == 1) dying.push_back(std::move(p));
+      p.reset();
+    };
+    release(a);
+    release(b);
+    while (!dying.empty()) {
+      std::shared_ptr<const Node> n = std::move(dying.back());
+      dying.pop_back();
+      // Every Node is made non-const (make_shared<Node>), so this const_cast is sound.
+      Node& m = const_cast<Node&>(*n);
+      release(m.a);
+      release(m.b);
+    }
+  }
 };
 
 namespace {
@@ -138,9 +163,8 @@ void mpfr_minmax4(mpfr_t lo, mpfr_t hi, const BigInterval& x, const BigInterval&
   mpfr_clear(t);
 }
 
-// The node's value enclosed at `bits` bits of precision (memoised per node).
-const BigInterval& evaluate(const Node& n, long bits) {
-  if (n.big.bits >= bits) return n.big;
+// Encloses the node's value at `bits` bits from its children's enclosures (already there).
+void compute_at(const Node& n, long bits) {
   n.big.reset(bits);
   mpfr_ptr lo = n.big.lo;
   mpfr_ptr hi = n.big.hi;
@@ -156,34 +180,34 @@ const BigInterval& evaluate(const Node& n, long bits) {
       mpfr_sqrt(hi, hi, MPFR_RNDU);
       break;
     case Op::add: {
-      const BigInterval& x = evaluate(*n.a, bits);
-      const BigInterval& y = evaluate(*n.b, bits);
+      const BigInterval& x = n.a->big;
+      const BigInterval& y = n.b->big;
       mpfr_add(lo, x.lo, y.lo, MPFR_RNDD);
       mpfr_add(hi, x.hi, y.hi, MPFR_RNDU);
       break;
     }
     case Op::sub: {
-      const BigInterval& x = evaluate(*n.a, bits);
-      const BigInterval& y = evaluate(*n.b, bits);
+      const BigInterval& x = n.a->big;
+      const BigInterval& y = n.b->big;
       mpfr_sub(lo, x.lo, y.hi, MPFR_RNDD);
       mpfr_sub(hi, x.hi, y.lo, MPFR_RNDU);
       break;
     }
     case Op::neg: {
-      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& x = n.a->big;
       mpfr_neg(lo, x.hi, MPFR_RNDD);
       mpfr_neg(hi, x.lo, MPFR_RNDU);
       break;
     }
     case Op::mul: {
-      const BigInterval& x = evaluate(*n.a, bits);
-      const BigInterval& y = evaluate(*n.b, bits);
+      const BigInterval& x = n.a->big;
+      const BigInterval& y = n.b->big;
       mpfr_minmax4(lo, hi, x, y, mpfr_mul, bits);
       break;
     }
     case Op::div: {
-      const BigInterval& x = evaluate(*n.a, bits);
-      const BigInterval& y = evaluate(*n.b, bits);
+      const BigInterval& x = n.a->big;
+      const BigInterval& y = n.b->big;
       if (y.contains_zero()) {
         mpfr_set_inf(lo, -1);
         mpfr_set_inf(hi, 1);
@@ -193,7 +217,7 @@ const BigInterval& evaluate(const Node& n, long bits) {
       break;
     }
     case Op::sqrt: {
-      const BigInterval& x = evaluate(*n.a, bits);
+      const BigInterval& x = n.a->big;
       if (mpfr_sgn(x.lo) < 0) {
         mpfr_set_zero(lo, 1);
       } else {
@@ -207,25 +231,60 @@ const BigInterval& evaluate(const Node& n, long bits) {
       break;
     }
   }
-  return n.big;
 }
 
-const CORE::Expr& to_core(const Node& n) {
-  if (!n.core) {
+// Post-order over the DAG with an explicit stack: chains are far deeper than the call stack.
+template <class Done, class Visit>
+void post_order(const Node& root, Done done, Visit visit) {
+  std::vector<std::pair<const Node*, bool>> stack{{&root, false}};
+  while (!stack.empty()) {
+    auto& [n, expanded] = stack.back();
+    if (done(*n)) {
+      stack.pop_back();
+      continue;
+    }
+    if (!expanded) {
+      expanded = true;
+      const Node* a = n->a.get();
+      const Node* b = n->b.get();
+      if (a && !done(*a)) stack.push_back({a, false});
+      if (b && !done(*b)) stack.push_back({b, false});
+      continue;
+    }
+    const Node* ready = n;
+    stack.pop_back();
+    visit(*ready);
+  }
+}
+
+// The node's value enclosed at `bits` bits of precision (memoised per node).
+const BigInterval& evaluate(const Node& root, long bits) {
+  post_order(
+      root, [bits](const Node& n) { return n.big.bits >= bits; }, [bits](const Node& n) { compute_at(n, bits); });
+  return root.big;
+}
+
+void make_core(const Node& n) {
+  {
     CORE::Expr e;
     switch (n.op) {
       case Op::rational: e = CORE::Expr(CORE::BigRat(n.q.get_mpq_t())); break;
       case Op::radical: e = CORE::sqrt(CORE::Expr(CORE::BigRat(n.q.get_mpq_t()))); break;
-      case Op::add: e = to_core(*n.a) + to_core(*n.b); break;
-      case Op::sub: e = to_core(*n.a) - to_core(*n.b); break;
-      case Op::mul: e = to_core(*n.a) * to_core(*n.b); break;
-      case Op::div: e = to_core(*n.a) / to_core(*n.b); break;
-      case Op::neg: e = -to_core(*n.a); break;
-      case Op::sqrt: e = CORE::sqrt(to_core(*n.a)); break;
+      case Op::add: e = *n.a->core + *n.b->core; break;
+      case Op::sub: e = *n.a->core - *n.b->core; break;
+      case Op::mul: e = *n.a->core * *n.b->core; break;
+      case Op::div: e = *n.a->core / *n.b->core; break;
+      case Op::neg: e = -*n.a->core; break;
+      case Op::sqrt: e = CORE::sqrt(*n.a->core); break;
     }
     n.core = std::make_unique<CORE::Expr>(std::move(e));
   }
-  return *n.core;
+}
+
+const CORE::Expr& to_core(const Node& root) {
+  post_order(
+      root, [](const Node& n) { return n.core != nullptr; }, [](const Node& n) { make_core(n); });
+  return *root.core;
 }
 
 long g_refined_signs = 0;
