@@ -463,7 +463,9 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
   Topology topology;
   try {
     mesh = read_mesh(mesh_path);
-    topology = build_disk_topology(mesh);
+    ValidationOptions validation;
+    validation.triangulate_polygons = options.triangulate_polygons;
+    topology = build_disk_topology(mesh, validation);
   } catch (const std::exception& e) {
     err << "straightstrip: error: " << e.what() << "\n";
     return 2;

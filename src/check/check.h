@@ -45,6 +45,8 @@ struct CheckOptions {
   int max_failures_listed = 50;
   // Turns checks off (tests of one check on a large file, or a quick structural pass).
   bool run_width = true;
+  // Load the mesh as `walk --triangulate` did, so face ids match a tiling made that way.
+  bool triangulate_polygons = false;
 };
 
 struct CheckReport {

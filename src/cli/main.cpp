@@ -222,6 +222,9 @@ int main(int argc, char** argv) {
   check->add_option("mesh", check_mesh, "Mesh file (OFF, OBJ, PLY)")->required();
   check->add_option("tiling", check_tiling, "Tiling JSON (FORMAT.md)")->required();
   check->add_option("--json", check_report, "Also write the report as JSON here");
+  ss::CheckOptions check_options;
+  check->add_flag("--triangulate", check_options.triangulate_polygons,
+                  "Split polygons into triangle fans, as `walk --triangulate` did");
 
   try {
     app.parse(argc, argv);
@@ -250,7 +253,8 @@ int main(int argc, char** argv) {
       std::cout << "wrote " << out << ": " << raw.points.size() << " vertices, " << raw.faces.size() << " faces\n";
       return 0;
     }
-    if (*check) return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr);
+    if (*check)
+      return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr, check_options);
     if (*walk) {
       return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
     }
