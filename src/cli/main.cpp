@@ -261,6 +261,11 @@ int main(int argc, char** argv) {
   } catch (const ss::InputError& e) {
     std::cerr << "straightstrip: error: " << e.what() << "\n";
     return 2;
+  } catch (const ss::UndecidableSign& e) {
+    std::cerr << "straightstrip: error: " << e.what()
+              << "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
+                 "within its stated tolerance\n";
+    return 1;
   } catch (const ss::WalkError& e) {
     std::cerr << "straightstrip: error: " << e.what() << "\n";
     return 1;

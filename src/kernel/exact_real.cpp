@@ -1,5 +1,7 @@
 #include "kernel/exact_real.h"
 
+#include "kernel/kernel.h"
+
 #include <CGAL/CORE_Expr.h>
 #include <mpfr.h>
 
@@ -7,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <unordered_set>
 #include <vector>
 
 namespace straightstrip {
@@ -15,6 +18,12 @@ namespace exact_detail {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kFirstBits = 128;   // the first MPFR precision tried
 constexpr long kLastBits = 4096;   // beyond this a straddling interval is left to CORE
+// CORE proves a zero by evaluating to its root bound, whose bit length grows like
+// 2^(distinct radicals) times the bit size of the whole expression (BFMSS). Measured here:
+// 12 radicals of small integers, about a second; 16, a minute; the exit test at the pole of
+// an 800-face hat (a few shared radicals under a nested one, leaves of ~200 bits, hundreds of
+// operations) did not finish in two minutes. Past this estimate CORE is not asked.
+constexpr double kMaxCorePrecisionEstimate = 65536;  // bits: 2^k · Σ leaf bits
 
 enum class Op : unsigned char { rational, radical, add, sub, mul, div, neg, sqrt };
 
@@ -281,6 +290,28 @@ void make_core(const Node& n) {
   }
 }
 
+// 2^(distinct square roots) · (bits of all distinct leaves), or infinity past the limit.
+double core_precision_estimate(const Node& root) {
+  std::vector<const Node*> stack{&root};
+  std::unordered_set<const Node*> visited{&root};
+  int radicals = 0;
+  double leaf_bits = 1;
+  while (!stack.empty()) {
+    const Node* n = stack.back();
+    stack.pop_back();
+    if (n->op == Op::radical || n->op == Op::sqrt) ++radicals;
+    if (n->op == Op::radical || n->op == Op::rational) {
+      const double bits = static_cast<double>(mpz_sizeinbase(n->q.get_num_mpz_t(), 2) +
+                                              mpz_sizeinbase(n->q.get_den_mpz_t(), 2));
+      leaf_bits += bits;
+    }
+    if (std::ldexp(leaf_bits, radicals) > kMaxCorePrecisionEstimate) return kInf;
+    for (const Node* c : {n->a.get(), n->b.get()})
+      if (c && visited.insert(c).second) stack.push_back(c);
+  }
+  return std::ldexp(leaf_bits, radicals);
+}
+
 const CORE::Expr& to_core(const Node& root) {
   post_order(
       root, [](const Node& n) { return n.core != nullptr; }, [](const Node& n) { make_core(n); });
@@ -333,6 +364,13 @@ int ExactReal::sign() const {
     if (mpfr_sgn(i.hi) < 0) return -1;
   }
   ++exact_detail::g_core_signs;
+  if (exact_detail::core_precision_estimate(*node_) > exact_detail::kMaxCorePrecisionEstimate) {
+    throw UndecidableSign("the exact kernel cannot decide whether a value is exactly zero: it is within 2^-" +
+                          std::to_string(exact_detail::kLastBits) +
+                          " of zero, and proving it zero would take CORE more than " +
+                          std::to_string(static_cast<long>(exact_detail::kMaxCorePrecisionEstimate)) +
+                          " bits of precision");
+  }
   return exact_detail::to_core(*node_).sign();
 }
 
@@ -350,12 +388,14 @@ double ExactReal::to_double() const {
       hi <= std::nextafter(std::nextafter(std::nextafter(std::nextafter(lo, hi), hi), hi), hi)) {
     return 0.5 * (lo + hi);
   }
-  for (long bits = exact_detail::kFirstBits; bits <= exact_detail::kLastBits; bits *= 2) {
+  for (long bits = exact_detail::kFirstBits;; bits *= 2) {
     const auto& i = exact_detail::evaluate(*node_, bits);
     const double l = mpfr_get_d(i.lo, MPFR_RNDN), h = mpfr_get_d(i.hi, MPFR_RNDN);
     if (std::isfinite(l) && std::isfinite(h) && (l == h || std::nextafter(l, h) == h)) return l;
+    // Output only: at this precision the enclosure is narrower than anything a double can
+    // tell apart unless the value is astronomically close to zero; its midpoint will do.
+    if (bits >= exact_detail::kLastBits) return 0.5 * (l + h);
   }
-  return exact_detail::to_core(*node_).doubleValue();
 }
 
 ExactReal ExactReal::sqrt() const {

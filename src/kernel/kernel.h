@@ -32,11 +32,21 @@
 #include <gmpxx.h>
 
 #include <concepts>
+#include <stdexcept>
 #include <string_view>
 
 namespace straightstrip {
 
 enum class Sign : int { negative = -1, zero = 0, positive = 1 };
+
+// An exact kernel that cannot decide a sign within its budget throws this rather than guess
+// or hang: deciding that a value is exactly zero costs time exponential in the number of
+// distinct square roots it involves (thesis appendix A's degeneracies, met at a symmetric
+// configuration deep inside a long walk). Callers add where it happened.
+class UndecidableSign : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 inline Sign operator-(Sign s) { return static_cast<Sign>(-static_cast<int>(s)); }
 inline Sign operator*(Sign a, Sign b) {

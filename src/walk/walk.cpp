@@ -233,7 +233,7 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
                std::vector<SurfacePoint<K>>& out, WalkStats& stats, long max_steps, DegeneracyLog& log) {
   using FT = typename K::FT;
   long order = order_step > 0 ? 0 : -1;
-  for (;;) {
+  for (;;) try {
     if (++stats.steps > max_steps) {
       throw WalkError("the source geodesic did not reach the boundary within " + std::to_string(max_steps) +
                       " steps (last in face " + std::to_string(state.face) +
@@ -315,6 +315,11 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
     const Vec3<K> d = mesh.unfold_across(h, state.direction);
     const Vec3<K> anchor = a + mesh.unfold_across(h, state.anchor - a);
     state = WalkState<K>{Mesh<K>::face_of(mesh.twin(h)), x, PointKind::edge, mesh.twin(h), d, anchor};
+  } catch (const UndecidableSign& e) {
+    throw WalkError(std::string(e.what()) + ", deciding where the walk leaves face " + std::to_string(state.face) +
+                    " near " + xyz_text(state.x.to_double()) +
+                    ": the walk is exactly degenerate there (a symmetry of the mesh?); --kernel double decides "
+                    "it within its stated tolerance");
   }
 }
 
@@ -414,96 +419,96 @@ Ray<K> straightest_exit(const Mesh<K>& mesh, int v, const Ray<K>& back, Degenera
 
 namespace {
 
-// The launch: which face the direction points into at the snapped point, and the unit
-// tangent there. Returns face −1 when the direction leaves M at once (a boundary point with
-// an outward direction), so that half of the walk is empty.
+// The launch: which face the direction points into at the snapped point, and the tangent
+// there. The direction is projected onto a tangent plane at the point — the face's plane, or
+// on an edge or at a vertex the plane normal to the sum N of the incident face normals — and
+// lifted along N into the face whose corner, projected the same way, holds it. Projecting
+// into each face's own plane instead can miss every corner at a spherical vertex (a
+// horizontal direction at the apex of a cone falls in the gaps between the tilted faces).
+// Returns face −1 when the direction leaves M at once (a boundary point with an outward
+// direction), so that half of the walk is empty.
 template <Kernel K>
 Ray<K> launch(const Mesh<K>& mesh, const SurfacePoint<K>& at, const R3<typename K::Rational>& v, DegeneracyLog& log) {
   using R = typename K::Rational;
-  auto project = [&](int f) {
+  auto face_normal = [&](int f) {
     const auto& t = mesh.face(f);
     const R3<R>& a = mesh.rational_point(t[0]);
-    const R3<R> n = cross3(sub(mesh.rational_point(t[1]), a), sub(mesh.rational_point(t[2]), a));
-    return add_scaled(v, R(-(dot3(v, n) / dot3(n, n))), n);
-  };
-  // Not normalised: a unit vector would bring in a square root at the very start, and on a
-  // flat mesh the walk is otherwise rational throughout.
-  auto unit = [&](int f, const R3<R>& d) { return Ray<K>{f, to_vec<K>(d)}; };
-  auto vanishes = [&](const R3<R>& d) {
-    const double scale = norm_d<R>(v, &rdbl<K>) * norm_d<R>(v, &rdbl<K>);
-    return K::rational_sign(dot3(d, d), scale) == Sign::zero;
-  };
-  // orient(x, y) in face f: (x × y)·n_f, the side of y relative to x.
-  auto orient = [&](int f, const R3<R>& x, const R3<R>& y) {
-    const auto& t = mesh.face(f);
-    const R3<R>& a = mesh.rational_point(t[0]);
-    const R3<R> n = cross3(sub(mesh.rational_point(t[1]), a), sub(mesh.rational_point(t[2]), a));
-    const double scale = norm_d<R>(x, &rdbl<K>) * norm_d<R>(y, &rdbl<K>) * norm_d<R>(n, &rdbl<K>);
-    return K::rational_sign(dot3(cross3(x, y), n), scale);
+    return cross3(sub(mesh.rational_point(t[1]), a), sub(mesh.rational_point(t[2]), a));
   };
   auto edge_r = [&](int h) { return sub(mesh.rational_point(mesh.target(h)), mesh.rational_point(mesh.source(h))); };
 
+  // Candidate faces with the ray(s) bounding the part of the tangent plane they cover.
+  std::vector<int> faces;
   if (at.kind == PointKind::face) {
-    const R3<R> d = project(at.face);
-    if (vanishes(d)) {
-      throw InputError("the direction is perpendicular to face " + std::to_string(at.face) +
-                       " at the point: give a direction along the surface");
+    faces = {at.face};
+  } else if (at.kind == PointKind::edge) {
+    faces = {at.halfedge};
+    if (mesh.twin(at.halfedge) >= 0) faces.push_back(mesh.twin(at.halfedge));
+  } else {
+    for (int h = mesh.vertex_halfedge(at.vertex);;) {
+      faces.push_back(h);
+      h = mesh.topology().ccw_around_source(h);
+      if (h < 0 || h == mesh.vertex_halfedge(at.vertex)) break;
     }
-    return unit(at.face, d);
   }
+  // `faces` holds halfedges (edge, vertex) or a face id (face); N sums the face normals.
+  R3<R> n{R(0), R(0), R(0)};
+  for (int x : faces) {
+    const R3<R> nf = face_normal(at.kind == PointKind::face ? x : Mesh<K>::face_of(x));
+    n = {n[0] + nf[0], n[1] + nf[1], n[2] + nf[2]};
+  }
+  const R nn = dot3(n, n);
+  auto onto_plane = [&](const R3<R>& x) { return add_scaled(x, R(-(dot3(x, n) / nn)), n); };
+  auto scale_of = [&](const R3<R>& x, const R3<R>& y) {
+    return norm_d<R>(x, &rdbl<K>) * norm_d<R>(y, &rdbl<K>) * norm_d<R>(n, &rdbl<K>);
+  };
+  auto orient = [&](const R3<R>& x, const R3<R>& y) {
+    return K::rational_sign(dot3(cross3(x, y), n), scale_of(x, y));
+  };
+  const R3<R> vt = onto_plane(v);
+  {
+    const double scale = norm_d<R>(v, &rdbl<K>) * norm_d<R>(v, &rdbl<K>);
+    if (K::rational_sign(dot3(vt, vt), scale) == Sign::zero) {
+      throw InputError("the direction is perpendicular to the surface at the point: give a direction along it");
+    }
+  }
+  // The direction of face f that projects to vt along N.
+  auto lift = [&](int f) {
+    const R3<R> nf = face_normal(f);
+    const R3<R> d = add_scaled(vt, R(-(dot3(vt, nf) / dot3(n, nf))), n);
+    return Ray<K>{f, to_vec<K>(d)};
+  };
+
+  if (at.kind == PointKind::face) return lift(at.face);
   if (at.kind == PointKind::edge) {
-    bool any = false;
-    for (int h : {at.halfedge, mesh.twin(at.halfedge)}) {
-      if (h < 0) continue;
-      const int f = Mesh<K>::face_of(h);
-      const R3<R> d = project(f);
-      if (vanishes(d)) continue;
-      any = true;
-      const Sign inward = orient(f, edge_r(h), d);  // left of the halfedge is inside f
+    for (int h : faces) {
+      const Sign inward = orient(onto_plane(edge_r(h)), vt);  // left of the halfedge is inside
       if (inward == Sign::zero) {
-        log.record({DegeneracyKind::walk_along_edge, {mesh.source(h), mesh.target(h)}, {f},
+        log.record({DegeneracyKind::walk_along_edge, {mesh.source(h), mesh.target(h)}, {Mesh<K>::face_of(h)},
                     "the direction runs along the edge through the user point"});
       }
-      if (inward != Sign::negative) return unit(f, d);
-    }
-    if (!any) {
-      throw InputError("the direction is perpendicular to the faces at the point (edge " +
-                       std::to_string(mesh.source(at.halfedge)) + "-" + std::to_string(mesh.target(at.halfedge)) +
-                       "): give a direction along the surface");
+      if (inward != Sign::negative) return lift(Mesh<K>::face_of(h));
     }
     return Ray<K>{-1, {}};
   }
-  // A vertex: the first face, counter-clockwise from the vertex's halfedge, whose closed
-  // corner contains the projected direction.
-  const int start = mesh.vertex_halfedge(at.vertex);
-  bool any = false;
-  for (int h = start;;) {
-    const int f = Mesh<K>::face_of(h);
-    const R3<R> d = project(f);
-    if (!vanishes(d)) {
-      any = true;
-      const R3<R> e1 = edge_r(h);
-      const R3<R> e2 = sub(mesh.rational_point(mesh.source(Mesh<K>::prev(h))), mesh.rational_point(at.vertex));
-      const Sign s1 = orient(f, e1, d), s2 = orient(f, d, e2);
-      if (s1 != Sign::negative && s2 != Sign::negative) {
-        if (s1 == Sign::zero || s2 == Sign::zero) {
-          log.record({DegeneracyKind::walk_along_edge, {at.vertex}, {f},
-                      "the direction at the user vertex runs along an edge"});
-        }
-        return unit(f, d);
+  for (int h : faces) {
+    const R3<R> e1 = onto_plane(edge_r(h));
+    const R3<R> e2 = onto_plane(sub(mesh.rational_point(mesh.source(Mesh<K>::prev(h))), mesh.rational_point(at.vertex)));
+    const Sign s1 = orient(e1, vt), s2 = orient(vt, e2);
+    // Corners project to below π; a corner folded over in projection is not a candidate.
+    if (orient(e1, e2) != Sign::positive) continue;
+    if (s1 != Sign::negative && s2 != Sign::negative) {
+      if (s1 == Sign::zero || s2 == Sign::zero) {
+        log.record({DegeneracyKind::walk_along_edge, {at.vertex}, {Mesh<K>::face_of(h)},
+                    "the direction at the user vertex runs along an edge"});
       }
+      return lift(Mesh<K>::face_of(h));
     }
-    h = mesh.topology().ccw_around_source(h);
-    if (h < 0 || h == start) break;
-  }
-  if (!any) {
-    throw InputError("the direction is perpendicular to every face at vertex " + std::to_string(at.vertex) +
-                     ": give a direction along the surface");
   }
   if (mesh.is_boundary_vertex(at.vertex)) return Ray<K>{-1, {}};
   throw InputError("the direction at vertex " + std::to_string(at.vertex) +
-                   " points into none of its faces once projected: give a direction in the tangent plane of one "
-                   "of them");
+                   " points into none of its faces once projected onto the tangent plane (the vertex's star "
+                   "folds over): give another point or direction");
 }
 
 }  // namespace

@@ -1,0 +1,675 @@
+#include "windows/windows.h"
+
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace straightstrip {
+namespace {
+
+// More windows than this is a runaway propagation (a bug or an absurd δ), not a result.
+constexpr long kMaxWindows = 50'000'000;
+
+}  // namespace
+
+template <Kernel K>
+struct WindowPropagation<K>::Impl {
+  using FT = typename K::FT;
+  using V = Vec3<K>;
+  using Key = std::vector<std::int32_t>;
+
+  // A vertex reached by a window (or by a pseudo-source fan along one of its edges),
+  // waiting to emit its pseudo-source.
+  struct VertexEvent {
+    int vertex;
+    int face;   // a face holding the incoming direction
+    V incoming; // direction of arrival, tangent to `face`
+    FT sigma;
+    int window;
+    Key order;
+  };
+  struct Emitted {
+    int face;
+    V incoming;
+    FT sigma;
+  };
+  // A ray leaving vertex c inside the corner of face(halfedge) at c (halfedge starts at c).
+  struct FanRay {
+    int halfedge;
+    V direction;
+    bool along_first = false;   // exactly along halfedge (c→x)
+    bool along_second = false;  // exactly along the corner's other edge (c→y)
+  };
+
+  WindowPropagation<K>& out;
+  const Mesh<K>& mesh;
+  int side;
+  FT delta;
+  double delta_d;
+  DegeneracyLog& log;
+  WindowStats& stats;
+  std::vector<int> pending;  // ≥ 0: window id; < 0: −1 − vertex event index
+  std::vector<VertexEvent> events;
+  std::vector<std::vector<Emitted>> emitted;
+  const std::vector<SurfacePoint<K>>* source = nullptr;
+
+  Impl(WindowPropagation<K>& o, const Mesh<K>& m, int s, const FT& d, DegeneracyLog& l, WindowStats& st)
+      : out(o), mesh(m), side(s), delta(d), delta_d(K::to_double(d)), log(l), stats(st) {}
+
+  // --- signs -----------------------------------------------------------------------------
+  template <class F>
+  static Sign sg(const FT& v, F&& scale) {
+    if constexpr (K::is_exact) {
+      return K::sign(v, 0.0);
+    } else {
+      return K::sign(v, scale());
+    }
+  }
+  FT orient(int f, const V& r, const V& y) const { return dot<K>(cross<K>(r, y), mesh.normal(f)); }
+  Sign orient_sign(int f, const V& r, const V& y) const {
+    return sg(orient(f, r, y), [&] { return r.approx_norm() * y.approx_norm() * mesh.normal(f).approx_norm(); });
+  }
+  V point_on(int h, const FT& t) const {
+    const V& a = mesh.point(mesh.source(h));
+    return a + t * (mesh.point(mesh.target(h)) - a);
+  }
+  // The hinge isometry for positions: x of face(e)'s plane into the twin face's plane.
+  V carry_point(int e, const V& x) const {
+    const V& s = mesh.point(mesh.source(e));
+    return s + mesh.unfold_across(e, x - s);
+  }
+
+  // --- window geometry --------------------------------------------------------------------
+  // The constraints "x is in w" as values that are ≥ 0 inside: right of ray 0, left of ray 1,
+  // and (linear) in front of the source line.
+  int constraints(const Window<K>& w, const V& x, FT g[3]) const {
+    g[0] = -orient(w.face, w.dir[0], x - w.base[0]);
+    g[1] = orient(w.face, w.dir[1], x - w.base[1]);
+    if (w.kind == WindowKind::linear) {
+      g[2] = dot<K>(x - w.source_point, w.axis);
+      return 3;
+    }
+    return 2;
+  }
+  double constraint_scale(const Window<K>& w, int i, const V& x) const {
+    if (i == 2) return (x - w.source_point).approx_norm() * w.axis.approx_norm();
+    return w.dir[i].approx_norm() * (x - w.base[i]).approx_norm() * mesh.normal(w.face).approx_norm();
+  }
+  // Signs of the constraints at x.
+  int constraint_signs(const Window<K>& w, const V& x, Sign s[3]) const {
+    FT g[3];
+    const int n = constraints(w, x, g);
+    for (int i = 0; i < n; ++i) s[i] = sg(g[i], [&] { return constraint_scale(w, i, x); });
+    return n;
+  }
+  bool covers(const Window<K>& w, const V& x) const {
+    Sign s[3];
+    const int n = constraint_signs(w, x, s);
+    for (int i = 0; i < n; ++i)
+      if (s[i] == Sign::negative) return false;
+    return true;
+  }
+  FT distance_in(const Window<K>& w, const V& x) const {
+    if (w.kind == WindowKind::linear) return dot<K>(x - w.source_point, w.axis) * w.inv_norm;
+    const V r = x - w.source_point;
+    return w.sigma + K::sqrt(dot<K>(r, r));
+  }
+  // Is d(x) ≤ δ in window w? Vertex windows compare squares: no root for a decision.
+  bool within_delta(const Window<K>& w, const V& x) const {
+    if (w.kind == WindowKind::linear) {
+      const FT v = dot<K>(x - w.source_point, w.axis) * w.inv_norm - delta;
+      return sg(v, [&] { return delta_d + (x - w.source_point).approx_norm(); }) != Sign::positive;
+    }
+    const FT room = delta - w.sigma;
+    if (sg(room, [&] { return delta_d + std::abs(K::to_double(w.sigma)); }) == Sign::negative) return false;
+    const V r = x - w.source_point;
+    const FT v = dot<K>(r, r) - room * room;
+    return sg(v, [&] { return r.approx_norm() * r.approx_norm() + delta_d * delta_d; }) != Sign::positive;
+  }
+  // Is the smallest distance on the segment [p, q] of w's face ≤ δ?
+  bool segment_within_delta(const Window<K>& w, const V& p, const V& q) const {
+    if (within_delta(w, p) || within_delta(w, q)) return true;
+    if (w.kind == WindowKind::linear) return false;  // linear along the segment: ends suffice
+    const V pq = q - p;
+    const FT num = dot<K>(w.source_point - p, pq), den = dot<K>(pq, pq);
+    const double sc = (w.source_point - p).approx_norm() * pq.approx_norm() + pq.approx_norm() * pq.approx_norm();
+    if (sg(num, [&] { return sc; }) != Sign::positive || sg(num - den, [&] { return sc; }) != Sign::negative)
+      return false;
+    return within_delta(w, p + (num / den) * pq);
+  }
+
+  // The part [lo, hi] of edge e (a halfedge of w's face) inside w; nullopt when empty or a
+  // single point.
+  // `skip` masks constraints already accounted for by the caller, who may also narrow the
+  // edge to [lo, hi] beforehand.
+  std::optional<std::pair<FT, FT>> clip(const Window<K>& w, int e, FT lo = FT(0), FT hi = FT(1),
+                                        bool lo_set = false, bool hi_set = false, unsigned skip = 0) const {
+    const V& u = mesh.point(mesh.source(e));
+    const V& x = mesh.point(mesh.target(e));
+    FT gu[3], gx[3];
+    const int n = constraints(w, u, gu);
+    constraints(w, x, gx);
+    for (int i = 0; i < n; ++i) {
+      if (skip & (1u << i)) continue;
+      const Sign su = sg(gu[i], [&] { return constraint_scale(w, i, u); });
+      const Sign sx = sg(gx[i], [&] { return constraint_scale(w, i, x); });
+      if (su != Sign::negative && sx != Sign::negative) continue;
+      if (su == Sign::negative && sx == Sign::negative) return std::nullopt;
+      // A constraint line exactly through an end point crosses the edge there: say so
+      // rationally (the quotient would be an exact 0 or 1 that only a costly exact-zero test
+      // could recognise later).
+      const FT t = su == Sign::zero ? FT(0) : sx == Sign::zero ? FT(1) : FT(gu[i] / (gu[i] - gx[i]));
+      if (su == Sign::negative) {
+        if (!lo_set || sg(t - lo, [] { return 1.0; }) == Sign::positive) lo = t;
+        lo_set = true;
+      } else {
+        if (!hi_set || sg(t - hi, [] { return 1.0; }) == Sign::negative) hi = t;
+        hi_set = true;
+      }
+    }
+    if (sg(hi - lo, [] { return 1.0; }) != Sign::positive) return std::nullopt;
+    return std::make_pair(lo, hi);
+  }
+
+  // --- window creation --------------------------------------------------------------------
+  int add(Window<K> w) {
+    if (static_cast<long>(out.windows_.size()) >= kMaxWindows) {
+      throw std::runtime_error("window propagation exceeded " + std::to_string(kMaxWindows) +
+                               " windows: δ is far too large for this mesh, or the propagation runs away");
+    }
+    w.id = static_cast<int>(out.windows_.size());
+    out.by_face_[w.face].push_back(w.id);
+    out.windows_.push_back(std::move(w));
+    ++stats.windows_created;
+    pending.push_back(out.windows_.back().id);
+    stats.peak_windows = std::max(stats.peak_windows, pending.size());
+    return out.windows_.back().id;
+  }
+
+  // The window that w's part [lo, hi] of edge e (of w's face) becomes in the twin face.
+  void through_edge(const Window<K>& w, int e, const FT& lo, const FT& hi, Key order) {
+    const int k = mesh.twin(e);
+    Window<K> c;
+    c.parent = w.id;
+    c.kind = w.kind;
+    c.origin = WindowOrigin::through_edge;
+    c.face = Mesh<K>::face_of(k);
+    c.halfedge = k;
+    c.b0 = FT(1) - hi;
+    c.b1 = FT(1) - lo;
+    c.source_point = carry_point(e, w.source_point);
+    c.inv_norm = w.inv_norm;
+    c.sigma = w.sigma;
+    c.pseudo_source = w.pseudo_source;
+    c.segment = w.segment;
+    c.base[0] = point_on(k, c.b0);
+    c.base[1] = point_on(k, c.b1);
+    if (w.kind == WindowKind::linear) {
+      c.axis = mesh.unfold_across(e, w.axis);
+      c.dir[0] = c.axis;
+      c.dir[1] = c.axis;
+    } else {
+      c.dir[0] = c.base[0] - c.source_point;
+      c.dir[1] = c.base[1] - c.source_point;
+    }
+    c.order = std::move(order);
+    add(std::move(c));
+  }
+
+  static Key child_key(const Key& parent, int rank) {
+    Key k = parent;
+    k.push_back(rank);
+    return k;
+  }
+
+  // A vertex x of w's face inside w's closed cone (exactly on a ray: logged).
+  void reach_vertex(const Window<K>& w, int x, const Sign s[3], Key order) {
+    if (s[0] == Sign::zero || s[1] == Sign::zero) {
+      log.record({DegeneracyKind::window_edge_through_vertex, {x}, {w.face},
+                  "a window boundary passes exactly through the vertex: taken as reached (closed window)"});
+    }
+    if (mesh.is_boundary_vertex(x)) return;
+    if (!within_delta(w, mesh.point(x))) return;
+    ++stats.splits;
+    if (mesh.kind(x) == VertexKind::flat) return;  // the split halves continue straight
+    V incoming = w.kind == WindowKind::linear ? w.axis : V(mesh.point(x) - w.source_point);
+    queue_event({x, w.face, incoming, distance_in(w, mesh.point(x)), w.id, std::move(order)});
+  }
+
+  void queue_event(VertexEvent ev) {
+    // The same pseudo-source reached twice (by the two windows that share a boundary ray
+    // through it): emit it once.
+    for (const Emitted& e : emitted[ev.vertex]) {
+      if (e.face != ev.face) continue;
+      if (orient_sign(ev.face, e.incoming, ev.incoming) != Sign::zero) continue;
+      if (sg(dot<K>(e.incoming, ev.incoming), [&] { return e.incoming.approx_norm() * ev.incoming.approx_norm(); }) !=
+          Sign::positive)
+        continue;
+      if (sg(e.sigma - ev.sigma, [&] { return delta_d + std::abs(K::to_double(ev.sigma)); }) != Sign::zero) continue;
+      return;
+    }
+    emitted[ev.vertex].push_back({ev.face, ev.incoming, ev.sigma});
+    events.push_back(std::move(ev));
+    pending.push_back(-static_cast<int>(events.size()));
+  }
+
+  // --- rays round a vertex ------------------------------------------------------------------
+  // Carries direction d (tangent to face f, at f's corner c) round c, counter-clockwise
+  // (turn = +1) or clockwise (−1) by hinge maps, until a face's closed corner holds it.
+  FanRay carry_round(int c, int f, V d, int turn) const {
+    int k = mesh.halfedge_from(f, c);
+    const int limit = 2 * mesh.num_faces() + 4;
+    for (int steps = 0; steps < limit; ++steps) {
+      const int g = Mesh<K>::face_of(k);
+      const V e1 = mesh.edge_vector(k);
+      const V e2 = mesh.point(mesh.source(Mesh<K>::prev(k))) - mesh.point(c);
+      const Sign s1 = orient_sign(g, e1, d), s2 = orient_sign(g, d, e2);
+      if (s1 != Sign::negative && s2 != Sign::negative) return FanRay{k, d, s1 == Sign::zero, s2 == Sign::zero};
+      if (turn > 0) {
+        const int p = Mesh<K>::prev(k);
+        d = mesh.unfold_across(p, d);
+        k = mesh.twin(p);
+      } else {
+        d = mesh.unfold_across(k, d);
+        k = Mesh<K>::next(mesh.twin(k));
+      }
+      if (k < 0) break;
+    }
+    throw std::logic_error("window propagation: no face round vertex " + std::to_string(c) + " holds a carried ray");
+  }
+
+  // Emits the pseudo-source at c with distance sigma: sector windows in the faces round c
+  // from ray `from` counter-clockwise to ray `to`, and the vertices at the far ends of the
+  // edges strictly inside that cone (reached along those edges).
+  void emit_fan(int c, const FT& sigma, const FanRay& from, const FanRay& to, int parent, const Key& order) {
+    ++stats.pseudo_sources;
+    out.pseudo_sources_.push_back({c, sigma, parent, mesh.kind(c)});
+    if (from.along_first || from.along_second || to.along_first || to.along_second) {
+      log.record({DegeneracyKind::window_edge_through_vertex, {c}, {Mesh<K>::face_of(from.halfedge)},
+                  "a pseudo-source cone boundary runs exactly along a mesh edge: the edge's far vertex is reached"});
+    }
+    struct Piece {
+      int k;
+      V from, to;
+      int reached;  // vertex reached along the piece's counter-clockwise edge, or −1
+    };
+    std::vector<Piece> pieces;
+    const int g_to = Mesh<K>::face_of(to.halfedge);
+    int k = from.halfedge;
+    V start = from.direction;
+    int edge_vertex_before = from.along_first ? mesh.target(k) : -1;
+    const int limit = 2 * mesh.num_faces() + 4;
+    for (int steps = 0;; ++steps) {
+      if (steps > limit) throw std::logic_error("window propagation: a pseudo-source cone wraps round vertex " + std::to_string(c));
+      const int g = Mesh<K>::face_of(k);
+      const V e2 = mesh.point(mesh.source(Mesh<K>::prev(k))) - mesh.point(c);
+      bool last = false;
+      if (g == g_to) {
+        if (steps > 0) {
+          last = true;
+        } else {
+          const Sign o = orient_sign(g, start, to.direction);
+          if (o == Sign::zero) {
+            log.record({DegeneracyKind::zero_width_window, {c}, {g},
+                        "the pseudo-source cone has width zero: no window emitted"});
+            --stats.pseudo_sources;
+            out.pseudo_sources_.pop_back();
+            return;
+          }
+          last = o == Sign::positive;
+        }
+      }
+      if (last) {
+        pieces.push_back({k, start, to.direction, to.along_second ? mesh.source(Mesh<K>::prev(k)) : -1});
+        break;
+      }
+      const int y = mesh.source(Mesh<K>::prev(k));
+      pieces.push_back({k, start, e2, y});
+      const int p = Mesh<K>::prev(k);
+      k = mesh.twin(p);
+      if (k < 0) throw std::logic_error("window propagation: a pseudo-source fan reached the boundary at vertex " + std::to_string(c));
+      start = mesh.edge_vector(k);
+    }
+    // Order: left to right seen from c looking out, that is clockwise: reverse the list.
+    int rank = 0;
+    const int np = static_cast<int>(pieces.size());
+    auto reach_along = [&](int x, int face, int rank_x) {
+      if (x < 0 || mesh.is_boundary_vertex(x)) return;
+      const V r = mesh.point(x) - mesh.point(c);
+      const FT room = delta - sigma;
+      if (sg(room, [&] { return delta_d; }) == Sign::negative) return;
+      if (sg(dot<K>(r, r) - room * room, [&] { return r.approx_norm() * r.approx_norm() + delta_d * delta_d; }) ==
+          Sign::positive)
+        return;
+      ++stats.splits;
+      if (mesh.kind(x) == VertexKind::flat) return;
+      queue_event({x, face, r, sigma + K::sqrt(dot<K>(r, r)), parent, child_key(order, rank_x)});
+    };
+    for (int i = np - 1; i >= 0; --i) {
+      const Piece& pc = pieces[i];
+      reach_along(pc.reached, Mesh<K>::face_of(pc.k), rank++);
+      const int g = Mesh<K>::face_of(pc.k);
+      if (orient_sign(g, pc.from, pc.to) != Sign::positive) {  // zero width (a ray along an edge)
+        ++rank;
+        continue;
+      }
+      Window<K> w;
+      w.parent = parent;
+      w.kind = WindowKind::vertex;
+      w.origin = WindowOrigin::fan_sector;
+      w.face = g;
+      w.halfedge = -1;
+      w.base[0] = mesh.point(c);
+      w.base[1] = mesh.point(c);
+      w.dir[0] = pc.to;
+      w.dir[1] = pc.from;
+      w.source_point = mesh.point(c);
+      w.sigma = sigma;
+      w.pseudo_source = c;
+      w.segment = parent >= 0 ? out.windows_[parent].segment : -1;
+      w.order = child_key(order, rank++);
+      add(std::move(w));
+    }
+    reach_along(edge_vertex_before, Mesh<K>::face_of(from.halfedge), rank++);
+  }
+
+  void emit_pseudo_source(const VertexEvent& ev) {
+    const VertexKind kind = mesh.kind(ev.vertex);
+    const FanRay ccw = carry_round(ev.vertex, ev.face, ev.incoming, +1);
+    const FanRay cw = carry_round(ev.vertex, ev.face, ev.incoming, -1);
+    // In angle φ from the backward ray, counter-clockwise: ccw is at π, cw at Θ − π.
+    if (kind == VertexKind::saddle) {
+      emit_fan(ev.vertex, ev.sigma, ccw, cw, ev.window, ev.order);
+    } else {
+      if (compare(mesh.total_turn(ev.vertex), Turn<K>::half()) != Sign::positive) {
+        throw std::logic_error("window propagation: spherical vertex " + std::to_string(ev.vertex) +
+                               " has total angle at most π, which this implementation does not handle");
+      }
+      emit_fan(ev.vertex, ev.sigma, cw, ccw, ev.window, ev.order);
+    }
+  }
+
+  // --- one window in its face ---------------------------------------------------------------
+  void process(int id) {
+    ++stats.faces_visited;
+    const Window<K> w = out.windows_[id];  // copy: add() may reallocate
+    const int f = w.face;
+    struct Item {
+      bool is_vertex;
+      int element;  // halfedge of f, or vertex
+      double position;  // left-to-right position, for source segments only
+    };
+    std::vector<Item> items;
+    if (w.origin == WindowOrigin::through_edge) {
+      const int h = w.halfedge;
+      // Clockwise from source(h): prev(h), its source c, next(h).
+      items = {{false, Mesh<K>::prev(h), 0}, {true, mesh.source(Mesh<K>::prev(h)), 0}, {false, Mesh<K>::next(h), 0}};
+    } else if (w.origin == WindowOrigin::fan_sector) {
+      items = {{false, Mesh<K>::next(mesh.halfedge_from(f, w.pseudo_source)), 0}};
+    } else {
+      // A strip of S: every edge and vertex of f, sorted left to right across the strip
+      // (projection on base0 → base1; an ordering only, in double).
+      const auto b0 = w.base[0].to_double(), b1 = w.base[1].to_double();
+      const double ax = b1[0] - b0[0], ay = b1[1] - b0[1], az = b1[2] - b0[2];
+      auto pos = [&](const V& x) {
+        const auto p = x.to_double();
+        return (p[0] - b0[0]) * ax + (p[1] - b0[1]) * ay + (p[2] - b0[2]) * az;
+      };
+      for (int i = 0; i < 3; ++i) {
+        const int e = 3 * f + i;
+        const V mid = FT(1) / FT(2) * (mesh.point(mesh.source(e)) + mesh.point(mesh.target(e)));
+        items.push_back({false, e, pos(mid)});
+        items.push_back({true, mesh.source(e), pos(mesh.point(mesh.source(e)))});
+      }
+      std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.position < b.position; });
+    }
+    int rank = 0;
+    for (const Item& it : items) {
+      if (it.is_vertex) {
+        Sign s[3];
+        const int n = constraint_signs(w, mesh.point(it.element), s);
+        bool in = true;
+        for (int i = 0; i < n; ++i) in = in && s[i] != Sign::negative;
+        if (n == 3 && s[2] == Sign::zero) in = false;  // on S's own line: a vertex of S, done apart
+        if (in) reach_vertex(w, it.element, s, child_key(w.order, rank));
+        ++rank;
+        continue;
+      }
+      const int e = it.element;
+      if (w.origin == WindowOrigin::source_segment) {
+        // An edge on S's line carries nothing to the far side.
+        FT g[3];
+        constraints(w, mesh.point(mesh.source(e)), g);
+        const Sign a = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.source(e))); });
+        constraints(w, mesh.point(mesh.target(e)), g);
+        const Sign b = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.target(e))); });
+        if (a == Sign::zero && b == Sign::zero) {
+          ++rank;
+          continue;
+        }
+      }
+      std::optional<std::pair<FT, FT>> piece;
+      if (w.origin == WindowOrigin::source_segment && through_source_point(w, e, piece)) {
+        // clipped by the caller's special case
+      } else {
+        piece = clip(w, e);
+      }
+      if (piece && mesh.twin(e) >= 0 &&
+          segment_within_delta(w, point_on(e, piece->first), point_on(e, piece->second))) {
+        through_edge(w, e, piece->first, piece->second, child_key(w.order, rank));
+      }
+      ++rank;
+    }
+  }
+
+  // A strip's edge through one of its own segment's end points X (an S point inside the
+  // edge): there the front line and X's boundary ray both vanish, structurally. Their
+  // crossing is X's known parameter, so it is not recomputed (under the exact kernel that
+  // would be a costly exact-zero test on a long chain): the front half of the edge is kept
+  // if X's ray lets it in, and then clipped by the other ray. Returns false when no S point
+  // of the segment lies inside e.
+  bool through_source_point(const Window<K>& w, int e, std::optional<std::pair<FT, FT>>& piece) const {
+    for (int end = 0; end < 2; ++end) {
+      const SurfacePoint<K>& X = (*source)[static_cast<size_t>(w.segment + end)];
+      if (X.kind != PointKind::edge) continue;
+      FT tau;
+      if (X.halfedge == e) {
+        tau = X.t;
+      } else if (mesh.twin(X.halfedge) == e) {
+        tau = FT(1) - X.t;
+      } else {
+        continue;
+      }
+      // X = P (end 0) is the base of ray 0 for side +1, of ray 1 for side −1.
+      const int ray = (end == 0) == (side > 0) ? 0 : 1;
+      FT g[3];
+      const V& u = mesh.point(mesh.source(e));
+      const V& x = mesh.point(mesh.target(e));
+      constraints(w, u, g);
+      const bool front_at_u = sg(g[2], [&] { return constraint_scale(w, 2, u); }) == Sign::positive;
+      const V& far = front_at_u ? u : x;
+      constraints(w, far, g);
+      if (sg(g[ray], [&] { return constraint_scale(w, ray, far); }) == Sign::negative) {
+        piece.reset();
+        return true;
+      }
+      const unsigned skip = (1u << ray) | (1u << 2);
+      piece = front_at_u ? clip(w, e, FT(0), tau, false, true, skip) : clip(w, e, tau, FT(1), true, false, skip);
+      return true;
+    }
+    return false;
+  }
+
+  // --- S --------------------------------------------------------------------------------------
+  std::vector<int> incident_faces(const SurfacePoint<K>& p) const {
+    if (p.kind == PointKind::face) return {p.face};
+    if (p.kind == PointKind::edge) {
+      std::vector<int> r{Mesh<K>::face_of(p.halfedge)};
+      if (mesh.twin(p.halfedge) >= 0) r.push_back(Mesh<K>::face_of(mesh.twin(p.halfedge)));
+      return r;
+    }
+    std::vector<int> r;
+    const int start = mesh.vertex_halfedge(p.vertex);
+    for (int h = start;;) {
+      r.push_back(Mesh<K>::face_of(h));
+      h = mesh.topology().ccw_around_source(h);
+      if (h < 0 || h == start) break;
+    }
+    return r;
+  }
+
+  int segment_face(const SurfacePoint<K>& p, const SurfacePoint<K>& q) const {
+    const std::vector<int> a = incident_faces(p), b = incident_faces(q);
+    std::vector<int> common;
+    for (int f : a)
+      if (std::find(b.begin(), b.end(), f) != b.end()) common.push_back(f);
+    if (common.empty()) throw std::invalid_argument("window propagation: consecutive points of S share no face");
+    if (common.size() == 1) return common[0];
+    // S runs along an edge: the face on the chosen side.
+    for (int f : common) {
+      for (int v : mesh.face(f)) {
+        const Sign o = orient_sign(f, q.xyz - p.xyz, mesh.point(v) - p.xyz);
+        if (o != Sign::zero && to_int(o) == side) return f;
+      }
+    }
+    return common[0];
+  }
+
+  V side_normal(int f, const V& d) const {
+    const FT s = FT(side) * mesh.inverse_length(mesh.normal_norm2(f));
+    return s * cross<K>(mesh.normal(f), d);
+  }
+
+  void run(const Polyline<K>& S) {
+    emitted.assign(mesh.num_vertices(), {});
+    source = &S.points;
+    const auto& P = S.points;
+    const int n = static_cast<int>(P.size()) - 1;  // segments
+    std::vector<int> seg_face(std::max(n, 0), -1);
+    auto strip_key = [&](int i) { return Key{side > 0 ? 2 * i : 2 * (n - 1 - i)}; };
+    auto vertex_key = [&](int j) { return Key{side > 0 ? 2 * j - 1 : 2 * (n - 1 - j) + 1}; };
+    for (int i = 0; i < n; ++i) {
+      const V d = P[i + 1].xyz - P[i].xyz;
+      if (sg(dot<K>(d, d), [&] { return d.approx_norm() * d.approx_norm() + 1e-300; }) == Sign::zero) continue;
+      const int f = segment_face(P[i], P[i + 1]);
+      seg_face[i] = f;
+      Window<K> w;
+      w.kind = WindowKind::linear;
+      w.origin = WindowOrigin::source_segment;
+      w.face = f;
+      w.source_point = P[i].xyz;
+      w.axis = side_normal(f, d);
+      w.inv_norm = K::sqrt(FT(1) / dot<K>(d, d));
+      w.base[0] = side > 0 ? P[i].xyz : P[i + 1].xyz;
+      w.base[1] = side > 0 ? P[i + 1].xyz : P[i].xyz;
+      w.dir[0] = w.axis;
+      w.dir[1] = w.axis;
+      w.segment = i;
+      w.order = strip_key(i);
+      add(std::move(w));
+    }
+    // Interior vertices of S: the gap (saddle) or overlap (spherical) between the
+    // perpendiculars of the two segments, on the chosen side, as a pseudo-source at σ = 0.
+    for (int j = 1; j < n; ++j) {
+      if (P[j].kind != PointKind::vertex) continue;
+      const int v = P[j].vertex;
+      if (mesh.is_boundary_vertex(v) || seg_face[j - 1] < 0 || seg_face[j] < 0) continue;
+      const VertexKind kind = mesh.kind(v);
+      if (kind == VertexKind::flat) continue;
+      const int f_in = seg_face[j - 1], f_out = seg_face[j];
+      const V m_in = side_normal(f_in, P[j].xyz - P[j - 1].xyz);
+      const V m_out = side_normal(f_out, P[j + 1].xyz - P[j].xyz);
+      // side +1: m_out is π/2 counter-clockwise of the outgoing ray, m_in π/2 clockwise of
+      // the backward one; side −1 mirrored.
+      const FanRay r_out = carry_round(v, f_out, m_out, side);
+      const FanRay r_in = carry_round(v, f_in, m_in, -side);
+      const bool gap = kind == VertexKind::saddle;
+      const bool out_first = (side > 0) == gap;  // counter-clockwise from r_out to r_in?
+      emit_fan(v, FT(0), out_first ? r_out : r_in, out_first ? r_in : r_out, -1, vertex_key(j));
+    }
+    while (!pending.empty()) {
+      const int t = pending.back();
+      pending.pop_back();
+      if (t >= 0) {
+        process(t);
+      } else {
+        const VertexEvent ev = events[static_cast<size_t>(-1 - t)];
+        emit_pseudo_source(ev);
+      }
+    }
+  }
+};
+
+template <Kernel K>
+WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
+                                        DegeneracyLog& log, WindowStats& stats)
+    : mesh_(&mesh), by_face_(mesh.num_faces()) {
+  if (side != 1 && side != -1) throw std::invalid_argument("window propagation: side must be +1 or -1");
+  if (K::sign(delta, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: δ must be positive");
+  Impl impl(*this, mesh, side, delta, log, stats);
+  impl.run(source);
+}
+
+template <Kernel K>
+std::vector<int> WindowPropagation<K>::ordered() const {
+  std::vector<int> ids(windows_.size());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+  std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return windows_[a].order < windows_[b].order; });
+  return ids;
+}
+
+template <Kernel K>
+bool WindowPropagation<K>::covers(const Window<K>& w, const Vec3<K>& x) const {
+  DegeneracyLog unused;
+  WindowStats unused_stats;
+  // The geometric helpers need only the mesh; build a light view.
+  const Impl view(const_cast<WindowPropagation<K>&>(*this), *mesh_, 1, FT(1), unused, unused_stats);
+  return view.covers(w, x);
+}
+
+template <Kernel K>
+typename K::FT WindowPropagation<K>::window_distance(const Window<K>& w, const Vec3<K>& x) const {
+  DegeneracyLog unused;
+  WindowStats unused_stats;
+  const Impl view(const_cast<WindowPropagation<K>&>(*this), *mesh_, 1, FT(1), unused, unused_stats);
+  return view.distance_in(w, x);
+}
+
+template <Kernel K>
+std::optional<typename K::FT> WindowPropagation<K>::distance(int face, const Vec3<K>& x) const {
+  DegeneracyLog unused;
+  WindowStats unused_stats;
+  const Impl view(const_cast<WindowPropagation<K>&>(*this), *mesh_, 1, FT(1), unused, unused_stats);
+  std::optional<FT> best;
+  for (int id : by_face_[face]) {
+    const Window<K>& w = windows_[id];
+    if (!view.covers(w, x)) continue;
+    const FT d = view.distance_in(w, x);
+    if (!best || view.sg(d - *best, [&] { return 1.0 + std::abs(K::to_double(d)); }) == Sign::negative) best = d;
+  }
+  return best;
+}
+
+template <Kernel K>
+std::optional<typename K::FT> WindowPropagation<K>::distance(const SurfacePoint<K>& p) const {
+  DegeneracyLog unused;
+  WindowStats unused_stats;
+  const Impl view(const_cast<WindowPropagation<K>&>(*this), *mesh_, 1, FT(1), unused, unused_stats);
+  std::optional<FT> best;
+  for (int f : view.incident_faces(p)) {
+    const auto d = distance(f, p.xyz);
+    if (d && (!best || view.sg(*d - *best, [&] { return 1.0 + std::abs(K::to_double(*d)); }) == Sign::negative))
+      best = d;
+  }
+  return best;
+}
+
+template class WindowPropagation<DoubleKernel>;
+template class WindowPropagation<ExactKernel>;
+
+}  // namespace straightstrip

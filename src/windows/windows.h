@@ -1,0 +1,172 @@
+// Window propagation from a source curve S to one side, up to distance δ (thesis 3.2 and
+// ch. 4; ALGORITHM.md §3), after Surazhsky, Surazhsky, Kirsanov, Gortler & Hoppe, "Fast exact
+// and approximate geodesics on meshes" (2005) and Bommes & Kobbelt, "Accurate computation of
+// geodesic distance fields for polygonal curves on triangle meshes" (2007), with the thesis'
+// changes:
+//  - linear windows (distance = perpendicular distance, in the unfolding, to the line of one
+//    segment of S) and vertex windows (distance = σ + Euclidean distance, in the unfolding,
+//    from a pseudo-source at distance σ from S);
+//  - EVERY interior vertex that a window reaches (inside its closed cone, within δ) splits
+//    it, and, unless it is flat, emits a pseudo-source whose window covers the exit cone of
+//    quasi-geodesics through it (ALGORITHM.md §1, thesis Fig. 3.3): the directions between
+//    the two rays at angle π from the incoming ray. For a saddle that is the gap of width
+//    Θ − 2π between the two halves of the split window, for a spherical vertex the overlap
+//    of width 2π − Θ. A vertex of S itself emits, on the chosen side, the gap (saddle) or
+//    overlap (spherical) between the perpendiculars of its two segments (S is a
+//    quasi-geodesic, so θ ≥ π at saddles and θ ≤ π at spherical vertices on both sides);
+//  - no merging, no discarding for length; a window goes on into the next face while the
+//    smallest distance on its exit interval is ≤ δ;
+//  - windows carry an order key: sorted by it they run left to right seen from S looking
+//    at the chosen side (for side +1 that is along S, for side −1 against it), children of
+//    one window in the clockwise order of its face's boundary, so the upper bound can be
+//    traced connected and ordered later.
+//
+// What a window is. Each Window covers a part of ONE face: the part between its two
+// boundary rays (ray 0 on the left, ray 1 on the right, looking away from the source) and,
+// for a linear window, in front of the source line. Its origin is one of three:
+//  - through_edge: it entered `face` through `halfedge` (an edge of `face`) on the exact
+//    parameter interval [b0, b1] (from source(halfedge) to target(halfedge)). Ray i starts
+//    at the interval's end point p_i, with direction `axis` (linear) or p_i − pseudo-source
+//    (vertex). This is the window "on an edge" of the papers;
+//  - source_segment: the strip of one segment of S inside the segment's face;
+//  - fan_sector: the part, inside one face around a pseudo-source vertex, of its cone.
+//
+// Exactness (design card; ALGORITHM.md §7). Interval ends are exact edge parameters and the
+// boundary rays are rebuilt from them in each face, so ray geometry never chains. What
+// must be carried from face to face is the source: the source line (a point on it and its
+// normal `axis`) or the pseudo-source point, kept in 3D in the plane of the current face
+// and carried across edge e by the exact hinge isometry, x ↦ s + unfold_across(e, x − s)
+// with s = source(e) (mesh.h). That is one linear map per face crossed (the composition of
+// unfoldings that the geometry needs anyway), never a 2D chart per window. A pseudo-source
+// sector starts from the vertex's own exact position, so its chain starts afresh. All
+// decisions (which edges a window leaves through, whether a vertex is inside or exactly on
+// a boundary ray, whether a distance is ≤ δ) are signs of polynomials in these data,
+// decided by K::sign; "≤ δ" is tested on squares for vertex windows, so no square root is
+// taken for a decision. The exact kernel therefore decides every predicate exactly; the
+// distances it reports are exact real numbers (σ + sqrt(...)), and on a flat mesh with an
+// axis-rational S they stay rational. The double kernel uses DoubleKernel's tolerance.
+//
+// Degeneracies (appendix A, ALGORITHM.md §8), all to the DegeneracyLog:
+//  - window_edge_through_vertex: a vertex exactly on a boundary ray of a window (or a
+//    pseudo-source cone boundary exactly along a mesh edge). Decision: the vertex is taken
+//    as reached (closed cones); the two windows sharing that ray then both reach it, and the
+//    second pseudo-source from the same face, direction and distance is not emitted again.
+//  - zero_width_window: a pseudo-source cone of width zero (a vertex that is flat only up
+//    to the double kernel's tolerance, or a vertex of S with θ = π on the chosen side).
+//    Decision: no window is emitted.
+// Windows that merely touch an edge in one point (interval of length zero from clipping) are
+// not windows and are not recorded: the neighbours sharing that point cover it.
+//
+// Known limits, written down: boundary vertices emit no pseudo-source (thesis ch. 4: the
+// upper bound is completed along the boundary instead), so shortest paths that bend round a
+// reflex boundary vertex are not represented; spherical vertices with Θ < π are refused
+// (std::logic_error with the vertex id), as are cones that would wrap more than once round a
+// vertex.
+// Open (issue 3): the point-source mode with an angular range (butterfly search) is not here
+// yet; BUG: on curved meshes the exact run makes a few percent fewer windows than the double
+// run (e.g. the cylinder prism of test_windows.cpp, side +1: the child through halfedge 788
+// of window 20.4, a strip's extension into the face of the next segment), so some points
+// within δ go uncovered under the exact kernel — suspected: an exact structural zero of the
+// front constraint at a vertex that the double kernel rounds the other way; under the exact kernel an exact tie between two
+// windows' distances (as at a pseudo-source itself) costs a full exact-zero test in
+// distance().
+#pragma once
+
+#include "kernel/degeneracy.h"
+#include "mesh/mesh.h"
+#include "mesh/surface_point.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace straightstrip {
+
+enum class WindowKind { linear, vertex };
+enum class WindowOrigin { source_segment, through_edge, fan_sector };
+
+template <Kernel K>
+struct Window {
+  using FT = typename K::FT;
+  int id = -1;
+  int parent = -1;                // the window it was propagated or split from; −1 for S's strips
+  WindowKind kind = WindowKind::linear;
+  WindowOrigin origin = WindowOrigin::through_edge;
+  int face = -1;                  // the face this window covers part of
+  int halfedge = -1;              // through_edge: the entry halfedge, an edge of `face`
+  FT b0{0}, b1{0};                // through_edge: parameter interval on `halfedge`, b0 < b1
+  Vec3<K> base[2];                // boundary rays: start points ...
+  Vec3<K> dir[2];                 // ... and directions, tangent to `face`
+  // Source, in the plane of `face` (unfolded):
+  Vec3<K> source_point;           // linear: a point of the source line; vertex: the pseudo-source
+  Vec3<K> axis;                   // linear: normal of the source line towards the side, |axis| = 1/inv_norm
+  FT inv_norm{0};                 // linear
+  FT sigma{0};                    // vertex: distance from S to the pseudo-source
+  int pseudo_source = -1;         // vertex: the pseudo-source's mesh vertex id
+  int segment = -1;               // the segment of S this window descends from
+  std::vector<std::int32_t> order;  // order key (lexicographic), see the file comment
+};
+
+struct WindowStats {
+  long windows_created = 0;
+  long splits = 0;          // windows that reached a vertex inside their cone (and so split)
+  long pseudo_sources = 0;  // pseudo-sources emitted (vertices of S included)
+  long faces_visited = 0;   // window-in-face steps
+  std::size_t peak_windows = 0;  // largest number of windows waiting to be propagated
+};
+
+template <Kernel K>
+struct PseudoSource {
+  using FT = typename K::FT;
+  int vertex = -1;
+  FT sigma{0};
+  int window = -1;  // the window that reached it (−1 for a vertex of S)
+  VertexKind kind = VertexKind::flat;
+};
+
+template <Kernel K>
+class WindowPropagation {
+ public:
+  using FT = typename K::FT;
+
+  // Propagates from S to `side` (+1 = left of S's direction, −1 = right) up to distance
+  // `delta`. S is a polyline of the mesh whose consecutive points share a face (as
+  // trace_source_geodesic makes it) and which is a quasi-geodesic at its interior vertices.
+  WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
+                    DegeneracyLog& log, WindowStats& stats);
+
+  const std::vector<Window<K>>& windows() const { return windows_; }
+  const std::vector<int>& windows_in_face(int f) const { return by_face_[f]; }
+  const std::vector<PseudoSource<K>>& pseudo_sources() const { return pseudo_sources_; }
+  // Window ids sorted by order key.
+  std::vector<int> ordered() const;
+
+  // d(x, S) for a point x of face f (exact position in f's plane) on the chosen side: the
+  // smallest distance over the windows covering x; nullopt when none does (x is farther
+  // than about δ, or on the other side). Exact under the exact kernel.
+  std::optional<FT> distance(int face, const Vec3<K>& x) const;
+  std::optional<FT> distance(const SurfacePoint<K>& p) const;
+  // Whether window w covers x (closed).
+  bool covers(const Window<K>& w, const Vec3<K>& x) const;
+  FT window_distance(const Window<K>& w, const Vec3<K>& x) const;
+
+ private:
+  struct Impl;
+  friend struct Impl;
+  const Mesh<K>* mesh_;
+  std::vector<Window<K>> windows_;
+  std::vector<std::vector<int>> by_face_;
+  std::vector<PseudoSource<K>> pseudo_sources_;
+};
+
+template <Kernel K>
+WindowPropagation<K> propagate_from_source(const Mesh<K>& mesh, const Polyline<K>& source, int side,
+                                           const typename K::FT& delta, DegeneracyLog& log,
+                                           WindowStats& stats) {
+  return WindowPropagation<K>(mesh, source, side, delta, log, stats);
+}
+
+extern template class WindowPropagation<DoubleKernel>;
+extern template class WindowPropagation<ExactKernel>;
+
+}  // namespace straightstrip
