@@ -103,6 +103,19 @@ inline RawMesh vertex_star(int n, double apex_height, double saddle_amplitude) {
   return raw_from(std::move(points), faces, "test:star");
 }
 
+// A generic curved mesh: a 16×12 grid, rows sheared by a small irregular offset and lifted by
+// a smooth bump (no flat vertices, no symmetry): where the two kernels must agree.
+inline RawMesh bump_grid() {
+  std::vector<std::array<InputNumber, 3>> points;
+  const int m = 16, k = 12;
+  for (int j = 0; j <= k; ++j)
+    for (int i = 0; i <= m; ++i) {
+      const double x = i / 8.0, y = j / 8.0;
+      points.push_back({decimal(x + 0.013 * std::sin(7.0 * j)), decimal(y), decimal(0.2 * std::sin(x) * std::cos(1.3 * y))});
+    }
+  return raw_from(std::move(points), grid_faces(m, k), "test:bump");
+}
+
 template <Kernel K>
 Mesh<K> make_mesh(const RawMesh& raw) {
   RawMesh copy = raw;

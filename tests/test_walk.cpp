@@ -325,14 +325,7 @@ TEMPLATE_TEST_CASE("the exit ray at a vertex splits its total angle in half", "[
 
 TEST_CASE("the two kernels make the same crossings on non-degenerate inputs", "[walk]") {
   // A curved, generic mesh: a grid lifted by a smooth bump (no flat vertices, no symmetry).
-  std::vector<std::array<InputNumber, 3>> points;
-  const int m = 16, k = 12;
-  for (int j = 0; j <= k; ++j)
-    for (int i = 0; i <= m; ++i) {
-      const double x = i / 8.0, y = j / 8.0;
-      points.push_back({decimal(x + 0.013 * std::sin(7.0 * j)), decimal(y), decimal(0.2 * std::sin(x) * std::cos(1.3 * y))});
-    }
-  const RawMesh raw = raw_from(points, grid_faces(m, k), "test:bump");
+  const RawMesh raw = bump_grid();
   const auto dm = make_mesh<DoubleKernel>(raw);
   const auto em = make_mesh<ExactKernel>(raw);
   const auto p = triple(0.93, 0.71, 0.1);

@@ -302,14 +302,7 @@ TEMPLATE_TEST_CASE("a spherical and a saddle vertex reached by windows each emit
 
 TEST_CASE("the two kernels give the same distances on a non-degenerate curved mesh", "[windows]") {
   // The generic bump of the walk tests: no flat vertices, no symmetry.
-  std::vector<std::array<InputNumber, 3>> points;
-  const int m = 16, k = 12;
-  for (int j = 0; j <= k; ++j)
-    for (int i = 0; i <= m; ++i) {
-      const double x = i / 8.0, y = j / 8.0;
-      points.push_back({decimal(x + 0.013 * std::sin(7.0 * j)), decimal(y), decimal(0.2 * std::sin(x) * std::cos(1.3 * y))});
-    }
-  const RawMesh raw = raw_from(points, grid_faces(m, k), "test:bump");
+  const RawMesh raw = bump_grid();
   const auto dm = make_mesh<DoubleKernel>(raw);
   const auto em = make_mesh<ExactKernel>(raw);
   const auto p = triple(0.93, 0.71, 0.1);
