@@ -146,7 +146,11 @@ int run_walk(const WalkArgs& args) {
         {"edge_crossings", walk.stats.edge_crossings},
         {"vertices_crossed", walk.stats.vertices_crossed},
         {"degenerate_events", log.size()},
-        {"degenerate_events_by_kind", by_kind}}},
+        {"degenerate_events_by_kind", by_kind},
+        // How hard the exact kernel had to work: signs its double filter could not decide
+        // (settled by MPFR intervals) and, of those, exact zeros proved by CORE.
+        {"exact_refined_signs", K::is_exact ? ss::ExactReal::refined_signs() : 0},
+        {"exact_core_signs", K::is_exact ? ss::ExactReal::core_signs() : 0}}},
       {"degeneracies", degeneracies}};
 
   const std::string obj = ss::sibling_path(args.output, ".obj");

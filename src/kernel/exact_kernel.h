@@ -32,7 +32,7 @@ struct ExactKernel {
   static Sign rational_sign(const Rational& q, double /*scale*/) {
     return static_cast<Sign>(sgn(q));
   }
-  static double rational_to_double(const Rational& q) { return q.get_d(); }
+  static double rational_to_double(const Rational& q) { return ExactReal::nearest(q); }
   static FT from_input(const InputNumber& in) { return from_rational(in.exact); }
   static FT from_rational(const mpq_class& q);
   static FT from_int(long i) { return FT(mpq_class(i)); }

@@ -374,6 +374,16 @@ int ExactReal::sign() const {
   return exact_detail::to_core(*node_).sign();
 }
 
+double ExactReal::nearest(const mpq_class& q) {
+  // mpq_get_d truncates; output wants the nearest double (3 - 10^-30 must print as 3).
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  const double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  return d;
+}
+
 double ExactReal::approx() const {
   if (!node_) return q_.get_d();
   if (std::isfinite(node_->lo) && std::isfinite(node_->hi)) return 0.5 * (node_->lo + node_->hi);
@@ -381,7 +391,7 @@ double ExactReal::approx() const {
 }
 
 double ExactReal::to_double() const {
-  if (!node_) return q_.get_d();
+  if (!node_) return nearest(q_);
   const double lo = node_->lo, hi = node_->hi;
   // Four ulps wide at most: the midpoint is then within two ulps of the value.
   if (std::isfinite(lo) && std::isfinite(hi) &&

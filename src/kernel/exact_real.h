@@ -51,6 +51,9 @@ class ExactReal {
   // square-free radicand).
   static ExactReal radical(const mpz_class& radicand);
 
+  // The double nearest to q (ties to even).
+  static double nearest(const mpq_class& q);
+
   // How many signs needed MPFR (step 3) and CORE (step 4) so far: for stats and tests.
   static long refined_signs();
   static long core_signs();
