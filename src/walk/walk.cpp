@@ -4,6 +4,7 @@
 #include "kernel/exact_kernel.h"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -107,6 +108,32 @@ Nearest<K> nearest_on_face(const Mesh<K>& mesh, int f, const R3<typename K::Rati
     }
   }
   return best;
+}
+
+// A lower bound on the squared distance from the exact point p (whose nearest double is pd)
+// to face f, valid for the exact coordinates: the face's bounding box from its vertices'
+// doubles widened by an ulp (each double is within half an ulp of its exact value), p widened
+// likewise, and every rounding of the gap taken downwards.
+template <Kernel K>
+double box_distance2_lower_bound(const Mesh<K>& mesh, int f, const std::array<double, 3>& pd) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double total = 0;
+  for (int k = 0; k < 3; ++k) {
+    double lo = inf, hi = -inf;
+    for (int v : mesh.face(f)) {
+      const double c = K::rational_to_double(mesh.rational_point(v)[k]);
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+    lo = std::nextafter(lo, -inf);
+    hi = std::nextafter(hi, inf);
+    const double p_lo = std::nextafter(pd[k], -inf), p_hi = std::nextafter(pd[k], inf);
+    double gap = 0;
+    if (lo > p_hi) gap = std::nextafter(lo - p_hi, -inf);
+    if (p_lo > hi) gap = std::nextafter(p_lo - hi, -inf);
+    if (gap > 0) total = std::nextafter(total + std::nextafter(gap * gap, -inf), -inf);
+  }
+  return std::max(total, 0.0);
 }
 
 // Segments of the walk already laid in each face, to refuse a walk that crosses or touches
@@ -330,11 +357,21 @@ SnappedPoint<K> snap_to_mesh(const Mesh<K>& mesh, const std::array<InputNumber, 
   using R = typename K::Rational;
   const R3<R> p{K::rational_from_input(input[0]), K::rational_from_input(input[1]),
                 K::rational_from_input(input[2])};
+  // Faces in order of a rigorous lower bound on their squared distance (to their bounding
+  // box, outward rounded), evaluated exactly until the bound exceeds the best so far: the
+  // answer is that of the exhaustive search, at the cost of a few exact evaluations.
+  const auto pd = std::array<double, 3>{K::rational_to_double(p[0]), K::rational_to_double(p[1]),
+                                        K::rational_to_double(p[2])};
+  std::vector<std::pair<double, int>> order;
+  order.reserve(mesh.num_faces());
+  for (int f = 0; f < mesh.num_faces(); ++f) order.push_back({box_distance2_lower_bound(mesh, f, pd), f});
+  std::sort(order.begin(), order.end());
   int best_face = -1;
   Nearest<K> best;
-  for (int f = 0; f < mesh.num_faces(); ++f) {
+  for (const auto& [bound, f] : order) {
+    if (best_face >= 0 && R(bound) > best.dist2) break;
     Nearest<K> c = nearest_on_face(mesh, f, p);
-    if (best_face < 0 || c.dist2 < best.dist2) {
+    if (best_face < 0 || c.dist2 < best.dist2 || (!(best.dist2 < c.dist2) && f < best_face)) {
       best = c;
       best_face = f;
     }
