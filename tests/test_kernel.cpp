@@ -107,3 +107,18 @@ TEST_CASE("a very deep expression is built, decided and destroyed without exhaus
   CHECK(K::sign(x, 0) == Sign::positive);         // decided by the double interval
   CHECK(K::to_double(x) == Approx(1000001 * std::sqrt(2.0)).epsilon(1e-12));
 }
+
+TEST_CASE("a radical of a radicand beyond the double range keeps an enclosing interval", "[kernel]") {
+  // 2^2000 + 1 is not a square; its root lies between 2^1000 and 2^1000 + 1. Such radicands
+  // arise from long exact rationals (an exact segment's squared length, numerator times
+  // denominator); their filter interval once excluded the value and decided a sign wrongly.
+  mpz_class big = 1;
+  big <<= 2000;
+  const FT r = K::sqrt_of_rational(mpq_class(big + 1));
+  REQUIRE_FALSE(r.is_rational());
+  mpz_class root = 1;
+  root <<= 1000;
+  CHECK(K::sign(r - K::from_rational(mpq_class(root)), 0) == Sign::positive);
+  CHECK(K::sign(r - K::from_rational(mpq_class(root + 1)), 0) == Sign::negative);
+  CHECK(K::sign(K::from_rational(mpq_class(1, 10)) - r, 0) == Sign::negative);
+}

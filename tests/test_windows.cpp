@@ -190,10 +190,9 @@ int check_unrolled(const Mesh<K>& mesh, const Polyline<K>& S, int side, double d
 
 }  // namespace
 
-// Double kernel only for now: under the exact kernel a few windows are missing here (open
-// bug, issue 3: on side +1 the child of window 20.4 through halfedge 788 is not made), so
-// some points within δ are not covered.
-TEMPLATE_TEST_CASE("on a cylinder prism distances are those of the unrolled strip", "[windows]", DoubleKernel) {
+// Both kernels. The exact run once missed the child through halfedge 788 on side +1: a
+// radical of a radicand beyond DBL_MAX had a filter interval that excluded its value.
+TEMPLATE_TEST_CASE("on a cylinder prism distances are those of the unrolled strip", "[windows]", DoubleKernel, ExactKernel) {
   using K = TestType;
   const double r = 1, span = kPi / 2, height = 1;
   const int cols = 24, rows = 10;
@@ -211,8 +210,7 @@ TEMPLATE_TEST_CASE("on a cylinder prism distances are those of the unrolled stri
   for (int side : {+1, -1}) CHECK(check_unrolled(mesh, walk.curve, side, 0.2, unroll, any, 1e-9, wanted) == wanted);
 }
 
-// Double kernel only for now, as for the prism.
-TEMPLATE_TEST_CASE("on a cone patch distances are those of the unrolled sector", "[windows]", DoubleKernel) {
+TEMPLATE_TEST_CASE("on a cone patch distances are those of the unrolled sector", "[windows]", DoubleKernel, ExactKernel) {
   using K = TestType;
   const double half_angle = 0.5, rho0 = 0.5, rho1 = 1.5, span = kPi / 2;
   const int cols = 16, rows = 8;

@@ -123,8 +123,15 @@ void compute_double_interval(Node& n) {
   switch (n.op) {
     case Op::rational: rational_interval(n, n.q); break;
     case Op::radical: {
-      const double d = n.q.get_d();
-      set_interval(n, std::sqrt(d), std::sqrt(up(d)));
+      const double d = n.q.get_d();  // truncated: q ∈ [d, up(d)], or d = ∞ past DBL_MAX
+      if (!std::isfinite(d)) {
+        // A radicand beyond DBL_MAX (long exact rationals make them): √q > √DBL_MAX. An
+        // interval [DBL_MAX, ∞) here once excluded the value and decided signs wrongly.
+        n.lo = down(std::sqrt(std::numeric_limits<double>::max()));
+        n.hi = kInf;
+      } else {
+        set_interval(n, std::sqrt(d), std::sqrt(up(d)));
+      }
       break;
     }
     case Op::add: set_interval(n, a->lo + b->lo, a->hi + b->hi); break;

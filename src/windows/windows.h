@@ -63,13 +63,8 @@
 // (std::logic_error with the vertex id), as are cones that would wrap more than once round a
 // vertex.
 // Open (issue 3): the point-source mode with an angular range (butterfly search) is not here
-// yet; BUG: on curved meshes the exact run makes a few percent fewer windows than the double
-// run (e.g. the cylinder prism of test_windows.cpp, side +1: the child through halfedge 788
-// of window 20.4, a strip's extension into the face of the next segment), so some points
-// within δ go uncovered under the exact kernel — suspected: an exact structural zero of the
-// front constraint at a vertex that the double kernel rounds the other way; under the exact kernel an exact tie between two
-// windows' distances (as at a pseudo-source itself) costs a full exact-zero test in
-// distance().
+// yet. Under the exact kernel an exact tie between two windows' distances (as at a
+// pseudo-source itself) costs a full exact-zero test in distance().
 #pragma once
 
 #include "kernel/degeneracy.h"
