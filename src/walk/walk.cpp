@@ -112,7 +112,7 @@ Nearest<K> nearest_on_face(const Mesh<K>& mesh, int f, const R3<typename K::Rati
 
 // A lower bound on the squared distance from the exact point p (whose nearest double is pd)
 // to face f, valid for the exact coordinates: the face's bounding box from its vertices'
-// doubles widened by an ulp (each double is within half an ulp of its exact value), p widened
+// doubles widened by an ulp (each double is within an ulp of its exact value), p widened
 // likewise, and every rounding of the gap taken downwards.
 template <Kernel K>
 double box_distance2_lower_bound(const Mesh<K>& mesh, int f, const std::array<double, 3>& pd) {
@@ -121,7 +121,10 @@ double box_distance2_lower_bound(const Mesh<K>& mesh, int f, const std::array<do
   for (int k = 0; k < 3; ++k) {
     double lo = inf, hi = -inf;
     for (int v : mesh.face(f)) {
-      const double c = K::rational_to_double(mesh.rational_point(v)[k]);
+      // Within an ulp of the exact coordinate (nearest or truncated), which the widening
+      // below covers; approx() avoids a correctly rounded conversion per face and vertex.
+      const Vec3<K>& q = mesh.point(v);
+      const double c = K::approx(k == 0 ? q.x : k == 1 ? q.y : q.z);
       lo = std::min(lo, c);
       hi = std::max(hi, c);
     }
