@@ -116,6 +116,16 @@ inline RawMesh bump_grid() {
   return raw_from(std::move(points), grid_faces(m, k), "test:bump");
 }
 
+// The exact value of a double as the kernel's number.
+template <Kernel K>
+typename K::FT from_double(double d) {
+  if constexpr (K::is_exact) {
+    return typename K::FT(mpq_class(d));
+  } else {
+    return d;
+  }
+}
+
 template <Kernel K>
 Mesh<K> make_mesh(const RawMesh& raw) {
   RawMesh copy = raw;

@@ -4,6 +4,7 @@
 // strictly inside faces, trees on a Euclidean ball), pseudo-sources at spherical and saddle
 // vertices, and double/exact agreement.
 #include "mesh_builders.h"
+#include "source_distance.h"
 
 #include "check/check_internal.h"
 #include "check/shortest_path_oracle.h"
@@ -56,15 +57,6 @@ GridHit grid_face(int m, long X, long Y) {
   return {static_cast<int>(2 * (j * m + i) + (lower ? 0 : 1)), u != 0 && v != 0 && u != v};
 }
 
-// The exact value of a double, as the kernel's number.
-template <Kernel K>
-typename K::FT from_double(double d) {
-  if constexpr (K::is_exact) {
-    return typename K::FT(mpq_class(d));
-  } else {
-    return d;
-  }
-}
 
 template <Kernel K>
 double dbl(const typename K::FT& v) {
@@ -343,18 +335,6 @@ TEST_CASE("the two kernels give the same distances on a non-degenerate curved me
 
 namespace {
 
-// Barycentric coordinates of x (a point of face f's plane) over f's corners, in double.
-std::array<double, 3> bary_of(const check_detail::CheckMesh& cm, int f, const check_detail::V3& x) {
-  using check_detail::cross;
-  using check_detail::dot;
-  const auto& a = cm.P[cm.F[f][0]];
-  const auto& b = cm.P[cm.F[f][1]];
-  const auto& c = cm.P[cm.F[f][2]];
-  const auto n = cross(b - a, c - a);
-  const double nn = dot(n, n);
-  const double wa = dot(cross(b - x, c - x), n) / nn, wb = dot(cross(c - x, a - x), n) / nn;
-  return {wa, wb, 1 - wa - wb};
-}
 
 // d(x, S) on both sides of S from the windows, against CGAL's exact-in-double shortest paths
 // (one tree per query point, rooted at the point, S's samples as targets; ORACLES.md).
@@ -389,7 +369,7 @@ void compare_with_cgal(const RawMesh& raw, const std::array<InputNumber, 3>& p, 
     for (int g : {S[i].face, S[i + 1].face,
                   S[i].kind == PointKind::edge && mesh.twin(S[i].halfedge) >= 0 ? Mesh<K>::face_of(mesh.twin(S[i].halfedge)) : -1}) {
       if (g < 0) continue;
-      const auto ba = bary_of(cm, g, A), bb = bary_of(cm, g, B);
+      const auto ba = bary_in(cm, g, A), bb = bary_in(cm, g, B);
       if (std::min({ba[0], ba[1], ba[2], bb[0], bb[1], bb[2]}) > -1e-9) f = g;
     }
     REQUIRE(f >= 0);
@@ -397,7 +377,7 @@ void compare_with_cgal(const RawMesh& raw, const std::array<InputNumber, 3>& p, 
     for (int k = 0; k < n; ++k) {
       const double tau = (k + 0.5) / n;
       const check_detail::V3 x = A + tau * (B - A);
-      samples.push_back({f, bary_of(cm, f, x), x, arclength + tau * len});
+      samples.push_back({f, bary_in(cm, f, x), x, arclength + tau * len});
     }
     arclength += len;
   }

@@ -8,7 +8,10 @@
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
 #include "output/tiling_json.h"
+#include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
+#include "windows/windows.h"
+#include "output/window_svg.h"
 
 #include <CLI/CLI.hpp>
 
@@ -88,6 +91,29 @@ std::array<ss::InputNumber, 3> bounding_box_centre(const ss::RawMesh& raw) {
   return out;
 }
 
+nlohmann::json degeneracy_json(const ss::DegeneracyLog& log, std::map<std::string, long>& by_kind) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& e : log.events()) {
+    out.push_back({{"kind", std::string(ss::to_string(e.kind))},
+                   {"vertices", e.vertices},
+                   {"faces", e.faces},
+                   {"decision", e.decision}});
+    ++by_kind[std::string(ss::to_string(e.kind))];
+  }
+  return out;
+}
+
+// The counters every command reports: degenerate events, and how hard the exact kernel had
+// to work (signs its double filter could not decide, settled by MPFR intervals, and of
+// those the exact zeros proved by CORE).
+template <ss::Kernel K>
+void add_run_stats(nlohmann::json& stats, const ss::DegeneracyLog& log, const std::map<std::string, long>& by_kind) {
+  stats["degenerate_events"] = log.size();
+  stats["degenerate_events_by_kind"] = by_kind;
+  stats["exact_refined_signs"] = K::is_exact ? ss::ExactReal::refined_signs() : 0;
+  stats["exact_core_signs"] = K::is_exact ? ss::ExactReal::core_signs() : 0;
+}
+
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -115,15 +141,8 @@ int run_walk(const WalkArgs& args) {
   const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json degeneracies = nlohmann::json::array();
   std::map<std::string, long> by_kind;
-  for (const auto& e : log.events()) {
-    degeneracies.push_back({{"kind", std::string(ss::to_string(e.kind))},
-                            {"vertices", e.vertices},
-                            {"faces", e.faces},
-                            {"decision", e.decision}});
-    ++by_kind[std::string(ss::to_string(e.kind))];
-  }
+  const nlohmann::json degeneracies = degeneracy_json(log, by_kind);
   const auto& user = walk.curve.points[walk.user_index];
   nlohmann::json doc = {
       {"format", ss::kTilingFormat},
@@ -144,14 +163,9 @@ int run_walk(const WalkArgs& args) {
        {{"seconds", seconds},
         {"steps", walk.stats.steps},
         {"edge_crossings", walk.stats.edge_crossings},
-        {"vertices_crossed", walk.stats.vertices_crossed},
-        {"degenerate_events", log.size()},
-        {"degenerate_events_by_kind", by_kind},
-        // How hard the exact kernel had to work: signs its double filter could not decide
-        // (settled by MPFR intervals) and, of those, exact zeros proved by CORE.
-        {"exact_refined_signs", K::is_exact ? ss::ExactReal::refined_signs() : 0},
-        {"exact_core_signs", K::is_exact ? ss::ExactReal::core_signs() : 0}}},
+        {"vertices_crossed", walk.stats.vertices_crossed}}},
       {"degeneracies", degeneracies}};
+  add_run_stats<K>(doc["stats"], log, by_kind);
 
   const std::string obj = ss::sibling_path(args.output, ".obj");
   ss::write_json_file(args.output, doc);
@@ -168,6 +182,147 @@ int run_walk(const WalkArgs& args) {
             << walk.snap_distance << ") along " << triple_text(walk.direction) << ", " << log.size()
             << " degenerate events, " << seconds << " s\n"
             << "wrote " << args.output << " and " << obj << "\n";
+  return 0;
+}
+
+
+struct BoundArgs {
+  std::string mesh;
+  std::string point, direction;
+  std::string width = "0.1";
+  int side = 1;
+  std::string kernel = "double";
+  std::string output = "bound.json";
+  int svg_face = -1;
+  int svg_rings = 6;
+  bool triangulate = false;
+};
+
+ss::InputNumber parse_width(const std::string& text) {
+  const auto value = ss::parse_decimal(text);
+  if (!value || value->exact <= 0) throw ss::InputError("--width '" + text + "' must be a positive decimal number");
+  return *value;
+}
+
+template <ss::Kernel K>
+int run_bound(const BoundArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::string> notes;
+  std::string mesh_file = args.mesh;
+  ss::RawMesh raw = args.mesh.empty() ? default_mesh(args.output, mesh_file) : ss::read_mesh(args.mesh);
+  ss::ValidationOptions validation;
+  validation.triangulate_polygons = args.triangulate;
+  ss::Topology topology = ss::build_disk_topology(raw, validation, &notes);
+  for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
+  if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
+  const ss::InputNumber width = parse_width(args.width);
+  const auto point = args.point.empty() ? bounding_box_centre(raw) : parse_triple(args.point, "--point");
+  const auto direction = args.direction.empty() ? parse_triple("1,0,0", "--direction")
+                                                : parse_triple(args.direction, "--direction");
+  const ss::Mesh<K> mesh(std::move(raw), std::move(topology));
+  const typename K::FT delta = K::from_input(width);
+
+  ss::DegeneracyLog log;
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
+  const auto t1 = std::chrono::steady_clock::now();
+  ss::WindowStats wstats;
+  const ss::WindowPropagation<K> windows = ss::propagate_from_source(mesh, walk.curve, args.side, delta, log, wstats);
+  const auto t2 = std::chrono::steady_clock::now();
+  const ss::UpperBound<K> bound = ss::trace_upper_bound(mesh, windows, walk.curve, args.side, delta, log);
+  const auto t3 = std::chrono::steady_clock::now();
+  auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+
+  nlohmann::json upper = nlohmann::json::array();
+  std::vector<std::vector<std::array<double, 3>>> lines{ss::polyline_xyz(walk.curve)};
+  std::vector<std::string> names{"source_geodesic"};
+  for (size_t c = 0; c < bound.polylines.size(); ++c) {
+    std::vector<std::array<double, 3>> line;
+    for (const auto& p : bound.polylines[c]) {
+      nlohmann::json j = ss::point_json(mesh, p.point);
+      j["component"] = c;
+      j["completion"] = p.completion;
+      upper.push_back(std::move(j));
+      line.push_back(p.point.xyz.to_double());
+    }
+    lines.push_back(std::move(line));
+    names.push_back("upper_bound_" + std::to_string(c));
+  }
+  nlohmann::json corners = nlohmann::json::array();
+  auto unit = [](const ss::Vec3<K>& v) {
+    auto d = v.to_double();
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    return nlohmann::json::array({d[0] / n, d[1] / n, d[2] / n});
+  };
+  for (const auto& c : bound.convex_corners) {
+    corners.push_back({{"point", ss::point_json(mesh, c.point)},
+                       {"component", c.component},
+                       {"index", c.index},
+                       {"cone", nlohmann::json::array({unit(c.incoming), unit(c.outgoing)})},
+                       {"cone_angle", c.cone_angle}});
+  }
+  std::map<std::string, long> by_kind;
+  nlohmann::json degeneracies = degeneracy_json(log, by_kind);
+  const bool found = bound.status == ss::UpperBoundStatus::found;
+  nlohmann::json doc = {
+      {"format", "straightstrip.bound.v1"},
+      {"mesh", ss::mesh_json(mesh, mesh_file)},
+      {"parameters",
+       {{"width", width.nearest},
+        {"point", triple_json(point)},
+        {"direction", triple_json(direction)},
+        {"side", args.side},
+        {"kernel", std::string(K::name)}}},
+      {"source", ss::curve_json(mesh, 0, nullptr, 0, walk.curve)},
+      {"status", found ? "found" : "reaches_boundary_everywhere"},
+      {"upper_bound", upper},
+      {"convex_corners", corners},
+      {"stats",
+       {{"seconds", secs(t0, t3)},
+        {"seconds_walk", secs(t0, t1)},
+        {"seconds_windows", secs(t1, t2)},
+        {"seconds_upper_bound", secs(t2, t3)},
+        {"windows", wstats.windows_created},
+        {"splits", wstats.splits},
+        {"spherical_splits", wstats.spherical_splits},
+        {"pseudo_sources", wstats.pseudo_sources},
+        {"faces_visited", wstats.faces_visited},
+        {"peak_windows", wstats.peak_windows},
+        {"peak_window_bytes", wstats.peak_windows * sizeof(ss::Window<K>)},
+        {"upper_bound_pieces", bound.stats.pieces},
+        {"upper_bound_chords", bound.stats.chords},
+        {"upper_bound_envelope_switches", bound.stats.envelope_switches},
+        {"upper_bound_completion_points", bound.stats.completion_points},
+        {"upper_bound_components", bound.components.size()},
+        {"upper_bound_gaps", bound.stats.gaps},
+        {"convex_corners", bound.convex_corners.size()}}},
+      {"degeneracies", degeneracies}};
+  add_run_stats<K>(doc["stats"], log, by_kind);
+
+  const std::string obj = ss::sibling_path(args.output, ".obj");
+  const std::string svg = ss::sibling_path(args.output, ".svg");
+  ss::write_json_file(args.output, doc);
+  try {
+    ss::write_polylines_obj(obj, lines, names);
+    ss::WindowSvgOptions svg_options;
+    svg_options.centre_face = args.svg_face;
+    svg_options.rings = args.svg_rings;
+    ss::write_windows_svg(svg, mesh, windows, walk.curve, bound, svg_options);
+  } catch (...) {
+    std::filesystem::remove(args.output);  // no partial output
+    std::filesystem::remove(obj);
+    throw;
+  }
+  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces\n"
+            << "upper bound (" << K::name << " kernel, width " << width.nearest << ", side " << args.side << "): ";
+  if (found) {
+    std::cout << bound.polylines.size() << " component(s), " << upper.size() << " points, "
+              << bound.convex_corners.size() << " convex corners";
+  } else {
+    std::cout << "none: R reaches the mesh boundary everywhere on this side (the side is finished)";
+  }
+  std::cout << "; " << wstats.windows_created << " windows, " << wstats.pseudo_sources << " pseudo-sources, "
+            << secs(t0, t3) << " s\n"
+            << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
   return 0;
 }
 
@@ -219,6 +374,23 @@ int main(int argc, char** argv) {
   walk->add_flag("--triangulate", wa.triangulate, "Split polygons into triangle fans instead of refusing them");
   walk->add_option("--max-steps", wa.max_steps, "Step bound for the walk (default 16*faces+64)");
 
+  // bound
+  auto* bound = app.add_subcommand("bound", "Windows from the source geodesic and its upper bound U on one side "
+                                            "(thesis 3.2, ch. 4)");
+  BoundArgs ba;
+  bound->add_option("mesh", ba.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  bound->add_option("--point", ba.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
+  bound->add_option("--direction", ba.direction, "Direction x,y,z; default: 1,0,0");
+  bound->add_option("--width", ba.width, "Material width delta (read exactly)")->capture_default_str();
+  bound->add_option("--side", ba.side, "Side: 1 (left of the direction) or -1")->capture_default_str();
+  bound->add_option("--kernel", ba.kernel, "Arithmetic: double or exact")
+      ->check(CLI::IsMember({"double", "exact"}))
+      ->capture_default_str();
+  bound->add_option("-o,--output", ba.output, "Output JSON (OBJ and SVG written beside it)")->capture_default_str();
+  bound->add_option("--svg-face", ba.svg_face, "Centre face of the SVG of unfolded windows (default: first convex corner)");
+  bound->add_option("--svg-rings", ba.svg_rings, "Faces unfolded around it, in edge steps")->capture_default_str();
+  bound->add_flag("--triangulate", ba.triangulate, "Split polygons into triangle fans instead of refusing them");
+
   // check
   auto* check = app.add_subcommand(
       "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
@@ -259,6 +431,9 @@ int main(int argc, char** argv) {
     }
     if (*check)
       return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr, check_options);
+    if (*bound) {
+      return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);
+    }
     if (*walk) {
       return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
     }

@@ -631,12 +631,31 @@ SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<In
   return result;
 }
 
+template <Kernel K>
+Polyline<K> walk_to_boundary(const Mesh<K>& mesh, const SurfacePoint<K>& start, int face, const Vec3<K>& direction,
+                             DegeneracyLog& log, const WalkOptions& options) {
+  WalkState<K> state{face, start.xyz, start.kind, -1, direction, start.xyz};
+  if (start.kind == PointKind::vertex) state.element = start.vertex;
+  if (start.kind == PointKind::edge)
+    state.element = Mesh<K>::face_of(start.halfedge) == face ? start.halfedge : mesh.twin(start.halfedge);
+  SelfIntersectionGuard<K> guard(mesh);
+  if (start.kind == PointKind::vertex) guard.visit_vertex(start.vertex);
+  const long max_steps = options.max_steps > 0 ? options.max_steps : 16L * mesh.num_faces() + 64;
+  Polyline<K> out;
+  out.points.push_back(start);
+  WalkStats stats;
+  half_walk(mesh, state, +1, guard, out.points, stats, max_steps, log);
+  return out;
+}
+
 #define STRAIGHTSTRIP_INSTANTIATE_WALK(K)                                                                   \
   template SnappedPoint<K> snap_to_mesh<K>(const Mesh<K>&, const std::array<InputNumber, 3>&, DegeneracyLog&); \
   template Ray<K> straightest_exit<K>(const Mesh<K>&, int, const Ray<K>&, DegeneracyLog&);                   \
   template SourceGeodesic<K> trace_source_geodesic<K>(const Mesh<K>&, const std::array<InputNumber, 3>&,     \
                                                       const std::array<InputNumber, 3>&, DegeneracyLog&,     \
-                                                      const WalkOptions&);
+                                                      const WalkOptions&);                                    \
+  template Polyline<K> walk_to_boundary<K>(const Mesh<K>&, const SurfacePoint<K>&, int, const Vec3<K>&,          \
+                                           DegeneracyLog&, const WalkOptions&);
 STRAIGHTSTRIP_INSTANTIATE_WALK(DoubleKernel)
 STRAIGHTSTRIP_INSTANTIATE_WALK(ExactKernel)
 

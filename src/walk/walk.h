@@ -84,4 +84,12 @@ SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<In
                                         const std::array<InputNumber, 3>& direction,
                                         DegeneracyLog& log, const WalkOptions& options = {});
 
+// Walks straightest from `start` along `direction` (a tangent vector of `face`, a face holding
+// `start`, pointing into it) until the boundary. The polyline begins with `start`. Used for
+// the boundary completion of the upper bound and for tracing candidate directions. Throws
+// WalkError as trace_source_geodesic does.
+template <Kernel K>
+Polyline<K> walk_to_boundary(const Mesh<K>& mesh, const SurfacePoint<K>& start, int face, const Vec3<K>& direction,
+                             DegeneracyLog& log, const WalkOptions& options = {});
+
 }  // namespace straightstrip

@@ -4,6 +4,8 @@
 #include "kernel/exact_kernel.h"
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -32,6 +34,7 @@ struct WindowPropagation<K>::Impl {
     FT sigma;
     int window;
     Key order;
+    std::pair<int, std::int64_t> ray_base{0, -1};  // see vertex_ray
   };
   struct Emitted {
     int face;
@@ -57,6 +60,7 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
+  std::int64_t outer_rays[2] = {-1, -1};
 
   Impl(WindowPropagation<K>& o, const Mesh<K>& m, int s, const FT& d, DegeneracyLog& l, WindowStats& st)
       : out(o), mesh(m), side(s), delta(d), delta_d(K::to_double(d)), log(l), stats(st) {}
@@ -147,8 +151,17 @@ struct WindowPropagation<K>::Impl {
   // single point.
   // `skip` masks constraints already accounted for by the caller, who may also narrow the
   // edge to [lo, hi] beforehand.
-  std::optional<std::pair<FT, FT>> clip(const Window<K>& w, int e, FT lo = FT(0), FT hi = FT(1),
-                                        bool lo_set = false, bool hi_set = false, unsigned skip = 0) const {
+  // Where each end of a clipped interval comes from: a constraint 0, 1, 2 of the window, the
+  // end of the edge (kEdgeEnd), or the S point j (kSourcePoint − j) for the caller's bound.
+  static constexpr int kEdgeEnd = -1;
+  static constexpr int kSourcePoint = -10;
+  struct Clipped {
+    FT lo, hi;
+    int lo_from = kEdgeEnd, hi_from = kEdgeEnd;
+  };
+  std::optional<Clipped> clip(const Window<K>& w, int e, FT lo = FT(0), FT hi = FT(1), bool lo_set = false,
+                              bool hi_set = false, unsigned skip = 0, int given_from = kEdgeEnd) const {
+    int lo_from = lo_set ? given_from : kEdgeEnd, hi_from = hi_set ? given_from : kEdgeEnd;
     const V& u = mesh.point(mesh.source(e));
     const V& x = mesh.point(mesh.target(e));
     FT gu[3], gx[3];
@@ -165,15 +178,42 @@ struct WindowPropagation<K>::Impl {
       // could recognise later).
       const FT t = su == Sign::zero ? FT(0) : sx == Sign::zero ? FT(1) : FT(gu[i] / (gu[i] - gx[i]));
       if (su == Sign::negative) {
-        if (!lo_set || sg(t - lo, [] { return 1.0; }) == Sign::positive) lo = t;
+        if (!lo_set || sg(t - lo, [] { return 1.0; }) == Sign::positive) lo = t, lo_from = i;
         lo_set = true;
       } else {
-        if (!hi_set || sg(t - hi, [] { return 1.0; }) == Sign::negative) hi = t;
+        if (!hi_set || sg(t - hi, [] { return 1.0; }) == Sign::negative) hi = t, hi_from = i;
         hi_set = true;
       }
     }
     if (sg(hi - lo, [] { return 1.0; }) != Sign::positive) return std::nullopt;
-    return std::make_pair(lo, hi);
+    return Clipped{lo, hi, lo_from, hi_from};
+  }
+
+  // --- ray identities ---------------------------------------------------------------------------
+  // Boundary rays that are one line get one id (see Window::ray_id). Keys: (tag, a, b, c).
+  using RayKey = std::tuple<int, long, long, int>;
+  std::map<RayKey, std::int64_t> ray_ids;
+  std::int64_t ray_id(const RayKey& key) {
+    auto it = ray_ids.find(key);
+    if (it != ray_ids.end()) return it->second;
+    const std::int64_t id = static_cast<std::int64_t>(ray_ids.size());
+    ray_ids.emplace(key, id);
+    return id;
+  }
+  std::int64_t fresh_ray() { return ray_id({9, static_cast<long>(ray_ids.size()), 0, 0}); }
+  bool non_flat_interior(int v) const { return !mesh.is_boundary_vertex(v) && mesh.kind(v) != VertexKind::flat; }
+  // The perpendicular to S at its point j, as a boundary of segment `segment`'s strip: one line
+  // for both segments unless S bends at a non-flat vertex there.
+  std::int64_t perpendicular_ray(int j, int segment) {
+    const SurfacePoint<K>& X = (*source)[static_cast<size_t>(j)];
+    const bool bends = X.kind == PointKind::vertex && non_flat_interior(X.vertex);
+    return ray_id({2, j, bends ? segment : -1, 0});
+  }
+  // A ray from vertex x, beside it on side `lr` (0 left of x, 1 right), given where the
+  // window's split there started (`base_tag` 0: a window id, 1: a ray id).
+  std::int64_t vertex_ray(int x, int base_tag, std::int64_t base, int lr) {
+    if (!non_flat_interior(x)) lr = 2;  // flat: both sides continue on one line
+    return ray_id({3 + base_tag, x, static_cast<long>(base), lr});
   }
 
   // --- window creation --------------------------------------------------------------------
@@ -192,9 +232,29 @@ struct WindowPropagation<K>::Impl {
   }
 
   // The window that w's part [lo, hi] of edge e (of w's face) becomes in the twin face.
-  void through_edge(const Window<K>& w, int e, const FT& lo, const FT& hi, Key order) {
+  void through_edge(const Window<K>& w, int e, const Clipped& piece, Key order) {
+    const FT& lo = piece.lo;
+    const FT& hi = piece.hi;
     const int k = mesh.twin(e);
     Window<K> c;
+    // The child's ray 0 starts at the interval's hi end (seen from the twin, parameters run
+    // backwards), ray 1 at its lo end.
+    auto id_for = [&](int from, const FT& t, int lr) -> std::int64_t {
+      int x = -1;
+      if (sg(t, [] { return 1.0; }) == Sign::zero) x = mesh.source(e);
+      else if (sg(t - FT(1), [] { return 1.0; }) == Sign::zero) x = mesh.target(e);
+      if (x >= 0 && non_flat_interior(x)) {
+        // Exactly at a non-flat vertex: the two sides go on as different lines.
+        return from == 0 || from == 1 ? vertex_ray(x, 1, w.ray_id[from], lr) : vertex_ray(x, 0, w.id, lr);
+      }
+      if (from == 0 || from == 1) return w.ray_id[from];
+      if (from <= kSourcePoint) return perpendicular_ray(kSourcePoint - from, w.segment);
+      if (x >= 0) return vertex_ray(x, 0, w.id, 2);
+      return fresh_ray();
+    };
+    c.ray_id[0] = id_for(piece.hi_from, hi, 1);
+    c.ray_id[1] = id_for(piece.lo_from, lo, 0);
+    c.dominated = w.dominated;
     c.parent = w.id;
     c.kind = w.kind;
     c.origin = WindowOrigin::through_edge;
@@ -206,6 +266,7 @@ struct WindowPropagation<K>::Impl {
     c.inv_norm = w.inv_norm;
     c.sigma = w.sigma;
     c.pseudo_source = w.pseudo_source;
+    c.source_event = w.source_event;
     c.segment = w.segment;
     c.base[0] = point_on(k, c.b0);
     c.base[1] = point_on(k, c.b1);
@@ -227,18 +288,41 @@ struct WindowPropagation<K>::Impl {
     return k;
   }
 
-  // A vertex x of w's face inside w's closed cone (exactly on a ray: logged).
-  void reach_vertex(const Window<K>& w, int x, const Sign s[3], Key order) {
+  // A vertex x of w's face inside w's closed cone (exactly on a ray: logged). Returns
+  // whether it is a spherical split (the windows on its two sides overlap beyond it).
+  bool reach_vertex(const Window<K>& w, int x, const Sign s[3], Key order) {
     if (s[0] == Sign::zero || s[1] == Sign::zero) {
       log.record({DegeneracyKind::window_edge_through_vertex, {x}, {w.face},
                   "a window boundary passes exactly through the vertex: taken as reached (closed window)"});
     }
-    if (mesh.is_boundary_vertex(x)) return;
-    if (!within_delta(w, mesh.point(x))) return;
+    if (mesh.is_boundary_vertex(x)) return false;
+    if (!within_delta(w, mesh.point(x))) return false;
     ++stats.splits;
-    if (mesh.kind(x) == VertexKind::flat) return;  // the split halves continue straight
+    if (mesh.kind(x) == VertexKind::flat) return false;  // the split halves continue straight
+    note_vertex(order, mesh.kind(x));
     V incoming = w.kind == WindowKind::linear ? w.axis : V(mesh.point(x) - w.source_point);
-    queue_event({x, w.face, incoming, distance_in(w, mesh.point(x)), w.id, std::move(order)});
+    // Exactly on ray 0: the neighbour on the left has it on its ray 1 and emits it; emitting
+    // from both would lay the same cone twice.
+    // (S's two end perpendiculars have no neighbour beyond them.)
+    if (s[0] == Sign::zero && s[1] != Sign::zero && w.ray_id[0] != outer_rays[0] && w.ray_id[0] != outer_rays[1])
+      return mesh.kind(x) == VertexKind::spherical;
+    VertexEvent ev{x, w.face, incoming, distance_in(w, mesh.point(x)), w.id, std::move(order)};
+    if (s[0] == Sign::zero || s[1] == Sign::zero) ev.ray_base = {1, w.ray_id[s[0] == Sign::zero ? 0 : 1]};
+    else ev.ray_base = {0, w.id};
+    queue_event(std::move(ev));
+    return mesh.kind(x) == VertexKind::spherical;
+  }
+  // A spherical vertex reached (its event's key): beyond it the windows on its two sides
+  // overlap (WindowPropagation::spherical_split_keys).
+  // A non-flat vertex reached (its event's key): beyond it the windows on its two sides
+  // unfold differently, and beyond a spherical one they overlap
+  // (WindowPropagation::non_flat_keys, spherical_split_keys).
+  void note_vertex(const Key& key, VertexKind kind) {
+    if (kind == VertexKind::flat || kind == VertexKind::boundary) return;
+    out.non_flat_keys_.push_back(key);
+    if (kind != VertexKind::spherical) return;
+    ++stats.spherical_splits;
+    out.spherical_keys_.push_back(key);
   }
 
   void queue_event(VertexEvent ev) {
@@ -286,9 +370,11 @@ struct WindowPropagation<K>::Impl {
   // Emits the pseudo-source at c with distance sigma: sector windows in the faces round c
   // from ray `from` counter-clockwise to ray `to`, and the vertices at the far ends of the
   // edges strictly inside that cone (reached along those edges).
-  void emit_fan(int c, const FT& sigma, const FanRay& from, const FanRay& to, int parent, const Key& order) {
+  void emit_fan(int c, const FT& sigma, const FanRay& from, const FanRay& to, int parent, const Key& order,
+                int source_vertex_index, std::int64_t left_ray, std::int64_t right_ray) {
     ++stats.pseudo_sources;
     out.pseudo_sources_.push_back({c, sigma, parent, mesh.kind(c)});
+    const int event = static_cast<int>(out.pseudo_sources_.size()) - 1;
     if (from.along_first || from.along_second || to.along_first || to.along_second) {
       log.record({DegeneracyKind::window_edge_through_vertex, {c}, {Mesh<K>::face_of(from.halfedge)},
                   "a pseudo-source cone boundary runs exactly along a mesh edge: the edge's far vertex is reached"});
@@ -338,6 +424,8 @@ struct WindowPropagation<K>::Impl {
     // Order: left to right seen from c looking out, that is clockwise: reverse the list.
     int rank = 0;
     const int np = static_cast<int>(pieces.size());
+    std::vector<int> made;
+    std::int64_t edge_ray = left_ray;  // the ray between the last window made and the next
     auto reach_along = [&](int x, int face, int rank_x) {
       if (x < 0 || mesh.is_boundary_vertex(x)) return;
       const V r = mesh.point(x) - mesh.point(c);
@@ -348,8 +436,12 @@ struct WindowPropagation<K>::Impl {
         return;
       ++stats.splits;
       if (mesh.kind(x) == VertexKind::flat) return;
-      queue_event({x, face, r, sigma + K::sqrt(dot<K>(r, r)), parent, child_key(order, rank_x)});
+      VertexEvent ev{x, face, r, sigma + K::sqrt(dot<K>(r, r)), parent, child_key(order, rank_x)};
+      ev.ray_base = {1, edge_ray};
+      queue_event(std::move(ev));
+      note_vertex(child_key(order, rank_x), mesh.kind(x));
     };
+    const bool dominated = (parent >= 0 && out.windows_[parent].dominated) || mesh.kind(c) == VertexKind::spherical;
     for (int i = np - 1; i >= 0; --i) {
       const Piece& pc = pieces[i];
       reach_along(pc.reached, Mesh<K>::face_of(pc.k), rank++);
@@ -371,9 +463,14 @@ struct WindowPropagation<K>::Impl {
       w.source_point = mesh.point(c);
       w.sigma = sigma;
       w.pseudo_source = c;
-      w.segment = parent >= 0 ? out.windows_[parent].segment : -1;
+      w.source_event = event;
+      w.segment = parent >= 0 ? out.windows_[parent].segment : source_vertex_index;
       w.order = child_key(order, rank++);
-      add(std::move(w));
+      w.ray_id[0] = edge_ray;
+      w.ray_id[1] = i == 0 ? right_ray : fresh_ray();
+      edge_ray = w.ray_id[1];
+      w.dominated = dominated;
+      made.push_back(add(std::move(w)));
     }
     reach_along(edge_vertex_before, Mesh<K>::face_of(from.halfedge), rank++);
   }
@@ -384,13 +481,15 @@ struct WindowPropagation<K>::Impl {
     const FanRay cw = carry_round(ev.vertex, ev.face, ev.incoming, -1);
     // In angle φ from the backward ray, counter-clockwise: ccw is at π, cw at Θ − π.
     if (kind == VertexKind::saddle) {
-      emit_fan(ev.vertex, ev.sigma, ccw, cw, ev.window, ev.order);
+      emit_fan(ev.vertex, ev.sigma, ccw, cw, ev.window, ev.order, -1,
+               vertex_ray(ev.vertex, ev.ray_base.first, ev.ray_base.second, 0),
+               vertex_ray(ev.vertex, ev.ray_base.first, ev.ray_base.second, 1));
     } else {
       if (compare(mesh.total_turn(ev.vertex), Turn<K>::half()) != Sign::positive) {
         throw std::logic_error("window propagation: spherical vertex " + std::to_string(ev.vertex) +
                                " has total angle at most π, which this implementation does not handle");
       }
-      emit_fan(ev.vertex, ev.sigma, cw, ccw, ev.window, ev.order);
+      emit_fan(ev.vertex, ev.sigma, cw, ccw, ev.window, ev.order, -1, fresh_ray(), fresh_ray());
     }
   }
 
@@ -402,8 +501,23 @@ struct WindowPropagation<K>::Impl {
     struct Item {
       bool is_vertex;
       int element;  // halfedge of f, or vertex
-      double position;  // left-to-right position, for source segments only
+      int chain = 0;  // clockwise index round f, to break ties
     };
+    // The part of edge e inside w (nullopt: none, or e lies on S's line and carries nothing).
+    auto edge_piece = [&](int e) -> std::optional<Clipped> {
+      if (w.origin == WindowOrigin::source_segment) {
+        FT g[3];
+        constraints(w, mesh.point(mesh.source(e)), g);
+        const Sign a = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.source(e))); });
+        constraints(w, mesh.point(mesh.target(e)), g);
+        const Sign b = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.target(e))); });
+        if (a == Sign::zero && b == Sign::zero) return std::nullopt;
+        std::optional<Clipped> piece;
+        if (through_source_point(w, e, piece)) return piece;
+      }
+      return clip(w, e);
+    };
+    std::optional<Clipped> pieces[3];
     std::vector<Item> items;
     if (w.origin == WindowOrigin::through_edge) {
       const int h = w.halfedge;
@@ -412,59 +526,74 @@ struct WindowPropagation<K>::Impl {
     } else if (w.origin == WindowOrigin::fan_sector) {
       items = {{false, Mesh<K>::next(mesh.halfedge_from(f, w.pseudo_source)), 0}};
     } else {
-      // A strip of S: every edge and vertex of f, sorted left to right across the strip
-      // (projection on base0 → base1; an ordering only, in double).
-      const auto b0 = w.base[0].to_double(), b1 = w.base[1].to_double();
-      const double ax = b1[0] - b0[0], ay = b1[1] - b0[1], az = b1[2] - b0[2];
-      auto pos = [&](const V& x) {
-        const auto p = x.to_double();
-        return (p[0] - b0[0]) * ax + (p[1] - b0[1]) * ay + (p[2] - b0[2]) * az;
-      };
+      // A strip of S: every edge and vertex of f, sorted left to right across the strip, i.e.
+      // by the exact position along base0 → base1 of the vertex, or of the middle of the
+      // edge's part inside the strip (the edge's own middle can lie beyond a vertex that the
+      // part inside the strip precedes); ties in clockwise order round f.
+      const V along = w.base[1] - w.base[0];
+      std::vector<FT> position;
       for (int i = 0; i < 3; ++i) {
         const int e = 3 * f + i;
-        const V mid = FT(1) / FT(2) * (mesh.point(mesh.source(e)) + mesh.point(mesh.target(e)));
-        items.push_back({false, e, pos(mid)});
-        items.push_back({true, mesh.source(e), pos(mesh.point(mesh.source(e)))});
+        pieces[i] = edge_piece(e);
+        const V mid = pieces[i] ? FT(1) / FT(2) * (point_on(e, pieces[i]->lo) + point_on(e, pieces[i]->hi))
+                                : FT(1) / FT(2) * (mesh.point(mesh.source(e)) + mesh.point(mesh.target(e)));
+        items.push_back({false, e, -2 * i});
+        position.push_back(dot<K>(mid - w.base[0], along));
+        items.push_back({true, mesh.source(e), -2 * i + 1});
+        position.push_back(dot<K>(mesh.point(mesh.source(e)) - w.base[0], along));
       }
-      std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.position < b.position; });
+      std::vector<size_t> index{0, 1, 2, 3, 4, 5};
+      const double scale = along.approx_norm() * (along.approx_norm() + 1.0);
+      std::stable_sort(index.begin(), index.end(), [&](size_t a, size_t b) {
+        const Sign c = sg(position[a] - position[b], [&] { return scale; });
+        return c == Sign::zero ? items[a].chain < items[b].chain : c == Sign::negative;
+      });
+      std::vector<Item> sorted;
+      for (size_t k : index) sorted.push_back(items[k]);
+      items = std::move(sorted);
+    }
+    struct Child {
+      int e;
+      Clipped piece;
+      Key order;
+    };
+    std::vector<Child> children;
+    if (w.origin == WindowOrigin::through_edge) {
+      // A ray starting exactly at an end of the entry edge passes through that corner.
+      const int k = w.halfedge - 3 * f;
+      if (sg(w.b0, [] { return 1.0; }) == Sign::zero) out.windows_[id].ray_vertices[0] |= static_cast<std::uint8_t>(1u << k);
+      if (sg(w.b1 - FT(1), [] { return 1.0; }) == Sign::zero)
+        out.windows_[id].ray_vertices[1] |= static_cast<std::uint8_t>(1u << ((k + 1) % 3));
     }
     int rank = 0;
-    for (const Item& it : items) {
+    for (size_t item = 0; item < items.size(); ++item) {
+      const Item& it = items[item];
       if (it.is_vertex) {
         Sign s[3];
         const int n = constraint_signs(w, mesh.point(it.element), s);
         bool in = true;
         for (int i = 0; i < n; ++i) in = in && s[i] != Sign::negative;
         if (n == 3 && s[2] == Sign::zero) in = false;  // on S's own line: a vertex of S, done apart
+        for (int r = 0; r < 2; ++r) {
+          if (s[r] != Sign::zero) continue;
+          for (int k = 0; k < 3; ++k)
+            if (mesh.face(f)[k] == it.element) out.windows_[id].ray_vertices[r] |= static_cast<std::uint8_t>(1u << k);
+        }
         if (in) reach_vertex(w, it.element, s, child_key(w.order, rank));
         ++rank;
         continue;
       }
+      out.windows_[id].edge_rank[static_cast<size_t>(it.element - 3 * f)] = rank;
       const int e = it.element;
-      if (w.origin == WindowOrigin::source_segment) {
-        // An edge on S's line carries nothing to the far side.
-        FT g[3];
-        constraints(w, mesh.point(mesh.source(e)), g);
-        const Sign a = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.source(e))); });
-        constraints(w, mesh.point(mesh.target(e)), g);
-        const Sign b = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.target(e))); });
-        if (a == Sign::zero && b == Sign::zero) {
-          ++rank;
-          continue;
-        }
-      }
-      std::optional<std::pair<FT, FT>> piece;
-      if (w.origin == WindowOrigin::source_segment && through_source_point(w, e, piece)) {
-        // clipped by the caller's special case
-      } else {
-        piece = clip(w, e);
-      }
-      if (piece && mesh.twin(e) >= 0 &&
-          segment_within_delta(w, point_on(e, piece->first), point_on(e, piece->second))) {
-        through_edge(w, e, piece->first, piece->second, child_key(w.order, rank));
+      // (An edge on S's line carries nothing to the far side.)
+      const std::optional<Clipped> piece =
+          w.origin == WindowOrigin::source_segment ? pieces[e - 3 * f] : edge_piece(e);
+      if (piece && mesh.twin(e) >= 0 && segment_within_delta(w, point_on(e, piece->lo), point_on(e, piece->hi))) {
+        children.push_back({e, *piece, child_key(w.order, rank)});
       }
       ++rank;
     }
+    for (Child& c : children) through_edge(w, c.e, c.piece, std::move(c.order));
   }
 
   // A strip's edge through one of its own segment's end points X (an S point inside the
@@ -473,7 +602,7 @@ struct WindowPropagation<K>::Impl {
   // would be a costly exact-zero test on a long chain): the front half of the edge is kept
   // if X's ray lets it in, and then clipped by the other ray. Returns false when no S point
   // of the segment lies inside e.
-  bool through_source_point(const Window<K>& w, int e, std::optional<std::pair<FT, FT>>& piece) const {
+  bool through_source_point(const Window<K>& w, int e, std::optional<Clipped>& piece) const {
     for (int end = 0; end < 2; ++end) {
       const SurfacePoint<K>& X = (*source)[static_cast<size_t>(w.segment + end)];
       if (X.kind != PointKind::edge) continue;
@@ -499,7 +628,8 @@ struct WindowPropagation<K>::Impl {
         return true;
       }
       const unsigned skip = (1u << ray) | (1u << 2);
-      piece = front_at_u ? clip(w, e, FT(0), tau, false, true, skip) : clip(w, e, tau, FT(1), true, false, skip);
+      const int from = kSourcePoint - (w.segment + end);
+      piece = front_at_u ? clip(w, e, FT(0), tau, false, true, skip, from) : clip(w, e, tau, FT(1), true, false, skip, from);
       return true;
     }
     return false;
@@ -553,6 +683,10 @@ struct WindowPropagation<K>::Impl {
     std::vector<int> seg_face(std::max(n, 0), -1);
     auto strip_key = [&](int i) { return Key{side > 0 ? 2 * i : 2 * (n - 1 - i)}; };
     auto vertex_key = [&](int j) { return Key{side > 0 ? 2 * j - 1 : 2 * (n - 1 - j) + 1}; };
+    if (n > 0) {
+      outer_rays[0] = perpendicular_ray(0, 0);
+      outer_rays[1] = perpendicular_ray(n, n - 1);
+    }
     for (int i = 0; i < n; ++i) {
       const V d = P[i + 1].xyz - P[i].xyz;
       if (sg(dot<K>(d, d), [&] { return d.approx_norm() * d.approx_norm() + 1e-300; }) == Sign::zero) continue;
@@ -571,6 +705,8 @@ struct WindowPropagation<K>::Impl {
       w.dir[1] = w.axis;
       w.segment = i;
       w.order = strip_key(i);
+      w.ray_id[0] = perpendicular_ray(side > 0 ? i : i + 1, i);
+      w.ray_id[1] = perpendicular_ray(side > 0 ? i + 1 : i, i);
       add(std::move(w));
     }
     // Interior vertices of S: the gap (saddle) or overlap (spherical) between the
@@ -581,6 +717,7 @@ struct WindowPropagation<K>::Impl {
       if (mesh.is_boundary_vertex(v) || seg_face[j - 1] < 0 || seg_face[j] < 0) continue;
       const VertexKind kind = mesh.kind(v);
       if (kind == VertexKind::flat) continue;
+      note_vertex(vertex_key(j), kind);
       const int f_in = seg_face[j - 1], f_out = seg_face[j];
       const V m_in = side_normal(f_in, P[j].xyz - P[j - 1].xyz);
       const V m_out = side_normal(f_out, P[j + 1].xyz - P[j].xyz);
@@ -590,7 +727,10 @@ struct WindowPropagation<K>::Impl {
       const FanRay r_in = carry_round(v, f_in, m_in, -side);
       const bool gap = kind == VertexKind::saddle;
       const bool out_first = (side > 0) == gap;  // counter-clockwise from r_out to r_in?
-      emit_fan(v, FT(0), out_first ? r_out : r_in, out_first ? r_in : r_out, -1, vertex_key(j));
+      // Left to right is along S for side +1: segment j − 1's perpendicular, then segment j's.
+      const std::int64_t before = perpendicular_ray(j, side > 0 ? j - 1 : j);
+      const std::int64_t after = perpendicular_ray(j, side > 0 ? j : j - 1);
+      emit_fan(v, FT(0), out_first ? r_out : r_in, out_first ? r_in : r_out, -1, vertex_key(j), j, before, after);
     }
     while (!pending.empty()) {
       const int t = pending.back();
@@ -602,6 +742,8 @@ struct WindowPropagation<K>::Impl {
         emit_pseudo_source(ev);
       }
     }
+    std::sort(out.spherical_keys_.begin(), out.spherical_keys_.end());
+    std::sort(out.non_flat_keys_.begin(), out.non_flat_keys_.end());
   }
 };
 

@@ -62,8 +62,7 @@
 // reflex boundary vertex are not represented; spherical vertices with Θ < π are refused
 // (std::logic_error with the vertex id), as are cones that would wrap more than once round a
 // vertex.
-// Open (issue 3): the point-source mode with an angular range (butterfly search) is not here
-// yet. Under the exact kernel an exact tie between two windows' distances (as at a
+// Open: the point-source mode with an angular range (butterfly search) is not here yet. Under the exact kernel an exact tie between two windows' distances (as at a
 // pseudo-source itself) costs a full exact-zero test in distance().
 #pragma once
 
@@ -71,6 +70,7 @@
 #include "mesh/mesh.h"
 #include "mesh/surface_point.h"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -98,14 +98,32 @@ struct Window {
   FT inv_norm{0};                 // linear
   FT sigma{0};                    // vertex: distance from S to the pseudo-source
   int pseudo_source = -1;         // vertex: the pseudo-source's mesh vertex id
-  int segment = -1;               // the segment of S this window descends from
+  int source_event = -1;          // vertex: its index in pseudo_sources()
+  int segment = -1;               // the segment of S this window descends from (a fan at
+                                  // S's point j: j, the segment after it)
   std::vector<std::int32_t> order;  // order key (lexicographic), see the file comment
+  // The rank each edge of `face` got among this window's children (−1: not a candidate
+  // exit), so that a later stage can place a piece of this window between its children.
+  std::array<std::int32_t, 3> edge_rank{-1, -1, -1};
+  // In the cone of a spherical pseudo-source (a reached spherical vertex, or a spherical
+  // vertex of S): its distances are never smaller than those of the windows beside it
+  // (see upper_bound.h), so the upper bound skips it; quasi-geodesics keep it.
+  bool dominated = false;
+  // Identities of the boundary rays as lines: two windows whose rays have one id lie on one
+  // line (e.g. the shared boundary of neighbours, however each computed it). A later stage
+  // uses them so as never to compare a line with itself (an exact-zero test).
+  std::array<std::int64_t, 2> ray_id{-1, -1};
+  // Corners of `face` (bit k: face(face)[k]) lying exactly on ray 0 and ray 1, as decided
+  // during propagation: two of them mean the ray runs along that edge.
+  std::array<std::uint8_t, 2> ray_vertices{0, 0};
 };
+
 
 struct WindowStats {
   long windows_created = 0;
   long splits = 0;          // windows that reached a vertex inside their cone (and so split)
   long pseudo_sources = 0;  // pseudo-sources emitted (vertices of S included)
+  long spherical_splits = 0;  // splits at spherical vertices (where windows start to overlap)
   long faces_visited = 0;   // window-in-face steps
   std::size_t peak_windows = 0;  // largest number of windows waiting to be propagated
 };
@@ -135,6 +153,13 @@ class WindowPropagation {
   const std::vector<PseudoSource<K>>& pseudo_sources() const { return pseudo_sources_; }
   // Window ids sorted by order key.
   std::vector<int> ordered() const;
+  // The order keys of the spherical vertices reached (and of S's spherical vertices), sorted.
+  // Windows overlap only beyond such a vertex, and the ones left of it with the ones right of
+  // it: two windows can overlap only if one of these keys lies between theirs.
+  const std::vector<std::vector<std::int32_t>>& spherical_split_keys() const { return spherical_keys_; }
+  // The same for every non-flat vertex: windows of one source (segment line or pseudo-source)
+  // with no such key between theirs unfold alike, so have one distance function.
+  const std::vector<std::vector<std::int32_t>>& non_flat_keys() const { return non_flat_keys_; }
 
   // d(x, S) for a point x of face f (exact position in f's plane) on the chosen side: the
   // smallest distance over the windows covering x; nullopt when none does (x is farther
@@ -152,6 +177,8 @@ class WindowPropagation {
   std::vector<Window<K>> windows_;
   std::vector<std::vector<int>> by_face_;
   std::vector<PseudoSource<K>> pseudo_sources_;
+  std::vector<std::vector<std::int32_t>> spherical_keys_;
+  std::vector<std::vector<std::int32_t>> non_flat_keys_;
 };
 
 template <Kernel K>

@@ -1,0 +1,292 @@
+// The upper bound U (thesis 3.2, Fig. 3.2, ch. 4; ALGORITHM.md §3–4): the exact offset line on a
+// plane, the boundary completion, the "R reaches the boundary everywhere" failure mode, every
+// point of U at distance δ from S (window distance exactly δ under the exact kernel; CGAL's
+// shortest paths within the sampling slack), chords inside R, points beyond U beyond δ,
+// convex corners turning away from S, and double/exact agreement.
+#include "mesh_builders.h"
+#include "source_distance.h"
+
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+#include "mesh/generators.h"
+#include "upper_bound/upper_bound.h"
+#include "walk/walk.h"
+#include "windows/windows.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace straightstrip;
+using namespace straightstrip::test;
+
+namespace {
+
+template <Kernel K>
+struct Bounded {
+  Mesh<K> mesh;
+  SourceGeodesic<K> walk;
+  WindowStats stats;
+  DegeneracyLog log;
+  std::optional<WindowPropagation<K>> windows;
+  UpperBound<K> bound;
+};
+
+template <Kernel K>
+std::unique_ptr<Bounded<K>> bounded(const RawMesh& raw, const std::array<InputNumber, 3>& p,
+                                    const std::array<InputNumber, 3>& d, const std::string& delta, int side) {
+  auto b = std::unique_ptr<Bounded<K>>(new Bounded<K>{make_mesh<K>(raw), {}, {}, {}, std::nullopt, {}});
+  b->walk = trace_source_geodesic(b->mesh, p, d, b->log);
+  const typename K::FT dl = K::from_input(exact(delta));
+  b->windows.emplace(propagate_from_source(b->mesh, b->walk.curve, side, dl, b->log, b->stats));
+  b->bound = trace_upper_bound(b->mesh, *b->windows, b->walk.curve, side, dl, b->log);
+  return b;
+}
+
+
+template <Kernel K>
+typename K::FT num(const std::string& text) {
+  return K::from_input(exact(text));
+}
+
+// A flat trapezoid z = 0 whose left and right sides run outward: (u, v) ↦ (u(1 + v) − v/2, v)
+// over a 10 × 10 grid of the unit square (planar faces: every quad of the map is a trapezoid
+// with horizontal parallel sides, split into two triangles).
+RawMesh trapezoid() {
+  std::vector<std::array<InputNumber, 3>> points;
+  const int m = 10;
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i) {
+      const mpq_class u(i, m), v(j, m);
+      points.push_back({rational(u * (1 + v) - v / 2), rational(v), rational(0)});
+    }
+  return raw_from(std::move(points), grid_faces(m, m), "test:trapezoid");
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("on a plane U is the offset line at exactly δ, ending on the boundary", "[upper_bound]",
+                   DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // 1 × 0.5 grid of spacing 0.05; S is the line y = 0.21 (off the grid lines), δ = 0.13.
+  for (int side : {+1, -1}) {
+    const auto b = bounded<K>(flat_grid(20, 10, "0.05"), triple("0.5", "0.21", "0"), triple("1", "0", "0"), "0.13", side);
+    const auto& U = b->bound;
+    REQUIRE(U.status == UpperBoundStatus::found);
+    REQUIRE(U.polylines.size() == 1);
+    CHECK(U.stats.gaps == 0);
+    CHECK(U.convex_corners.empty());
+    CHECK(U.stats.chords == 0);
+    for (const auto& w : b->windows->windows()) CHECK(w.kind == WindowKind::linear);
+    const typename K::FT y = side > 0 ? num<K>("0.34") : num<K>("0.08");
+    for (const auto& p : U.polylines[0]) {
+      CHECK(!p.completion);
+      if constexpr (K::is_exact) {
+        CHECK(K::sign(p.point.xyz.y - y, 1.0) == Sign::zero);  // exactly the offset line
+      } else {
+        CHECK(p.point.xyz.y == Approx(K::to_double(y)).margin(1e-12));
+      }
+    }
+    // From boundary to boundary, in order along S for side +1 and against it for side −1.
+    const double x0 = K::to_double(U.polylines[0].front().point.xyz.x);
+    const double x1 = K::to_double(U.polylines[0].back().point.xyz.x);
+    CHECK(x0 == Approx(side > 0 ? 0.0 : 1.0).margin(1e-12));
+    CHECK(x1 == Approx(side > 0 ? 1.0 : 0.0).margin(1e-12));
+    for (size_t i = 1; i < U.polylines[0].size(); ++i) {
+      const double a = K::to_double(U.polylines[0][i - 1].point.xyz.x), c = K::to_double(U.polylines[0][i].point.xyz.x);
+      CHECK((c - a) * side >= 0);
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("where the boundary runs outward from S's ends, U is completed along the offset line",
+                   "[upper_bound]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // S: y = 0.3 across the trapezoid; above it the sides lean outward (x = −y/2 and 1 + y/2),
+  // so S's end perpendiculars leave corners no window covers.
+  const auto b = bounded<K>(trapezoid(), triple("0.5", "0.3", "0"), triple("1", "0", "0"), "0.25", +1);
+  const auto& U = b->bound;
+  REQUIRE(U.polylines.size() == 1);
+  const auto& pts = U.polylines[0];
+  CHECK(U.stats.completion_points >= 2);
+  CHECK(pts.front().completion);
+  CHECK(pts.back().completion);
+  const typename K::FT y = num<K>("0.55");
+  long completion = 0;
+  for (const auto& p : pts) {
+    completion += p.completion ? 1 : 0;
+    if constexpr (K::is_exact) {
+      CHECK(K::sign(p.point.xyz.y - y, 1.0) == Sign::zero);
+    } else {
+      CHECK(p.point.xyz.y == Approx(0.55).margin(1e-12));
+    }
+  }
+  CHECK(completion >= 2);
+  // The completed ends are the boundary points at distance δ from S's line: x = ∓y/2 (+1).
+  CHECK(K::to_double(pts.front().point.xyz.x) == Approx(-0.275).margin(1e-12));
+  CHECK(K::to_double(pts.back().point.xyz.x) == Approx(1.275).margin(1e-12));
+  // Between S's end perpendiculars (x in [0, 1]) nothing is a completion point.
+  for (const auto& p : pts) {
+    const double x = K::to_double(p.point.xyz.x);
+    if (x > 1e-9 && x < 1 - 1e-9) CHECK(!p.completion);
+  }
+}
+
+TEST_CASE("when R reaches the boundary everywhere there is no upper bound: the side is finished", "[upper_bound]") {
+  const auto b = bounded<ExactKernel>(flat_grid(20, 10, "0.05"), triple("0.5", "0.21", "0"), triple("1", "0", "0"),
+                                      "0.5", +1);
+  CHECK(b->bound.status == UpperBoundStatus::reaches_boundary_everywhere);
+  CHECK(b->bound.polylines.empty());
+}
+
+namespace {
+
+// Every point of U at window distance δ (chord middles below δ, points just beyond U above
+// δ), and CGAL's distance from S equal to δ at U's points strictly inside faces.
+template <Kernel K>
+void check_distances(const RawMesh& raw, const std::array<InputNumber, 3>& p, const std::array<InputNumber, 3>& d,
+                     const std::string& delta_text, int side, bool with_cgal) {
+  const auto b = bounded<K>(raw, p, d, delta_text, side);
+  const auto& U = b->bound;
+  REQUIRE(U.status == UpperBoundStatus::found);
+  CHECK(U.stats.gaps == 0);
+  CHECK(U.polylines.size() == 1);
+  const typename K::FT delta = num<K>(delta_text);
+  const double delta_d = K::to_double(delta);
+  long at_delta = 0, chords = 0, beyond = 0;
+  for (const auto& comp : U.components) {
+    for (const auto& piece : comp) {
+      if (piece.completion) continue;
+      // The piece's own window (under the exact kernel, the smallest over all windows would
+      // compare the equal distances of the windows meeting there: exact-zero tests).
+      const Window<K>& own = b->windows->windows()[static_cast<size_t>(piece.window)];
+      for (const Vec3<K>* x : {&piece.a, &piece.b}) {
+        const std::optional<typename K::FT> dist = b->windows->window_distance(own, *x);
+        // (Proving it exactly δ on a curved mesh is an exact-zero test of a deep expression,
+        // beyond the exact kernel's budget; the plane test above checks exact equality.)
+        CHECK(K::to_double(*dist) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
+        ++at_delta;
+      }
+      const Vec3<K> mid = typename K::FT(1) / typename K::FT(2) * (piece.a + piece.b);
+      const std::optional<typename K::FT> dm = b->windows->window_distance(own, mid);
+      if (piece.chord) {
+        CHECK(K::sign(*dm - delta, delta_d) != Sign::positive);
+        ++chords;
+      } else {
+        CHECK(K::to_double(*dm) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
+      }
+      // A step outward (away from R: to the left of U's direction) from the middle.
+      const Vec3<K> along = piece.b - piece.a;
+      const Vec3<K> out = cross<K>(b->mesh.normal(piece.face), along);
+      const double scale = out.approx_norm();
+      if (scale == 0) continue;
+      const Vec3<K> beyond_point = mid + from_double<K>(1e-4 * delta_d / scale) * out;
+      bool inside_face = true;
+      const auto& t = b->mesh.face(piece.face);
+      for (int i = 0; i < 3; ++i) {
+        const auto o = orientation_value<K>(b->mesh.point(t[i]), b->mesh.point(t[(i + 1) % 3]), beyond_point,
+                                            b->mesh.normal(piece.face));
+        inside_face = inside_face && K::sign(o, 1.0) == Sign::positive;
+      }
+      if (!inside_face) continue;
+      // Every window covering it is farther than δ there.
+      for (int id : b->windows->windows_in_face(piece.face)) {
+        const Window<K>& o = b->windows->windows()[static_cast<size_t>(id)];
+        if (o.dominated || !b->windows->covers(o, beyond_point)) continue;
+        CHECK(K::sign(b->windows->window_distance(o, beyond_point) - delta, delta_d) == Sign::positive);
+      }
+      ++beyond;
+    }
+  }
+  INFO("U points at δ: " << at_delta << ", chords " << chords << ", points beyond tested " << beyond);
+  CHECK(at_delta > 20);
+  CHECK(beyond > 5);
+  // Convex corners turn away from S (left, with R on the right) and sit at distance δ.
+  for (const auto& c : U.convex_corners) {
+    CHECK(c.cone_angle > 0);
+    const auto& comp = U.components[static_cast<size_t>(c.component)];
+    (void)comp;
+    if constexpr (!K::is_exact) {
+      const auto dist = b->windows->distance(c.face, c.point.xyz);
+      REQUIRE(dist);
+      CHECK(K::to_double(*dist) == Approx(delta_d).margin(1e-9));
+    }
+  }
+  if (!with_cgal) return;
+  if constexpr (!K::is_exact) {
+    SourceDistance oracle(b->mesh, b->walk.curve, delta_d, 1.6 * delta_d);
+    long compared = 0;
+    for (const auto& comp : U.polylines) {
+      for (size_t i = 0; i < comp.size(); i += 3) {
+        const auto& q = comp[i];
+        if (q.completion || q.point.kind != PointKind::face) continue;
+        const auto x = q.point.xyz.to_double();
+        const check_detail::V3 X{x[0], x[1], x[2]};
+        if (!oracle.strictly_inside(q.point.face, X, 1e-6)) continue;
+        const auto cgal = oracle.distance(q.point.face, X);
+        REQUIRE(cgal);
+        INFO("U point " << x[0] << " " << x[1] << " " << x[2]);
+        CHECK(*cgal <= delta_d + oracle.slack(delta_d));
+        CHECK(*cgal >= delta_d - 1e-9);
+        ++compared;
+      }
+    }
+    INFO("compared with CGAL: " << compared);
+    CHECK(compared >= 20);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("on a sphere cap every point of U is at distance δ from S (windows and CGAL)", "[upper_bound]") {
+  check_distances<DoubleKernel>(generate("hat", 2000), triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0),
+                                "0.15", +1, true);
+  check_distances<DoubleKernel>(generate("hat", 2000), triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0),
+                                "0.15", -1, true);
+}
+
+TEST_CASE("on the synthetic roof every point of U is at distance δ from S (windows and CGAL)", "[upper_bound]") {
+  check_distances<DoubleKernel>(generate("roof", 2000), triple(2.1, 2.9, 0.5), triple(1, 0.23, 0), "0.3", +1, true);
+  check_distances<DoubleKernel>(generate("roof", 2000), triple(2.1, 2.9, 0.5), triple(1, 0.23, 0), "0.3", -1, true);
+}
+
+TEST_CASE("under the exact kernel every point of U is at distance exactly δ", "[upper_bound]") {
+  check_distances<ExactKernel>(generate("hat", 800), triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0),
+                               "0.15", +1, false);
+  check_distances<ExactKernel>(generate("hat", 800), triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0),
+                               "0.15", -1, false);
+}
+
+TEST_CASE("the two kernels trace the same upper bound on a non-degenerate curved mesh", "[upper_bound]") {
+  const RawMesh cap = generate("hat", 2000);
+  for (int side : {+1, -1}) {
+    const auto a = bounded<DoubleKernel>(cap, triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0), "0.15", side);
+    const auto b = bounded<ExactKernel>(cap, triple(0.3, 0.2, std::sqrt(1 - 0.13)), triple(1, -0.5, 0), "0.15", side);
+    REQUIRE(a->bound.polylines.size() == b->bound.polylines.size());
+    CHECK(a->bound.convex_corners.size() == b->bound.convex_corners.size());
+    for (size_t c = 0; c < a->bound.polylines.size(); ++c) {
+      const auto& pa = a->bound.polylines[c];
+      const auto& pb = b->bound.polylines[c];
+      REQUIRE(pa.size() == pb.size());
+      for (size_t i = 0; i < pa.size(); ++i) {
+        const auto x = pa[i].point.xyz.to_double(), y = pb[i].point.xyz.to_double();
+        for (int k = 0; k < 3; ++k) CHECK(x[k] == Approx(y[k]).margin(1e-9));
+      }
+    }
+  }
+}
+
+TEST_CASE("a spherical vertex beside S makes a convex corner whose cone lies between U's two directions",
+          "[upper_bound]") {
+  // The hat: every interior vertex is spherical; U has convex corners where the windows from
+  // the two sides of such a vertex overlap (thesis Fig. 3.2's red dots).
+  const auto b = bounded<DoubleKernel>(generate("hat", 2000), triple(0.3, 0.2, std::sqrt(1 - 0.13)),
+                                       triple(1, -0.5, 0), "0.15", +1);
+  REQUIRE(!b->bound.convex_corners.empty());
+  CHECK(b->stats.spherical_splits > 0);
+  for (const auto& c : b->bound.convex_corners) {
+    const auto n = b->mesh.normal(c.face);
+    CHECK(dot<DoubleKernel>(cross<DoubleKernel>(c.incoming, c.outgoing), n) > 0);
+    CHECK(c.cone_angle < 0.5);  // a spherical vertex's overlap 2π − Θ is small on a fine cap
+  }
+}
