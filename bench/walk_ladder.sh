@@ -6,6 +6,7 @@
 #   bench/walk_ladder.sh [max_faces_double] [max_faces_exact]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/lib.sh
 bin=${STRAIGHTSTRIP_BIN:-build/straightstrip}
 max_double=${1:-256000}
 max_exact=${2:-16000}
@@ -13,12 +14,7 @@ mkdir -p bench/results
 out="bench/results/walk_ladder-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-{
-  echo "# cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //') ($(nproc) cores)"
-  echo "# compiler: $(c++ --version | head -1); build: $(grep -m1 CMAKE_BUILD_TYPE build/CMakeCache.txt 2>/dev/null || echo unknown)"
-  echo "# commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
-  printf "shape\tfaces\tkernel\tseconds\tpoints\tlength\tdegenerate_events\n"
-} > "$out"
+bench_header shape faces kernel seconds points length degenerate_events > "$out"
 for shape in roof hat grid; do
   for faces in 1000 2000 4000 8000 16000 32000 64000 128000 256000; do
     [ "$faces" -gt "$max_double" ] && break

@@ -464,3 +464,118 @@ TEST_CASE("on a sphere cap window distances agree with CGAL's shortest paths", "
 TEST_CASE("on the synthetic roof window distances agree with CGAL's shortest paths", "[windows]") {
   compare_with_cgal(generate("roof", 2000), triple(2.1, 2.9, 0.5), triple(1, 0.23, 0), 0.3, 200);
 }
+
+// Point-source mode (the butterfly search's engine; thesis 3.2, Fig. 3.4).
+
+TEMPLATE_TEST_CASE("a point source on a plane: every window is the point's, distances are Euclidean", "[windows]",
+                   DoubleKernel, ExactKernel) {
+  using K = TestType;
+  using FT = typename K::FT;
+  const auto mesh = make_mesh<K>(flat_grid(20, 10, "0.05"));
+  // x = (0.512, 0.263) inside a face; the cone from up-left (−1, 1) clockwise to up-right (1, 1).
+  const FT xx = K::from_input(exact("0.512")), xy = K::from_input(exact("0.263"));
+  const Vec3<K> x(xx, xy, FT(0));
+  int face = -1;
+  for (int f = 0; f < mesh.num_faces() && face < 0; ++f) {
+    bool in = true;
+    const auto& t = mesh.face(f);
+    for (int i = 0; i < 3; ++i)
+      in = in && K::sign(orientation_value<K>(mesh.point(t[i]), mesh.point(t[(i + 1) % 3]), x, mesh.normal(f)), 1.0) ==
+                     Sign::positive;
+    if (in) face = f;
+  }
+  REQUIRE(face >= 0);
+  PointSource<K> ps{face, x, Vec3<K>(FT(-1), FT(1), FT(0)), Vec3<K>(FT(1), FT(1), FT(0))};
+  DegeneracyLog log;
+  WindowStats stats;
+  const WindowPropagation<K> wp(mesh, ps, FT(10), log, stats);
+  CHECK(stats.windows_created > 50);
+  CHECK(stats.pseudo_sources == 0);  // every interior vertex of a plane is flat
+  for (const auto& w : wp.windows()) {
+    CHECK(w.kind == WindowKind::vertex);
+    CHECK(K::sign(w.sigma, 1.0) == Sign::zero);
+    CHECK(K::sign(w.source_point.x - xx, 1.0) == Sign::zero);  // the point itself, unfolded exactly
+    CHECK(K::sign(w.source_point.y - xy, 1.0) == Sign::zero);
+  }
+  // Lattice points strictly inside faces: in the cone (|dx| < dy) at distance |y − x|,
+  // outside it not covered.
+  long inside = 0, outside = 0;
+  for (int i = 1; i < 200; i += 3) {
+    for (int j = 1; j < 100; j += 3) {
+      const long X = 5 * i + 1, Y = 5 * j + 2;  // thousandths, off the grid lines and diagonals
+      if (X % 50 == 0 || Y % 50 == 0 || X % 50 == Y % 50) continue;
+      const FT px = K::from_input(rational(mpq_class(X, 1000))), py = K::from_input(rational(mpq_class(Y, 1000)));
+      const Vec3<K> y(px, py, FT(0));
+      const GridHit hit = grid_face(20, 2 * X, 2 * Y);  // grid_face works in units of 1/2000 here
+      if (!hit.strict) continue;
+      const auto d = wp.distance(hit.face, y);
+      const double dx = X / 1000.0 - 0.512, dy = Y / 1000.0 - 0.263;
+      if (std::abs(dx) < dy - 1e-9) {
+        REQUIRE(d);
+        const FT r2 = (px - xx) * (px - xx) + (py - xy) * (py - xy);
+        CHECK(K::to_double(*d * *d - r2) == Approx(0).margin(1e-12));
+        if constexpr (K::is_exact) CHECK(K::sign(*d * *d - r2, 1.0) == Sign::zero);
+        ++inside;
+      } else if (std::abs(dx) > dy + 1e-9) {
+        CHECK(!d);
+        ++outside;
+      }
+    }
+  }
+  CHECK(inside > 100);
+  CHECK(outside > 100);
+}
+
+TEST_CASE("a point source on a sphere cap holds every traced geodesic of its cone", "[windows]") {
+  using K = DoubleKernel;
+  const auto mesh = make_mesh<K>(generate("hat", 2000));
+  DegeneracyLog log;
+  // A point inside a face near (0.2, 0.1) and a cone of ±0.4 rad about direction (1, 0.3, ·).
+  const auto snapped = snap_to_mesh(mesh, triple(0.2, 0.1, 0.97), log);
+  int f = snapped.point.face;
+  const auto& t = mesh.face(f);
+  const Vec3<K> x = (1.0 / 3) * (mesh.point(t[0]) + mesh.point(t[1]) + mesh.point(t[2]));
+  const Vec3<K> n = mesh.normal(f);
+  const double nn = std::sqrt(dot<K>(n, n));
+  auto tangent = [&](double a) {  // unit tangent of f at angle a from (1, 0.3, 0) projected
+    Vec3<K> e1(1, 0.3, 0);
+    e1 = e1 - (dot<K>(e1, n) / (nn * nn)) * n;
+    e1 = (1 / std::sqrt(dot<K>(e1, e1))) * e1;
+    const Vec3<K> e2 = (1 / nn) * cross<K>(n, e1);
+    return std::cos(a) * e1 + std::sin(a) * e2;
+  };
+  const double half = 0.4;
+  PointSource<K> ps{f, x, tangent(half), tangent(-half)};  // left is counter-clockwise of right
+  WindowStats stats;
+  const WindowPropagation<K> wp(mesh, ps, 10.0, log, stats);
+  CHECK(stats.pseudo_sources > 0);
+  long checked = 0;
+  for (int k = 0; k < 40; ++k) {
+    const double a = -half + 2 * half * (k + 0.5) / 40;
+    SurfacePoint<K> start;
+    start.kind = PointKind::face;
+    start.face = f;
+    start.xyz = x;
+    const Polyline<K> g = walk_to_boundary(mesh, start, f, tangent(a), log);
+    double s = 0;
+    for (size_t i = 1; i < g.points.size(); ++i) {
+      const auto pa = g.points[i - 1].xyz.to_double(), pb = g.points[i].xyz.to_double();
+      const double len = std::sqrt((pb[0] - pa[0]) * (pb[0] - pa[0]) + (pb[1] - pa[1]) * (pb[1] - pa[1]) +
+                                   (pb[2] - pa[2]) * (pb[2] - pa[2]));
+      const Vec3<K> mid = 0.5 * (g.points[i - 1].xyz + g.points[i].xyz);
+      const int face = g.points[i].face;  // the face the walk crossed (walk.h: points carry it)
+      // Some window of that face holds this geodesic: its distance there is the arclength.
+      double best = 1e300;
+      for (int id : wp.windows_in_face(face)) {
+        const auto& w = wp.windows()[static_cast<size_t>(id)];
+        if (!wp.covers(w, mid)) continue;
+        best = std::min(best, std::abs(wp.window_distance(w, mid) - (s + len / 2)));
+      }
+      INFO("direction " << k << ", segment " << i << " of " << g.points.size() - 1);
+      CHECK(best < 1e-9);
+      s += len;
+      ++checked;
+    }
+  }
+  CHECK(checked > 200);
+}

@@ -525,6 +525,29 @@ struct WindowPropagation<K>::Impl {
       items = {{false, Mesh<K>::prev(h), 0}, {true, mesh.source(Mesh<K>::prev(h)), 0}, {false, Mesh<K>::next(h), 0}};
     } else if (w.origin == WindowOrigin::fan_sector) {
       items = {{false, Mesh<K>::next(mesh.halfedge_from(f, w.pseudo_source)), 0}};
+    } else if (w.origin == WindowOrigin::point_sector) {
+      // Clockwise round f from where ray 0 leaves it: seen from a point inside, the face's
+      // boundary turns monotonically, so this is left to right across the cone.
+      const auto& tri = mesh.face(f);
+      int start = -1;
+      bool at_vertex = false;
+      for (int k = 0; k < 3 && start < 0; ++k) {
+        const V a = mesh.point(tri[k]) - w.source_point, b = mesh.point(tri[(k + 1) % 3]) - w.source_point;
+        const Sign sa = orient_sign(f, a, w.dir[0]), sb = orient_sign(f, w.dir[0], b);
+        if (sa != Sign::negative && sb == Sign::positive) {
+          start = k;
+          at_vertex = sa == Sign::zero;
+        }
+      }
+      if (start < 0) throw std::logic_error("window propagation: a point source's ray leaves its face nowhere");
+      std::vector<Item> cycle;  // clockwise from edge `start`: edge k, vertex k, edge k − 1, ...
+      for (int i = 0; i < 3; ++i) {
+        const int k = ((start - i) % 3 + 3) % 3;
+        cycle.push_back({false, 3 * f + k, 0});
+        cycle.push_back({true, tri[k], 0});
+      }
+      if (at_vertex) std::rotate(cycle.begin(), cycle.begin() + 1, cycle.end());
+      items = std::move(cycle);
     } else {
       // A strip of S: every edge and vertex of f, sorted left to right across the strip, i.e.
       // by the exact position along base0 → base1 of the vertex, or of the middle of the
@@ -675,6 +698,45 @@ struct WindowPropagation<K>::Impl {
     return s * cross<K>(mesh.normal(f), d);
   }
 
+  // Propagates until nothing is pending, then sorts the vertex keys.
+  void drain() {
+    while (!pending.empty()) {
+      const int t = pending.back();
+      pending.pop_back();
+      if (t >= 0) {
+        process(t);
+      } else {
+        const VertexEvent ev = events[static_cast<size_t>(-1 - t)];
+        emit_pseudo_source(ev);
+      }
+    }
+    std::sort(out.spherical_keys_.begin(), out.spherical_keys_.end());
+    std::sort(out.non_flat_keys_.begin(), out.non_flat_keys_.end());
+  }
+
+  void run_point(const PointSource<K>& ps) {
+    emitted.assign(mesh.num_vertices(), {});
+    Window<K> w;
+    w.kind = WindowKind::vertex;
+    w.origin = WindowOrigin::point_sector;
+    w.face = ps.face;
+    w.base[0] = ps.point;
+    w.base[1] = ps.point;
+    w.dir[0] = ps.left;
+    w.dir[1] = ps.right;
+    w.source_point = ps.point;
+    w.sigma = FT(0);
+    w.segment = 0;
+    w.order = Key{0};
+    w.ray_id[0] = fresh_ray();
+    w.ray_id[1] = fresh_ray();
+    if (orient_sign(ps.face, ps.left, ps.right) != Sign::negative)
+      throw std::invalid_argument("window propagation: a point source's cone must turn clockwise from left to right, "
+                                  "narrower than π");
+    add(std::move(w));
+    drain();
+  }
+
   void run(const Polyline<K>& S) {
     emitted.assign(mesh.num_vertices(), {});
     source = &S.points;
@@ -732,18 +794,7 @@ struct WindowPropagation<K>::Impl {
       const std::int64_t after = perpendicular_ray(j, side > 0 ? j : j - 1);
       emit_fan(v, FT(0), out_first ? r_out : r_in, out_first ? r_in : r_out, -1, vertex_key(j), j, before, after);
     }
-    while (!pending.empty()) {
-      const int t = pending.back();
-      pending.pop_back();
-      if (t >= 0) {
-        process(t);
-      } else {
-        const VertexEvent ev = events[static_cast<size_t>(-1 - t)];
-        emit_pseudo_source(ev);
-      }
-    }
-    std::sort(out.spherical_keys_.begin(), out.spherical_keys_.end());
-    std::sort(out.non_flat_keys_.begin(), out.non_flat_keys_.end());
+    drain();
   }
 };
 
@@ -755,6 +806,15 @@ WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& 
   if (K::sign(delta, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: δ must be positive");
   Impl impl(*this, mesh, side, delta, log, stats);
   impl.run(source);
+}
+
+template <Kernel K>
+WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const PointSource<K>& source, const FT& reach,
+                                        DegeneracyLog& log, WindowStats& stats)
+    : mesh_(&mesh), by_face_(mesh.num_faces()) {
+  if (K::sign(reach, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: reach must be positive");
+  Impl impl(*this, mesh, 1, reach, log, stats);
+  impl.run_point(source);
 }
 
 template <Kernel K>

@@ -29,7 +29,8 @@
 //    at the interval's end point p_i, with direction `axis` (linear) or p_i − pseudo-source
 //    (vertex). This is the window "on an edge" of the papers;
 //  - source_segment: the strip of one segment of S inside the segment's face;
-//  - fan_sector: the part, inside one face around a pseudo-source vertex, of its cone.
+//  - fan_sector: the part, inside one face around a pseudo-source vertex, of its cone;
+//  - point_sector: a point source's cone inside the point's face (point-source mode).
 //
 // Exactness (design card; ALGORITHM.md §7). Interval ends are exact edge parameters and the
 // boundary rays are rebuilt from them in each face, so ray geometry never chains. What
@@ -62,7 +63,7 @@
 // reflex boundary vertex are not represented; spherical vertices with Θ < π are refused
 // (std::logic_error with the vertex id), as are cones that would wrap more than once round a
 // vertex.
-// Open: the point-source mode with an angular range (butterfly search) is not here yet. Under the exact kernel an exact tie between two windows' distances (as at a
+// Under the exact kernel an exact tie between two windows' distances (as at a
 // pseudo-source itself) costs a full exact-zero test in distance().
 #pragma once
 
@@ -78,7 +79,7 @@
 namespace straightstrip {
 
 enum class WindowKind { linear, vertex };
-enum class WindowOrigin { source_segment, through_edge, fan_sector };
+enum class WindowOrigin { source_segment, through_edge, fan_sector, point_sector };
 
 template <Kernel K>
 struct Window {
@@ -128,6 +129,19 @@ struct WindowStats {
   std::size_t peak_windows = 0;  // largest number of windows waiting to be propagated
 };
 
+// The point-source mode (thesis 3.2, Fig. 3.4: the butterfly search): every geodesic leaving
+// `point` (strictly inside `face`) in a direction of the cone from `left` clockwise to
+// `right` (tangent vectors of `face`, the cone narrower than π), followed as quasi-geodesics
+// through interior vertices (ALGORITHM.md §1) and ended at the boundary. Its windows are
+// vertex windows with σ = 0 at the point; in each the geodesics are straight lines from the
+// (unfolded) point, so a later stage can ask which of them cross an edge or touch a point.
+template <Kernel K>
+struct PointSource {
+  int face = -1;
+  Vec3<K> point;
+  Vec3<K> left, right;
+};
+
 template <Kernel K>
 struct PseudoSource {
   using FT = typename K::FT;
@@ -147,6 +161,10 @@ class WindowPropagation {
   // trace_source_geodesic makes it) and which is a quasi-geodesic at its interior vertices.
   WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
                     DegeneracyLog& log, WindowStats& stats);
+  // Point-source mode: geodesics of the cone up to length `reach` (they end at the boundary
+  // sooner on any mesh whose diameter is below it).
+  WindowPropagation(const Mesh<K>& mesh, const PointSource<K>& source, const FT& reach, DegeneracyLog& log,
+                    WindowStats& stats);
 
   const std::vector<Window<K>>& windows() const { return windows_; }
   const std::vector<int>& windows_in_face(int f) const { return by_face_[f]; }
