@@ -290,3 +290,43 @@ TEST_CASE("a spherical vertex beside S makes a convex corner whose cone lies bet
     CHECK(c.cone_angle < 0.5);  // a spherical vertex's overlap 2π − Θ is small on a fine cap
   }
 }
+
+// The acceptance configurations of the upper-bound issue: the generated roof (20K faces) and
+// hat (5K faces), both sides, double kernel against CGAL and exact kernel against double.
+// (The roof's point and direction keep S off the mesh's symmetry lines: on them the exact
+// kernel meets exact ties it cannot afford to prove and refuses; see README.)
+TEST_CASE("acceptance: U on the 20K roof and the 5K hat, both kernels", "[upper_bound]") {
+  struct Case {
+    const char* shape;
+    long faces;
+    std::array<InputNumber, 3> p, d;
+    const char* delta;
+  };
+  const Case cases[] = {{"roof", 20000, triple("1.8", "3.07", "0"), triple("1", "-0.11", "0"), "0.1"},
+                        {"hat", 5000, triple("0.3", "0.2", "0.9"), triple("1", "-0.5", "0"), "0.15"}};
+  for (const Case& c : cases) {
+    const RawMesh raw = generate(c.shape, c.faces);
+    for (int side : {+1, -1}) {
+      INFO(c.shape << " side " << side);
+      check_distances<DoubleKernel>(raw, c.p, c.d, c.delta, side, true);
+      const auto a = bounded<DoubleKernel>(raw, c.p, c.d, c.delta, side);
+      const auto b = bounded<ExactKernel>(raw, c.p, c.d, c.delta, side);
+      REQUIRE(a->bound.polylines.size() == b->bound.polylines.size());
+      CHECK(b->bound.stats.gaps == 0);
+      for (size_t k = 0; k < a->bound.polylines.size(); ++k) {
+        const auto& pa = a->bound.polylines[k];
+        const auto& pb = b->bound.polylines[k];
+        REQUIRE(pa.size() == pb.size());
+        double worst = 0;
+        for (size_t i = 0; i < pa.size(); ++i) {
+          const auto x = pa[i].point.xyz.to_double(), y = pb[i].point.xyz.to_double();
+          for (int m = 0; m < 3; ++m) worst = std::max(worst, std::abs(x[m] - y[m]));
+        }
+        // The roof has vertices within 1e-6 rad of flat: the double kernel's kRelativeZero
+        // decisions about their thin cones move U's points by up to kRelativeZero/|2π − Θ|·δ
+        // (seen: 2e-9); 1e-7 leaves room for that and nothing structural.
+        CHECK(worst < 1e-7);
+      }
+    }
+  }
+}
