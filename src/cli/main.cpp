@@ -11,11 +11,14 @@
 #include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
+#include "output/width_profile_svg.h"
 #include "output/window_svg.h"
+#include "tiling/tiling.h"
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -114,26 +117,37 @@ void add_run_stats(nlohmann::json& stats, const ss::DegeneracyLog& log, const st
   stats["exact_core_signs"] = K::is_exact ? ss::ExactReal::core_signs() : 0;
 }
 
+// What every geometric command reads first: the mesh (or the built-in default roof, written
+// beside the output), validated, and the user's point and direction.
+struct Input {
+  std::string mesh_file;
+  ss::RawMesh raw;
+  ss::Topology topology;
+  std::array<ss::InputNumber, 3> point, direction;
+};
+
+Input read_input(const std::string& mesh, const std::string& output, bool triangulate, const std::string& point,
+                 const std::string& direction) {
+  Input in;
+  in.mesh_file = mesh;
+  in.raw = mesh.empty() ? default_mesh(output, in.mesh_file) : ss::read_mesh(mesh);
+  ss::ValidationOptions validation;
+  validation.triangulate_polygons = triangulate;
+  std::vector<std::string> notes;
+  in.topology = ss::build_disk_topology(in.raw, validation, &notes);
+  for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
+  in.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
+  in.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
+  return in;
+}
+
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> notes;
-  std::string mesh_file = args.mesh;
-  ss::RawMesh raw;
-  if (args.mesh.empty()) {
-    raw = default_mesh(args.output, mesh_file);
-  } else {
-    raw = ss::read_mesh(args.mesh);
-  }
-  ss::ValidationOptions validation;
-  validation.triangulate_polygons = args.triangulate;
-  ss::Topology topology = ss::build_disk_topology(raw, validation, &notes);
-  for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
-
-  const auto point = args.point.empty() ? bounding_box_centre(raw) : parse_triple(args.point, "--point");
-  const auto direction = args.direction.empty() ? parse_triple("1,0,0", "--direction")
-                                                : parse_triple(args.direction, "--direction");
-  const ss::Mesh<K> mesh(std::move(raw), std::move(topology));
+  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
+  const std::string mesh_file = in.mesh_file;
+  const auto point = in.point, direction = in.direction;
+  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
 
   ss::DegeneracyLog log;
   ss::WalkOptions options;
@@ -207,19 +221,12 @@ ss::InputNumber parse_width(const std::string& text) {
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::string> notes;
-  std::string mesh_file = args.mesh;
-  ss::RawMesh raw = args.mesh.empty() ? default_mesh(args.output, mesh_file) : ss::read_mesh(args.mesh);
-  ss::ValidationOptions validation;
-  validation.triangulate_polygons = args.triangulate;
-  ss::Topology topology = ss::build_disk_topology(raw, validation, &notes);
-  for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
+  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
+  const std::string mesh_file = in.mesh_file;
   const ss::InputNumber width = parse_width(args.width);
-  const auto point = args.point.empty() ? bounding_box_centre(raw) : parse_triple(args.point, "--point");
-  const auto direction = args.direction.empty() ? parse_triple("1,0,0", "--direction")
-                                                : parse_triple(args.direction, "--direction");
-  const ss::Mesh<K> mesh(std::move(raw), std::move(topology));
+  const auto point = in.point, direction = in.direction;
+  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
@@ -326,6 +333,124 @@ int run_bound(const BoundArgs& args) {
   return 0;
 }
 
+struct TileArgs {
+  std::string mesh;
+  std::string point, direction;
+  std::string width = "0.1";
+  std::string kernel = "double";
+  std::string output = "tiling.json";
+  int directions = 16;
+  bool triangulate = false;
+};
+
+template <ss::Kernel K>
+int run_tile(const TileArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
+  const std::string mesh_file = in.mesh_file;
+  const ss::InputNumber width = parse_width(args.width);
+  const auto point = in.point, direction = in.direction;
+  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
+  const typename K::FT delta = K::from_input(width);
+
+  ss::DegeneracyLog log;
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
+  ss::TilingOptions options;
+  options.candidates.directions_per_corner = args.directions;
+  bool progress_shown = false;
+  const bool progress_tty = isatty(2) != 0;
+  options.progress = [&](int done, int estimate) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (elapsed < 1.0) return;  // a progress line only for runs over a second
+    // On a terminal one line rewritten in place; otherwise a line per strip.
+    std::cerr << (progress_tty ? "\r" : "") << "straightstrip: strip " << done << " of about "
+              << std::max(done, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
+              << (progress_tty ? "" : "\n") << std::flush;
+    progress_shown = progress_tty;
+  };
+  ss::Tiling<K> tiling;
+  try {
+    tiling = ss::tile(mesh, walk, delta, log, options);
+  } catch (...) {
+    if (progress_shown) std::cerr << "\n";
+    throw;
+  }
+  if (progress_shown) std::cerr << "\n";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json curves = nlohmann::json::array();
+  std::vector<std::vector<std::array<double, 3>>> lines;
+  std::vector<std::string> names;
+  for (const auto& c : tiling.curves) {
+    nlohmann::json j = ss::curve_json(mesh, c.id, c.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.parent),
+                                      c.side, c.curve);
+    j["origin"] = c.origin;
+    curves.push_back(std::move(j));
+    lines.push_back(ss::polyline_xyz(c.curve));
+    names.push_back("curve_" + std::to_string(c.id));
+  }
+  nlohmann::json strips = nlohmann::json::array();
+  std::vector<ss::StripProfile> profiles;
+  for (const auto& s : tiling.strips) {
+    nlohmann::json profile = nlohmann::json::array();
+    for (const auto& p : s.width_profile) profile.push_back({p[0], p[1]});
+    strips.push_back({{"inner", s.inner},
+                      {"outer", s.outer < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.outer)},
+                      {"side", s.side},
+                      {"area", s.area},
+                      {"inner_length", s.inner_length},
+                      {"max_width", s.width_profile.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.max_width)},
+                      {"usage", s.usage},
+                      {"width_profile", profile}});
+    profiles.push_back({s.inner, s.outer, s.inner_length, s.usage, s.width_profile});
+  }
+  std::map<std::string, long> by_kind;
+  const nlohmann::json degeneracies = degeneracy_json(log, by_kind);
+  nlohmann::json doc = {{"format", ss::kTilingFormat},
+                        {"mesh", ss::mesh_json(mesh, mesh_file)},
+                        {"parameters",
+                         {{"width", width.nearest},
+                          {"point", triple_json(point)},
+                          {"direction", triple_json(direction)},
+                          {"kernel", std::string(K::name)},
+                          {"severing", false},
+                          {"snapped_point", ss::point_json(mesh, walk.curve.points[walk.user_index])},
+                          {"snap_distance", walk.snap_distance}}},
+                        {"curves", curves},
+                        {"strips", strips},
+                        {"material_usage", tiling.material_usage},
+                        {"stats",
+                         {{"seconds", seconds},
+                          {"strips", tiling.strips.size()},
+                          {"windows", tiling.stats.windows},
+                          {"pseudo_sources", tiling.stats.pseudo_sources},
+                          {"convex_corners", tiling.stats.convex_corners},
+                          {"candidates_traced", tiling.stats.candidates_traced},
+                          {"candidates_valid", tiling.stats.candidates_valid}}},
+                        {"degeneracies", degeneracies}};
+  add_run_stats<K>(doc["stats"], log, by_kind);
+
+  const std::string obj = ss::sibling_path(args.output, ".obj");
+  const std::string svg = ss::sibling_path(args.output, ".svg");
+  ss::write_json_file(args.output, doc);
+  try {
+    ss::write_polylines_obj(obj, lines, names);
+    ss::write_width_profiles_svg(svg, profiles, width.nearest,
+                                 "Strip widths over their material (thesis Fig. 1.1b): " + mesh_file + ", width " +
+                                     ss::round_trip_text(width.nearest) + ", " + std::string(K::name) + " kernel");
+  } catch (...) {
+    std::filesystem::remove(args.output);  // no partial output
+    std::filesystem::remove(obj);
+    throw;
+  }
+  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces\n"
+            << "tiling (" << K::name << " kernel, width " << width.nearest << "): " << tiling.strips.size()
+            << " strips, " << tiling.curves.size() << " curves, material usage " << tiling.material_usage << ", "
+            << seconds << " s\n"
+            << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -373,6 +498,21 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   walk->add_flag("--triangulate", wa.triangulate, "Split polygons into triangle fans instead of refusing them");
   walk->add_option("--max-steps", wa.max_steps, "Step bound for the walk (default 16*faces+64)");
+
+  // tile
+  auto* tile = app.add_subcommand("tile", "The straight strip tiling (thesis 3.2-3.4): curves, strips, usage");
+  TileArgs ta;
+  tile->add_option("mesh", ta.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  tile->add_option("--point", ta.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
+  tile->add_option("--direction", ta.direction, "Direction x,y,z; default: 1,0,0");
+  tile->add_option("--width", ta.width, "Material width delta (read exactly)")->capture_default_str();
+  tile->add_option("--kernel", ta.kernel, "Arithmetic: double or exact")
+      ->check(CLI::IsMember({"double", "exact"}))
+      ->capture_default_str();
+  tile->add_option("-o,--output", ta.output, "Output tiling JSON (OBJ and SVG written beside it)")->capture_default_str();
+  tile->add_option("--directions", ta.directions, "Directions tried per convex corner, between the cone's edges")
+      ->capture_default_str();
+  tile->add_flag("--triangulate", ta.triangulate, "Split polygons into triangle fans instead of refusing them");
 
   // bound
   auto* bound = app.add_subcommand("bound", "Windows from the source geodesic and its upper bound U on one side "
@@ -431,6 +571,9 @@ int main(int argc, char** argv) {
     }
     if (*check)
       return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr, check_options);
+    if (*tile) {
+      return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
+    }
     if (*bound) {
       return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);
     }
@@ -444,6 +587,9 @@ int main(int argc, char** argv) {
     std::cerr << "straightstrip: error: " << e.what()
               << "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
                  "within its stated tolerance\n";
+    return 1;
+  } catch (const ss::TilingError& e) {
+    std::cerr << "straightstrip: error: " << e.what() << "\n";
     return 1;
   } catch (const ss::WalkError& e) {
     std::cerr << "straightstrip: error: " << e.what() << "\n";

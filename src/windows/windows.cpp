@@ -1,5 +1,7 @@
 #include "windows/windows.h"
 
+#include "mesh/incidence.h"
+
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 
@@ -659,28 +661,10 @@ struct WindowPropagation<K>::Impl {
   }
 
   // --- S --------------------------------------------------------------------------------------
-  std::vector<int> incident_faces(const SurfacePoint<K>& p) const {
-    if (p.kind == PointKind::face) return {p.face};
-    if (p.kind == PointKind::edge) {
-      std::vector<int> r{Mesh<K>::face_of(p.halfedge)};
-      if (mesh.twin(p.halfedge) >= 0) r.push_back(Mesh<K>::face_of(mesh.twin(p.halfedge)));
-      return r;
-    }
-    std::vector<int> r;
-    const int start = mesh.vertex_halfedge(p.vertex);
-    for (int h = start;;) {
-      r.push_back(Mesh<K>::face_of(h));
-      h = mesh.topology().ccw_around_source(h);
-      if (h < 0 || h == start) break;
-    }
-    return r;
-  }
+  std::vector<int> incident_faces(const SurfacePoint<K>& p) const { return straightstrip::incident_faces(mesh, p); }
 
   int segment_face(const SurfacePoint<K>& p, const SurfacePoint<K>& q) const {
-    const std::vector<int> a = incident_faces(p), b = incident_faces(q);
-    std::vector<int> common;
-    for (int f : a)
-      if (std::find(b.begin(), b.end(), f) != b.end()) common.push_back(f);
+    const std::vector<int> common = common_faces(mesh, p, q);
     if (common.empty()) throw std::invalid_argument("window propagation: consecutive points of S share no face");
     if (common.size() == 1) return common[0];
     // S runs along an edge: the face on the chosen side.

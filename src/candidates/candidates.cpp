@@ -1,0 +1,351 @@
+#include "candidates/candidates.h"
+
+#include "mesh/incidence.h"
+#include "walk/walk.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <queue>
+
+namespace straightstrip {
+namespace {
+
+template <Kernel K>
+Sign orient(const Mesh<K>& mesh, int f, const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c) {
+  const Vec3<K>& n = mesh.normal(f);
+  return K::sign(orientation_value<K>(a, b, c, n), (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm());
+}
+
+// Segment i of a polyline and the faces holding it.
+template <Kernel K>
+std::map<int, std::vector<int>> segments_by_face(const Mesh<K>& mesh, const Polyline<K>& p) {
+  std::map<int, std::vector<int>> out;
+  for (size_t i = 0; i + 1 < p.points.size(); ++i)
+    for (int f : common_faces(mesh, p.points[i], p.points[i + 1])) out[f].push_back(static_cast<int>(i));
+  return out;
+}
+
+// --- the reference area, in double -------------------------------------------------------------
+struct P2 {
+  double x, y;
+};
+double cross2(P2 a, P2 b) { return a.x * b.y - a.y * b.x; }
+
+// Face f's chart: its first corner at the origin, the first edge along x.
+struct Chart {
+  std::array<double, 3> o, ex, ey;
+  P2 map(const std::array<double, 3>& p) const {
+    const double d[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
+    return {d[0] * ex[0] + d[1] * ex[1] + d[2] * ex[2], d[0] * ey[0] + d[1] * ey[1] + d[2] * ey[2]};
+  }
+};
+template <Kernel K>
+Chart chart_of(const Mesh<K>& mesh, int f) {
+  const auto& t = mesh.face(f);
+  const auto a = mesh.point(t[0]).to_double(), b = mesh.point(t[1]).to_double(), c = mesh.point(t[2]).to_double();
+  std::array<double, 3> ex{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double l = std::sqrt(ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2]);
+  for (double& v : ex) v /= l;
+  std::array<double, 3> w{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double dw = w[0] * ex[0] + w[1] * ex[1] + w[2] * ex[2];
+  std::array<double, 3> ey{w[0] - dw * ex[0], w[1] - dw * ex[1], w[2] - dw * ex[2]};
+  const double m = std::sqrt(ey[0] * ey[0] + ey[1] * ey[1] + ey[2] * ey[2]);
+  for (double& v : ey) v /= m;
+  return {a, ex, ey};
+}
+
+// Keeps the part of polygon `poly` left of the directed line a→b.
+std::vector<P2> clip_left(const std::vector<P2>& poly, P2 a, P2 b) {
+  std::vector<P2> out;
+  const P2 d{b.x - a.x, b.y - a.y};
+  auto side = [&](P2 p) { return cross2(d, {p.x - a.x, p.y - a.y}); };
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const P2 p = poly[i], q = poly[(i + 1) % poly.size()];
+    const double sp = side(p), sq = side(q);
+    if (sp >= 0) out.push_back(p);
+    if ((sp >= 0) != (sq >= 0)) {
+      const double t = sp / (sp - sq);
+      out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+    }
+  }
+  return out;
+}
+double polygon_area(const std::vector<P2>& poly) {
+  double a = 0;
+  for (size_t i = 0; i < poly.size(); ++i) a += cross2(poly[i], poly[(i + 1) % poly.size()]);
+  return std::abs(a) / 2;
+}
+
+}  // namespace
+
+template <Kernel K>
+bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same) {
+  const auto by_face = segments_by_face(mesh, b);
+  for (size_t i = 0; i + 1 < a.points.size(); ++i) {
+    for (int f : common_faces(mesh, a.points[i], a.points[i + 1])) {
+      const auto it = by_face.find(f);
+      if (it == by_face.end()) continue;
+      const Vec3<K>& p = a.points[i].xyz;
+      const Vec3<K>& q = a.points[i + 1].xyz;
+      for (int j : it->second) {
+        if (same && std::abs(static_cast<long>(j) - static_cast<long>(i)) <= 1) continue;
+        const Vec3<K>& r = b.points[static_cast<size_t>(j)].xyz;
+        const Vec3<K>& s = b.points[static_cast<size_t>(j) + 1].xyz;
+        const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
+        if (o1 == Sign::zero || o2 == Sign::zero || o1 == o2) continue;
+        const Sign o3 = orient(mesh, f, r, s, p), o4 = orient(mesh, f, r, s, q);
+        if (o3 == Sign::zero || o4 == Sign::zero || o3 == o4) continue;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Flood fill over faces from S's side: faces not touched by S or N count whole, faces they
+// pass through are clipped by their segments (S keeps the side, N keeps its right, the side
+// towards S). An edge is crossed by the fill only where its middle lies in the region.
+template <Kernel K>
+double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>& N, int side) {
+  struct Cut {
+    std::array<double, 3> a, b;  // a directed segment; the region lies on its left
+  };
+  std::vector<std::vector<Cut>> cuts(static_cast<size_t>(mesh.num_faces()));
+  auto add = [&](const Polyline<K>& c, bool keep_left) {
+    for (size_t i = 0; i + 1 < c.points.size(); ++i) {
+      const auto a = c.points[i].xyz.to_double(), b = c.points[i + 1].xyz.to_double();
+      for (int f : common_faces(mesh, c.points[i], c.points[i + 1]))
+        cuts[static_cast<size_t>(f)].push_back(keep_left ? Cut{a, b} : Cut{b, a});
+    }
+  };
+  add(S, side > 0);
+  add(N, false);
+  auto piece = [&](int f) {
+    const Chart ch = chart_of(mesh, f);
+    const auto& t = mesh.face(f);
+    std::vector<P2> poly;
+    for (int v : t) poly.push_back(ch.map(mesh.point(v).to_double()));
+    for (const Cut& c : cuts[static_cast<size_t>(f)]) {
+      const P2 a = ch.map(c.a), b = ch.map(c.b);
+      if (std::hypot(b.x - a.x, b.y - a.y) < 1e-15) continue;
+      poly = clip_left(poly, a, b);
+      if (poly.empty()) break;
+    }
+    return poly;
+  };
+  std::vector<char> seen(static_cast<size_t>(mesh.num_faces()), 0);
+  std::queue<int> todo;
+  for (size_t i = 0; i + 1 < S.points.size(); ++i)
+    for (int f : common_faces(mesh, S.points[i], S.points[i + 1]))
+      if (!seen[static_cast<size_t>(f)]) seen[static_cast<size_t>(f)] = 1, todo.push(f);
+  double area = 0;
+  while (!todo.empty()) {
+    const int f = todo.front();
+    todo.pop();
+    const std::vector<P2> poly = piece(f);
+    area += polygon_area(poly);
+    if (poly.empty()) continue;
+    const Chart ch = chart_of(mesh, f);
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * f + i;
+      const int g = mesh.twin(h);
+      if (g < 0 || seen[static_cast<size_t>(Mesh<K>::face_of(g))]) continue;
+      // Does some stretch of the edge lie in the piece? (Clip the edge by the cuts.)
+      const P2 ea = ch.map(mesh.point(mesh.source(h)).to_double()), eb = ch.map(mesh.point(mesh.target(h)).to_double());
+      double lo = 0, hi = 1;
+      for (const Cut& c : cuts[static_cast<size_t>(f)]) {
+        const P2 p = ch.map(c.a), q = ch.map(c.b);
+        const P2 d{q.x - p.x, q.y - p.y};
+        const double sa = cross2(d, {ea.x - p.x, ea.y - p.y}), sb = cross2(d, {eb.x - p.x, eb.y - p.y});
+        if (sa < 0 && sb < 0) hi = -1;
+        else if (sa < 0) lo = std::max(lo, sa / (sa - sb));
+        else if (sb < 0) hi = std::min(hi, sa / (sa - sb));
+      }
+      if (hi - lo <= 1e-9) continue;
+      seen[static_cast<size_t>(Mesh<K>::face_of(g))] = 1;
+      todo.push(Mesh<K>::face_of(g));
+    }
+  }
+  return area;
+}
+
+template <Kernel K>
+std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPropagation<K>& W,
+                                           const typename K::FT& delta, const UpperBound<K>& U, int side,
+                                           DegeneracyLog& log, CandidateStats& stats,
+                                           const CandidateOptions& options) {
+  // Not shown to lie outside R: some window of S holds y within δ, or none holds y at all.
+  // (Uncovered points lie beyond S's end perpendiculars, where U is completed along the
+  // boundary and the boundary bounds the width, or far beyond U, which N cannot reach
+  // without crossing U or first passing the faces just beyond it, which windows cover.)
+  auto in_region = [&](const SurfacePoint<K>& y) {
+    bool covered = false;
+    for (int f : incident_faces(mesh, y)) {
+      for (int id : W.windows_in_face(f)) {
+        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+        if (!W.covers(w, y.xyz)) continue;
+        covered = true;
+        if (K::sign(W.window_distance(w, y.xyz) - delta, K::to_double(delta)) != Sign::positive) return true;
+      }
+    }
+    return !covered;
+  };
+  using FT = typename K::FT;
+  using V = Vec3<K>;
+  Polyline<K> bound;  // U as one polyline per component, for the crossing tests
+  std::vector<Polyline<K>> components;
+  for (const auto& comp : U.polylines) {
+    Polyline<K> p;
+    for (const auto& q : comp) p.points.push_back(q.point);
+    components.push_back(std::move(p));
+  }
+  std::optional<Candidate<K>> best;
+  std::function<void(const Polyline<K>&, const Polyline<K>&, const std::string&, int, int)> validate;
+  auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
+                      int skip_component, int skip_index) {
+    ++stats.traced;
+    Polyline<K> ahead, behind;
+    try {
+      ahead = walk_to_boundary(mesh, at, face, d, log);
+      behind = walk_to_boundary(mesh, at, face, V(-d), log);
+    } catch (const WalkError&) {
+      ++stats.rejected_walk;
+      return;
+    } catch (const UndecidableSign&) {
+      ++stats.rejected_walk;
+      return;
+    }
+    try {
+      validate(ahead, behind, origin, skip_component, skip_index);
+    } catch (const UndecidableSign&) {
+      // An exact tie the kernel cannot afford to prove: the candidate is not taken.
+      log.record({DegeneracyKind::candidate_tangent, {}, {face},
+                  "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
+      ++stats.rejected_walk;
+    }
+  };
+  auto validate_impl = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
+                           int skip_component, int skip_index) {
+    Candidate<K> c;
+    c.origin = origin;
+    for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
+    for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
+    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+    // Crossing S, U or itself; the segments meeting at the touching point are left out of
+    // the test against U (they share that point with U: a test would compare it with itself).
+    for (size_t i = 0; i < c.curve.points.size(); ++i)
+      if (i != touch && !in_region(c.curve.points[i])) {
+        ++stats.outside_region;
+        return;
+      }
+    if (polylines_cross(mesh, c.curve, S)) {
+      ++stats.crossing_source;
+      return;
+    }
+    if (polylines_cross(mesh, c.curve, c.curve, true)) {
+      ++stats.crossing_self;
+      return;
+    }
+    ++stats.crossing_bound;  // taken back below if it crosses U nowhere
+    for (size_t k = 0; k < components.size(); ++k) {
+      if (static_cast<int>(k) != skip_component) {
+        if (polylines_cross(mesh, c.curve, components[k])) return;
+        continue;
+      }
+      // Split the candidate at the touching point and U at its corner.
+      Polyline<K> c0, c1, u0, u1;
+      c0.points.assign(c.curve.points.begin(), c.curve.points.begin() + static_cast<long>(touch) + 1);
+      c1.points.assign(c.curve.points.begin() + static_cast<long>(touch), c.curve.points.end());
+      const auto& up = components[k].points;
+      if (skip_index < 0) {
+        if (polylines_cross(mesh, c.curve, components[k])) return;
+        continue;
+      }
+      u0.points.assign(up.begin(), up.begin() + skip_index + 1);
+      u1.points.assign(up.begin() + skip_index, up.end());
+      // The first and last segments of each part touch at the shared point: drop them.
+      auto trim_front = [](Polyline<K> p) { if (!p.points.empty()) p.points.erase(p.points.begin()); return p; };
+      auto trim_back = [](Polyline<K> p) { if (!p.points.empty()) p.points.pop_back(); return p; };
+      const Polyline<K> c0t = trim_back(c0), c1t = trim_front(c1), u0t = trim_back(u0), u1t = trim_front(u1);
+      if (polylines_cross(mesh, c0t, u0t) || polylines_cross(mesh, c0t, u1t) || polylines_cross(mesh, c1t, u0t) ||
+          polylines_cross(mesh, c1t, u1t))
+        return;
+      // The two segments at the touching point against U's neighbours of the corner: they
+      // can only touch there, unless one crosses the other's far part (checked above).
+    }
+    --stats.crossing_bound;
+    ++stats.valid;
+    c.area = area_between(mesh, S, c.curve, side);
+    if (!best || c.area > best->area) best = std::move(c);
+  };
+  validate = validate_impl;
+
+  // Butterflies at convex corners (thesis Fig. 3.4).
+  for (size_t k = 0; k < U.convex_corners.size(); ++k) {
+    const ConvexCorner<K>& c = U.convex_corners[k];
+    if (c.point.kind != PointKind::face) continue;  // on an edge or vertex: logged by the tracer
+    const double li = c.incoming.approx_norm(), lo = c.outgoing.approx_norm();
+    if (li == 0 || lo == 0) continue;
+    // Directions from U's incoming to its outgoing direction (scaled to about one length):
+    // exact rational combinations, so the walks start exactly.
+    const V in = K::from_input(*parse_decimal(round_trip_text(1 / li))) * c.incoming;
+    const V out = K::from_input(*parse_decimal(round_trip_text(1 / lo))) * c.outgoing;
+    const int n = std::max(0, options.directions_per_corner);
+    for (int j = 0; j <= n + 1; ++j) {
+      const FT t = K::from_input(*parse_decimal(round_trip_text(static_cast<double>(j) / (n + 1))));
+      const V d = (FT(1) - t) * in + t * out;
+      consider(c.point, c.face, d, "corner " + std::to_string(k) + ", direction " + std::to_string(j), c.component,
+               c.index);
+    }
+  }
+  // Along straight runs of U (developable regions): one candidate per run of straight pieces.
+  for (size_t k = 0; k < U.components.size(); ++k) {
+    const auto& comp = U.components[k];
+    size_t i = 0;
+    while (i < comp.size()) {
+      if (comp[i].chord || comp[i].completion) {
+        ++i;
+        continue;
+      }
+      size_t j = i, longest = i;
+      double best_len = -1;
+      while (j < comp.size() && !comp[j].chord && !comp[j].completion && (j == i || comp[j].end_a != PieceEnd::envelope)) {
+        const double len = (comp[j].b - comp[j].a).approx_norm();
+        if (len > best_len) best_len = len, longest = j;
+        ++j;
+      }
+      const auto& piece = comp[longest];
+      if (best_len > 0) {
+        SurfacePoint<K> mid;
+        mid.kind = PointKind::face;
+        mid.face = piece.face;
+        mid.xyz = FT(1) / FT(2) * (piece.a + piece.b);
+        const auto& tri = mesh.face(piece.face);
+        const FT inv = FT(1) / K::from_rational(mesh.normal_norm2(piece.face));
+        for (int q = 0; q < 3; ++q)
+          mid.bary[static_cast<size_t>(q)] =
+              orientation_value<K>(mesh.point(tri[(q + 1) % 3]), mesh.point(tri[(q + 2) % 3]), mid.xyz,
+                                   mesh.normal(piece.face)) * inv;
+        consider(mid, piece.face, V(piece.b - piece.a), "straight run " + std::to_string(k) + "." + std::to_string(i),
+                 -1, -1);
+      }
+      i = j;
+    }
+  }
+  return best;
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(K)                                                               \
+  template bool polylines_cross<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, bool);              \
+  template double area_between<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, int);                \
+  template std::optional<Candidate<K>> best_candidate<K>(const Mesh<K>&, const Polyline<K>&,                 \
+                                                         const WindowPropagation<K>&, const typename K::FT&,  \
+                                                         const UpperBound<K>&, int, DegeneracyLog&,           \
+                                                         CandidateStats&, const CandidateOptions&);
+STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(ExactKernel)
+
+}  // namespace straightstrip

@@ -1,0 +1,143 @@
+#include "tiling/tiling.h"
+
+#include "mesh/incidence.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace straightstrip {
+namespace {
+
+std::array<double, 3> sub(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+std::array<double, 3> cross3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// (s, w) samples across the strip from `inner` to `outer`: w = d(y, inner) at each point y of
+// the outer curve, from the inner curve's windows; s = the arclength of y's foot on the inner
+// curve (linear windows only: a vertex window's foot is its pseudo-source's, not tracked).
+template <Kernel K>
+std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const WindowPropagation<K>& W,
+                                                 const Polyline<K>& inner, const Polyline<K>& outer, int side) {
+  std::vector<double> cum{0};
+  for (size_t i = 1; i < inner.points.size(); ++i) {
+    const auto d = sub(inner.points[i].xyz.to_double(), inner.points[i - 1].xyz.to_double());
+    cum.push_back(cum.back() + std::sqrt(dot3(d, d)));
+  }
+  std::vector<std::array<double, 2>> out;
+  for (const SurfacePoint<K>& y : outer.points) {
+    const auto yd = y.xyz.to_double();
+    double best = 1e300, s = -1;
+    for (int f : incident_faces(mesh, y)) {
+      for (int id : W.windows_in_face(f)) {
+        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+        if (w.dominated || !W.covers(w, y.xyz)) continue;
+        const double d = K::to_double(W.window_distance(w, y.xyz));
+        if (d >= best) continue;
+        best = d;
+        s = -1;
+        if (w.kind != WindowKind::linear || w.segment < 0) continue;
+        const auto n = mesh.normal(f).to_double();
+        const auto axis = w.axis.to_double();
+        const double inv = K::to_double(w.inv_norm);
+        const std::array<double, 3> unit{axis[0] * inv, axis[1] * inv, axis[2] * inv};
+        const std::array<double, 3> foot{yd[0] - d * unit[0], yd[1] - d * unit[1], yd[2] - d * unit[2]};
+        const auto along = side > 0 ? cross3(unit, n) : cross3(n, unit);
+        const double l = std::sqrt(dot3(along, along));
+        s = cum[static_cast<size_t>(w.segment)] + dot3(sub(foot, w.source_point.to_double()), along) / l;
+      }
+    }
+    if (best < 1e300 && s >= 0) out.push_back({std::min(s, cum.back()), best});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+template <Kernel K>
+Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
+               const TilingOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Tiling<K> T;
+  T.curves.push_back({0, -1, 0, source.curve, source.curve.length(), "source geodesic"});
+  const double delta_d = K::to_double(delta);
+  // About how many strips: the area over δ times S's length, at least one per side.
+  const int estimate =
+      std::max(2, static_cast<int>(std::ceil(mesh.area() / (delta_d * std::max(T.curves[0].length, 1e-300)))) + 2);
+  for (int side : {+1, -1}) {
+    int cur = 0;
+    for (int k = 0;; ++k) {
+      if (k >= options.max_strips_per_side) {
+        throw TilingError("more than " + std::to_string(options.max_strips_per_side) + " strips on side " +
+                          std::to_string(side) + ": the tiling does not converge");
+      }
+      const Polyline<K>& inner = T.curves[static_cast<size_t>(cur)].curve;
+      WindowStats ws;
+      const WindowPropagation<K> W = propagate_from_source(mesh, inner, side, delta, log, ws);
+      T.stats.windows += ws.windows_created;
+      T.stats.pseudo_sources += ws.pseudo_sources;
+      const UpperBound<K> U = trace_upper_bound(mesh, W, inner, side, delta, log);
+      TilingStrip strip;
+      strip.inner = cur;
+      strip.side = side;
+      strip.inner_length = T.curves[static_cast<size_t>(cur)].length;
+      if (U.status == UpperBoundStatus::reaches_boundary_everywhere) {
+        strip.area = area_between(mesh, inner, Polyline<K>{}, side);
+        strip.usage = strip.area / (delta_d * strip.inner_length);
+        T.strips.push_back(std::move(strip));
+        if (options.progress) options.progress(static_cast<int>(T.strips.size()), estimate);
+        break;
+      }
+      T.stats.convex_corners += static_cast<long>(U.convex_corners.size());
+      CandidateStats cs;
+      const auto best = best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates);
+      T.stats.candidates_traced += cs.traced;
+      T.stats.candidates_valid += cs.valid;
+      if (!best) {
+        throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
+                          std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +
+                          " convex corners; " + std::to_string(cs.traced) + " candidates traced: " +
+                          std::to_string(cs.outside_region) + " leave R, " + std::to_string(cs.crossing_source) +
+                          " cross S, " + std::to_string(cs.crossing_bound) + " cross U, " +
+                          std::to_string(cs.crossing_self) + " cross themselves, " + std::to_string(cs.rejected_walk) +
+                          " could not be traced): severing (thesis 3.5) would be needed and is not implemented yet");
+      }
+      TilingCurve<K> next;
+      next.id = static_cast<int>(T.curves.size());
+      next.parent = cur;
+      next.side = side;
+      next.curve = best->curve;
+      if (side < 0) std::reverse(next.curve.points.begin(), next.curve.points.end());  // along S
+      next.length = next.curve.length();
+      next.origin = best->origin;
+      strip.outer = next.id;
+      strip.area = best->area;
+      strip.usage = strip.area / (delta_d * strip.inner_length);
+      strip.width_profile = width_profile(mesh, W, inner, best->curve, side);
+      for (const auto& p : strip.width_profile) strip.max_width = std::max(strip.max_width, p[1]);
+      T.strips.push_back(std::move(strip));
+      T.curves.push_back(std::move(next));
+      cur = static_cast<int>(T.curves.size()) - 1;
+      if (options.progress) options.progress(static_cast<int>(T.strips.size()), estimate);
+    }
+  }
+  double inner_total = 0;
+  for (const TilingStrip& s : T.strips) inner_total += s.inner_length;
+  T.material_usage = mesh.area() / (delta_d * inner_total);
+  T.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return T;
+}
+
+template Tiling<DoubleKernel> tile<DoubleKernel>(const Mesh<DoubleKernel>&, const SourceGeodesic<DoubleKernel>&,
+                                                 const DoubleKernel::FT&, DegeneracyLog&, const TilingOptions&);
+template Tiling<ExactKernel> tile<ExactKernel>(const Mesh<ExactKernel>&, const SourceGeodesic<ExactKernel>&,
+                                               const ExactKernel::FT&, DegeneracyLog&, const TilingOptions&);
+
+}  // namespace straightstrip

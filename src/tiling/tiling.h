@@ -1,0 +1,88 @@
+// The straight strip tiling (thesis 3.2–3.4; ALGORITHM.md §4 and §6): from the source geodesic
+// S, on each side in turn, propagate windows, trace the upper bound U, choose the valid
+// candidate neighbour of largest enclosed area (candidates.h), make it the next source, and go
+// on until R reaches the boundary everywhere on that side; the last strip is bounded by the
+// boundary. Then the other side.
+//
+// Strips (ALGORITHM.md §6): one between each curve and the next one outward, or the boundary.
+// A strip consumes δ · length(inner curve); usage = area / (δ · inner length); the material
+// usage of the tiling is area(M) / (δ · Σ inner lengths) (S counts twice, once per side). The
+// width profile samples, along the inner curve, the distance across the strip: at each point y
+// of the outer curve, d(y, inner) from the inner curve's windows, placed at the arclength of
+// its foot on the inner curve (linear windows; vertex windows' samples are placed at their
+// pseudo-source's foot).
+//
+// Failure: no valid candidate (severing, thesis 3.5, comes later) stops with TilingError
+// naming the side, the curve and U's convex corners.
+#pragma once
+
+#include "candidates/candidates.h"
+#include "kernel/degeneracy.h"
+#include "mesh/mesh.h"
+#include "upper_bound/upper_bound.h"
+#include "walk/walk.h"
+#include "windows/windows.h"
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace straightstrip {
+
+class TilingError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <Kernel K>
+struct TilingCurve {
+  int id = 0;
+  int parent = -1;  // −1: the initial source
+  int side = 0;     // 0 for S, else ±1
+  Polyline<K> curve;  // oriented along S
+  double length = 0;
+  std::string origin;  // how it was chosen (candidates.h)
+};
+
+struct TilingStrip {
+  int inner = -1;
+  int outer = -1;  // −1: bounded by the mesh boundary
+  int side = 0;
+  double area = 0;
+  double inner_length = 0;
+  double usage = 0;
+  double max_width = 0;  // over the profile; 0 when it has no samples
+  std::vector<std::array<double, 2>> width_profile;  // (s along the inner curve, w)
+};
+
+struct TilingStats {
+  long windows = 0;
+  long pseudo_sources = 0;
+  long convex_corners = 0;
+  long candidates_traced = 0;
+  long candidates_valid = 0;
+  double seconds = 0;
+};
+
+template <Kernel K>
+struct Tiling {
+  std::vector<TilingCurve<K>> curves;
+  std::vector<TilingStrip> strips;
+  double material_usage = 0;
+  TilingStats stats;
+};
+
+struct TilingOptions {
+  CandidateOptions candidates;
+  int max_strips_per_side = 10000;
+  // Called after each strip with (strips so far, an estimate of the total): for a progress line.
+  std::function<void(int, int)> progress;
+};
+
+template <Kernel K>
+Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
+               const TilingOptions& options = {});
+
+}  // namespace straightstrip

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
+# independent checker (plane under both kernels, cylinder, ship hull); a mesh on which no
+# valid neighbour exists without severing must fail with exit 1, a message naming the side
+# and the curve, and no tiling file.
+#   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+tile_check() {  # name mesh kernel args...
+  local name=$1 mesh=$2 kernel=$3; shift 3
+  if "$bin" tile "$mesh" --kernel "$kernel" "$@" -o "$name-$kernel.json" > out.txt 2>&1; then
+    for f in "$name-$kernel.json" "$name-$kernel.obj" "$name-$kernel.svg"; do [ -s "$f" ] || fail "tile $name ($kernel): no $f"; done
+    "$bin" check "$mesh" "$name-$kernel.json" > check.txt 2>&1 || { cat check.txt; fail "check $name ($kernel)"; }
+  else
+    cat out.txt; fail "tile $name ($kernel)"
+  fi
+}
+"$bin" gen grid --faces 800 -o grid.off > /dev/null || exit 1
+"$bin" gen cylinder --faces 2000 -o cylinder.off > /dev/null || exit 1
+"$bin" gen hull --faces 2000 -o hull.off > /dev/null || exit 1
+"$bin" gen roof --faces 2000 -o roof.off > /dev/null || exit 1
+tile_check grid grid.off double --point 0.5,0.41,0 --width 0.1
+tile_check grid grid.off exact --point 0.5,0.41,0 --width 0.1
+tile_check cylinder cylinder.off double --point 0.8775825619,0.4794255386,0.5 --direction 0,0,1 --width 0.1
+tile_check hull hull.off double --width 0.1
+# No valid candidate without severing: exit 1, the side and curve named, no file.
+"$bin" tile roof.off --point 2.1,3.05,0 --direction 1,0.1,0 --width 0.3 -o roof.json > out.txt 2> err.txt
+code=$?
+[ $code -eq 1 ] || fail "tile roof: exit $code, expected 1"
+grep -q "no valid candidate neighbour on side 1 of curve 0" err.txt || fail "tile roof: message: $(cat err.txt)"
+[ -e roof.json ] && fail "tile roof: wrote roof.json"
+[ $failures -eq 0 ] && echo "all tile checks passed"
+exit $failures

@@ -1,0 +1,92 @@
+// The tiling (thesis 3.2–3.4; ALGORITHM.md §4, §6) where its answer is known in closed form:
+// a plane tiled by parallel lines exactly δ apart with usage area / (δ Σ lengths), and a
+// cylinder prism tiled along its axis by generators δ apart.
+#include "mesh_builders.h"
+
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+#include "mesh/generators.h"
+#include "tiling/tiling.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+
+using namespace straightstrip;
+using namespace straightstrip::test;
+
+TEMPLATE_TEST_CASE("a plane is tiled by parallel lines exactly δ apart", "[tiling]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // The unit square (spacing 0.05), S: y = 0.41, δ = 0.1: curves at 0.01, 0.11, ..., 0.91.
+  const auto mesh = make_mesh<K>(flat_grid(20, 20, "0.05"));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.5", "0.41", "0"), triple("1", "0", "0"), log);
+  const auto delta = K::from_input(exact("0.1"));
+  const Tiling<K> T = tile(mesh, S, delta, log);
+  REQUIRE(T.curves.size() == 10);
+  REQUIRE(T.strips.size() == 11);
+  std::set<long> levels;
+  for (const auto& c : T.curves) {
+    // Every point of a curve on one line y = 0.01 + 0.1 k, exactly under the exact kernel.
+    const typename K::FT y0 = c.curve.points.front().xyz.y;
+    for (const auto& p : c.curve.points) {
+      if constexpr (K::is_exact) {
+        CHECK(K::sign(p.xyz.y - y0, 1.0) == Sign::zero);
+      } else {
+        CHECK(p.xyz.y == Approx(y0).margin(1e-12));
+      }
+    }
+    const double k = (K::to_double(y0) - 0.01) / 0.1;
+    CHECK(std::abs(k - std::round(k)) < 1e-9);
+    levels.insert(std::lround(k));
+    CHECK(c.length == Approx(1.0).margin(1e-12));
+  }
+  CHECK(levels.size() == 10);
+  // Usage: area 1 over δ times eleven inner lengths of 1 (S counts twice).
+  CHECK(T.material_usage == Approx(1.0 / (0.1 * 11)).epsilon(1e-12));
+  double area = 0;
+  for (const auto& s : T.strips) {
+    area += s.area;
+    if (s.outer >= 0) {
+      CHECK(s.area == Approx(0.1).epsilon(1e-9));
+      CHECK(s.max_width == Approx(0.1).epsilon(1e-9));
+    }
+  }
+  CHECK(area == Approx(1.0).epsilon(1e-9));
+}
+
+TEST_CASE("a cylinder prism cut along its axis is tiled by generators δ apart", "[tiling]") {
+  using K = DoubleKernel;
+  // 32 columns over a quarter turn of radius 1; S along the axis between two generators.
+  const int cols = 32;
+  const double span = kPi / 2, r = 1;
+  const auto mesh = make_mesh<K>(cylinder_prism(r, span, cols, 16, 1.0));
+  DegeneracyLog log;
+  const double a0 = 0.5 * span / cols * 21;  // inside a column
+  const auto S = trace_source_geodesic(mesh, triple(r * std::cos(a0), r * std::sin(a0), 0.5), triple(0, 0, 1), log);
+  const Tiling<K> T = tile(mesh, S, 0.1, log);
+  // Unrolled, the prism is a strip of width cols · chord; the generators sit at arclength
+  // multiples of δ from S. Compare positions along the unrolled width.
+  const double chord = 2 * r * std::sin(span / cols / 2);
+  auto unrolled = [&](const Vec3<K>& p) {
+    const double a = std::atan2(p.y, p.x);
+    const int col = std::min(cols - 1, std::max(0, static_cast<int>(std::floor(a / (span / cols)))));
+    const double a_lo = col * span / cols;
+    const Vec3<K> v0(r * std::cos(a_lo), r * std::sin(a_lo), 0), v1(r * std::cos(a_lo + span / cols), r * std::sin(a_lo + span / cols), 0);
+    const Vec3<K> e = v1 - v0;
+    const double t = ((p.x - v0.x) * e.x + (p.y - v0.y) * e.y) / (e.x * e.x + e.y * e.y);
+    return (col + t) * chord;
+  };
+  const double u0 = unrolled(S.curve.points.front().xyz);
+  std::set<long> steps;
+  for (const auto& c : T.curves) {
+    const double u = unrolled(c.curve.points.front().xyz);
+    for (const auto& p : c.curve.points) CHECK(unrolled(p.xyz) == Approx(u).margin(1e-9));  // a generator
+    const double k = (u - u0) / 0.1;
+    CHECK(std::abs(k - std::round(k)) < 1e-7);  // δ apart, up to the decimal coordinates' rounding
+    steps.insert(std::lround(k));
+  }
+  CHECK(steps.size() == T.curves.size());
+  CHECK(T.material_usage > 0.9);
+}
