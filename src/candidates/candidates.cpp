@@ -177,10 +177,43 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
                                            const typename K::FT& delta, const UpperBound<K>& U, int side,
                                            DegeneracyLog& log, CandidateStats& stats,
                                            const CandidateOptions& options) {
+  std::vector<int> boundary_edges;
+  for (int h = 0; h < 3 * mesh.num_faces(); ++h)
+    if (mesh.twin(h) < 0) boundary_edges.push_back(h);
+  // Positions along the boundary loop (loop index + edge parameter, in double) of curve ends.
+  const auto& loop = mesh.topology().boundary_loop;
+  std::vector<int> loop_index(static_cast<size_t>(3 * mesh.num_faces()), -1);
+  for (size_t i = 0; i < loop.size(); ++i) loop_index[static_cast<size_t>(loop[i])] = static_cast<int>(i);
+  const double loop_length = static_cast<double>(loop.size());
+  auto loop_position = [&](const SurfacePoint<K>& p) -> std::optional<double> {
+    if (p.kind == PointKind::edge && mesh.twin(p.halfedge) < 0)
+      return loop_index[static_cast<size_t>(p.halfedge)] + K::to_double(p.t);
+    if (p.kind == PointKind::vertex && mesh.is_boundary_vertex(p.vertex))
+      return static_cast<double>(loop_index[static_cast<size_t>(mesh.vertex_halfedge(p.vertex))]);
+    return std::nullopt;
+  };
+  auto forward = [&](double a, double b) { return std::fmod(b - a + 2 * loop_length, loop_length); };
+  // A neighbour spans the side as U does: its ends lie on the boundary arc between S's ends
+  // that holds U's ends, in U's order (a curve from U's end to a nearby boundary point would
+  // cut a corner off instead of bounding a strip).
+  const auto s0 = loop_position(S.points.front()), s1 = loop_position(S.points.back());
+  std::optional<double> ue0, ue1;
+  if (!U.polylines.empty()) {
+    ue0 = loop_position(U.polylines.front().front().point);
+    ue1 = loop_position(U.polylines.back().back().point);
+  }
+  auto spans = [&](const Polyline<K>& c) {
+    if (!s0 || !s1 || !ue0 || !ue1) return true;  // not decidable here: the checker decides
+    const auto n0 = loop_position(c.points.front()), n1 = loop_position(c.points.back());
+    if (!n0 || !n1) return false;
+    const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
+    const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
+    if (forward(from, *n0) > forward(from, to) || forward(from, *n1) > forward(from, to)) return false;
+    return (forward(from, *n0) < forward(from, *n1)) == (forward(from, *ue0) < forward(from, *ue1));
+  };
   // Not shown to lie outside R: some window of S holds y within δ, or none holds y at all.
-  // (Uncovered points lie beyond S's end perpendiculars, where U is completed along the
-  // boundary and the boundary bounds the width, or far beyond U, which N cannot reach
-  // without crossing U or first passing the faces just beyond it, which windows cover.)
+  // (Uncovered points near the boundary lie beyond S's end perpendiculars, where U is
+  // completed along the boundary and the boundary bounds the width: thesis Fig. 3.1.)
   auto in_region = [&](const SurfacePoint<K>& y) {
     bool covered = false;
     for (int f : incident_faces(mesh, y)) {
@@ -191,7 +224,20 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         if (K::sign(W.window_distance(w, y.xyz) - delta, K::to_double(delta)) != Sign::positive) return true;
       }
     }
-    return !covered;
+    if (covered) return false;
+    // Uncovered: accepted only within δ (in space, a lower bound of the distance on M) of
+    // the mesh boundary, where it belongs to the completion region.
+    const auto yd = y.xyz.to_double();
+    const double dd = K::to_double(delta);
+    for (int e : boundary_edges) {
+      const auto a = mesh.point(mesh.source(e)).to_double(), b = mesh.point(mesh.target(e)).to_double();
+      const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ay[3] = {yd[0] - a[0], yd[1] - a[1], yd[2] - a[2]};
+      const double l2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+      const double t = l2 > 0 ? std::clamp((ab[0] * ay[0] + ab[1] * ay[1] + ab[2] * ay[2]) / l2, 0.0, 1.0) : 0.0;
+      const double q[3] = {ay[0] - t * ab[0], ay[1] - t * ab[1], ay[2] - t * ab[2]};
+      if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= dd * dd) return true;
+    }
+    return false;
   };
   using FT = typename K::FT;
   using V = Vec3<K>;
@@ -204,13 +250,16 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   }
   std::optional<Candidate<K>> best;
   std::function<void(const Polyline<K>&, const Polyline<K>&, const std::string&, int, int)> validate;
+  // `ways`: 0 both ways from `at`; +1 only ahead (`at` starts N), −1 only behind (`at` ends it).
   auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
-                      int skip_component, int skip_index) {
+                      int skip_component, int skip_index, int ways = 0) {
     ++stats.traced;
     Polyline<K> ahead, behind;
+    ahead.points.push_back(at);
+    behind.points.push_back(at);
     try {
-      ahead = walk_to_boundary(mesh, at, face, d, log);
-      behind = walk_to_boundary(mesh, at, face, V(-d), log);
+      if (ways >= 0) ahead = walk_to_boundary(mesh, at, face, d, log);
+      if (ways <= 0) behind = walk_to_boundary(mesh, at, face, V(-d), log);
     } catch (const WalkError&) {
       ++stats.rejected_walk;
       return;
@@ -236,6 +285,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
     // Crossing S, U or itself; the segments meeting at the touching point are left out of
     // the test against U (they share that point with U: a test would compare it with itself).
+    if (!spans(c.curve)) {
+      ++stats.outside_region;
+      return;
+    }
     for (size_t i = 0; i < c.curve.points.size(); ++i)
       if (i != touch && !in_region(c.curve.points[i])) {
         ++stats.outside_region;
@@ -299,6 +352,42 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       const V d = (FT(1) - t) * in + t * out;
       consider(c.point, c.face, d, "corner " + std::to_string(k) + ", direction " + std::to_string(j), c.component,
                c.index);
+    }
+  }
+  // At U's ends on the mesh boundary (a curve can touch U there): directions from U's own,
+  // turned towards R (on U's right) until the boundary edge.
+  for (size_t k = 0; k < U.components.size(); ++k) {
+    const auto& comp = U.components[k];
+    for (int end = 0; end < 2; ++end) {
+      const UpperBoundPiece<K>& piece = end == 0 ? comp.front() : comp.back();
+      const PieceEnd how = end == 0 ? piece.end_a : piece.end_b;
+      const int h = end == 0 ? piece.edge_a : piece.edge_b;
+      if (how != PieceEnd::mesh_boundary || h < 0 || Mesh<K>::face_of(h) != piece.face) continue;
+      const UpperBoundPoint<K>& E = end == 0 ? U.polylines[k].front() : U.polylines[k].back();
+      if (E.point.kind != PointKind::edge) continue;
+      // Along U (for N oriented along U: leaving E at U's start, arriving at its end).
+      const V along = piece.b - piece.a;
+      const V& n = mesh.normal(piece.face);
+      // The boundary edge's direction on R's side (right of `along`).
+      V edge = mesh.edge_vector(h);
+      if (K::sign(dot<K>(cross<K>(along, edge), n), along.approx_norm() * edge.approx_norm() * n.approx_norm()) ==
+          Sign::positive)
+        edge = -edge;
+      if (end == 1) edge = -edge;  // arriving at E: N comes from inside, against the edge's side
+      const double la = along.approx_norm(), le = edge.approx_norm();
+      if (la == 0 || le == 0) continue;
+      const V a = K::from_input(*parse_decimal(round_trip_text(1 / la))) * along;
+      const V e = K::from_input(*parse_decimal(round_trip_text(1 / le))) * edge;
+      const int m = std::max(0, options.directions_per_corner);
+      for (int j = 0; j <= m; ++j) {  // not the edge itself
+        const FT t = K::from_input(*parse_decimal(round_trip_text(static_cast<double>(j) / (m + 1))));
+        const V d = (FT(1) - t) * a + t * e;
+        SurfacePoint<K> at = E.point;
+        at.face = piece.face;
+        consider(at, piece.face, d, "end " + std::to_string(end) + " of U's component " + std::to_string(k) +
+                                        ", direction " + std::to_string(j),
+                 static_cast<int>(k), end == 0 ? 0 : static_cast<int>(U.polylines[k].size()) - 1, end == 0 ? +1 : -1);
+      }
     }
   }
   // Along straight runs of U (developable regions): one candidate per run of straight pieces.

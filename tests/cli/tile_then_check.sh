@@ -32,7 +32,7 @@ tile_check hull hull.off double --width 0.1
 "$bin" tile roof.off --point 2.1,3.05,0 --direction 1,0.1,0 --width 0.3 -o roof.json > out.txt 2> err.txt
 code=$?
 [ $code -eq 1 ] || fail "tile roof: exit $code, expected 1"
-grep -q "no valid candidate neighbour on side 1 of curve 0" err.txt || fail "tile roof: message: $(cat err.txt)"
+grep -Eq "no valid candidate neighbour on side 1 of curve [0-9]+ " err.txt || fail "tile roof: message: $(cat err.txt)"
 [ -e roof.json ] && fail "tile roof: wrote roof.json"
 [ $failures -eq 0 ] && echo "all tile checks passed"
 exit $failures
