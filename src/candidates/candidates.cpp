@@ -266,6 +266,9 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     } catch (const UndecidableSign&) {
       ++stats.rejected_walk;
       return;
+    } catch (const std::logic_error&) {  // the direction leaves the mesh at once (from U's end on the boundary)
+      ++stats.rejected_walk;
+      return;
     }
     try {
       validate(ahead, behind, origin, skip_component, skip_index);
@@ -336,7 +339,26 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   };
   validate = validate_impl;
 
-  // Butterflies at convex corners (thesis Fig. 3.4).
+  // Butterflies at convex corners (thesis Fig. 3.4). Targets for bitangents: the corners, then
+  // U's ends on the boundary.
+  std::vector<SurfacePoint<K>> targets;
+  for (const auto& c : U.convex_corners) targets.push_back(c.point);
+  for (const auto& comp : U.polylines) {
+    targets.push_back(comp.front().point);
+    targets.push_back(comp.back().point);
+  }
+  double diagonal = 0;
+  {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      const auto p = mesh.point(v).to_double();
+      for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
+    }
+    for (int i = 0; i < 3; ++i) diagonal += (hi[i] - lo[i]) * (hi[i] - lo[i]);
+    diagonal = std::sqrt(diagonal);
+  }
+  // Longer than any geodesic across the mesh that does not wind: the butterfly's reach.
+  const FT reach = K::from_input(*parse_decimal(round_trip_text(4 * diagonal + 1)));
   for (size_t k = 0; k < U.convex_corners.size(); ++k) {
     const ConvexCorner<K>& c = U.convex_corners[k];
     if (c.point.kind != PointKind::face) continue;  // on an edge or vertex: logged by the tracer
@@ -352,6 +374,49 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       const V d = (FT(1) - t) * in + t * out;
       consider(c.point, c.face, d, "corner " + std::to_string(k) + ", direction " + std::to_string(j), c.component,
                c.index);
+    }
+    // Bitangents: the geodesics of the butterfly that also pass through another convex corner
+    // or an end of U, where validity changes (a neighbour touching U twice). The point-source
+    // windows of each half of the butterfly find them: a window holding the other point
+    // unfolds c beside it, and the direction from c's image to the point, carried back
+    // through the window's ancestry by the hinge maps, is the direction at c.
+    if (!options.bitangents) continue;
+    for (int half = 0; half < 2; ++half) {
+      // The cone from U's incoming direction counter-clockwise to its outgoing one: clockwise
+      // from `out` to `in` (and its opposite for the other half).
+      const PointSource<K> ps{c.face, c.point.xyz, half == 0 ? out : V(-out), half == 0 ? in : V(-in)};
+      WindowStats ws;
+      DegeneracyLog quiet;
+      std::optional<WindowPropagation<K>> B;
+      try {
+        B.emplace(mesh, ps, reach, quiet, ws);
+      } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
+        continue;
+      }
+      stats.butterfly_windows += ws.windows_created;
+      for (size_t m = 0; m < targets.size(); ++m) {
+        if (m == k) continue;
+        const SurfacePoint<K>& T = targets[m];
+        for (int f : incident_faces(mesh, T)) {
+          for (int id : B->windows_in_face(f)) {
+            const Window<K>& w = B->windows()[static_cast<size_t>(id)];
+            if (w.pseudo_source >= 0) continue;  // through a vertex first: not a straight geodesic from c
+            bool holds = false;
+            try {
+              holds = B->covers(w, T.xyz);
+            } catch (const UndecidableSign&) {
+            }
+            if (!holds) continue;
+            V d = T.xyz - w.source_point;
+            for (const Window<K>* x = &w; x->origin == WindowOrigin::through_edge;
+                 x = &B->windows()[static_cast<size_t>(x->parent)])
+              d = mesh.unfold_across(x->halfedge, d);
+            if (half == 1) d = -d;
+            consider(c.point, c.face, d, "corner " + std::to_string(k) + " through target " + std::to_string(m),
+                     c.component, c.index);
+          }
+        }
+      }
     }
   }
   // At U's ends on the mesh boundary (a curve can touch U there): directions from U's own,

@@ -27,6 +27,7 @@
 #include "mesh/mesh.h"
 #include "mesh/surface_point.h"
 #include "upper_bound/upper_bound.h"
+#include "windows/windows.h"
 
 #include <optional>
 #include <string>
@@ -36,6 +37,7 @@ namespace straightstrip {
 
 struct CandidateOptions {
   int directions_per_corner = 16;
+  bool bitangents = true;  // also the geodesics through a corner and another corner or end of U
 };
 
 struct CandidateStats {
@@ -44,6 +46,7 @@ struct CandidateStats {
   long rejected_walk = 0;  // the walk failed (crossed itself, hit a refused exact tie, ...)
   long outside_region = 0;  // a point of the candidate lies beyond δ from S
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
+  long butterfly_windows = 0;  // point-source windows propagated for bitangents
 };
 
 template <Kernel K>
