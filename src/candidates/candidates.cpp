@@ -250,16 +250,30 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   }
   std::optional<Candidate<K>> best;
   std::function<void(const Polyline<K>&, const Polyline<K>&, const std::string&, int, int)> validate;
+  std::function<void(const SurfacePoint<K>&, int, const V&, const std::string&, int, int, int, int)> consider_once;
   // `ways`: 0 both ways from `at`; +1 only ahead (`at` starts N), −1 only behind (`at` ends it).
+  // Each direction twice: straightest through the vertices it meets, and bending towards S
+  // at each of them along the edge of its exit cone (the candidate ahead of `at` runs along
+  // U with S on its right, the one behind against it).
   auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
                       int skip_component, int skip_index, int ways = 0) {
+    for (int variant = 0; variant < 2; ++variant) consider_once(at, face, d, origin, skip_component, skip_index, ways, variant);
+  };
+  consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
+                      int skip_component, int skip_index, int ways, int variant) {
     ++stats.traced;
+    const std::string origin = variant == 0 ? origin0 : origin0 + ", bending towards S at vertices";
+    WalkOptions ahead_rule, behind_rule;
+    if (variant == 1) {
+      ahead_rule.at_vertices = VertexRule::rightmost;
+      behind_rule.at_vertices = VertexRule::leftmost;
+    }
     Polyline<K> ahead, behind;
     ahead.points.push_back(at);
     behind.points.push_back(at);
     try {
-      if (ways >= 0) ahead = walk_to_boundary(mesh, at, face, d, log);
-      if (ways <= 0) behind = walk_to_boundary(mesh, at, face, V(-d), log);
+      if (ways >= 0) ahead = walk_to_boundary(mesh, at, face, d, log, ahead_rule);
+      if (ways <= 0) behind = walk_to_boundary(mesh, at, face, V(-d), log, behind_rule);
     } catch (const WalkError&) {
       ++stats.rejected_walk;
       return;
@@ -394,6 +408,31 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         continue;
       }
       stats.butterfly_windows += ws.windows_created;
+      // The direction at c of a straight geodesic of window w to x (a point of w's face).
+      auto back_to_c = [&](const Window<K>& w, const V& x) {
+        V d = x - w.source_point;
+        for (const Window<K>* y = &w; y->origin == WindowOrigin::through_edge;
+             y = &B->windows()[static_cast<size_t>(y->parent)])
+          d = mesh.unfold_across(y->halfedge, d);
+        return half == 1 ? V(-d) : d;
+      };
+      // Through the interior vertices the butterfly reaches straight from c: the curves that
+      // bend there (quasi-geodesics), nearest first, at most `vertices_per_corner`.
+      {
+        std::vector<std::pair<double, const PseudoSource<K>*>> reached;
+        for (const PseudoSource<K>& q : B->pseudo_sources()) {
+          if (q.window < 0 || B->windows()[static_cast<size_t>(q.window)].pseudo_source >= 0) continue;
+          reached.emplace_back(K::to_double(q.sigma), &q);
+        }
+        std::sort(reached.begin(), reached.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        if (reached.size() > static_cast<size_t>(options.vertices_per_corner))
+          reached.resize(static_cast<size_t>(options.vertices_per_corner));
+        for (const auto& [sigma, q] : reached) {
+          const Window<K>& w = B->windows()[static_cast<size_t>(q->window)];
+          consider(c.point, c.face, back_to_c(w, mesh.point(q->vertex)),
+                   "corner " + std::to_string(k) + " through vertex " + std::to_string(q->vertex), c.component, c.index);
+        }
+      }
       for (size_t m = 0; m < targets.size(); ++m) {
         if (m == k) continue;
         const SurfacePoint<K>& T = targets[m];
@@ -407,12 +446,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
             } catch (const UndecidableSign&) {
             }
             if (!holds) continue;
-            V d = T.xyz - w.source_point;
-            for (const Window<K>* x = &w; x->origin == WindowOrigin::through_edge;
-                 x = &B->windows()[static_cast<size_t>(x->parent)])
-              d = mesh.unfold_across(x->halfedge, d);
-            if (half == 1) d = -d;
-            consider(c.point, c.face, d, "corner " + std::to_string(k) + " through target " + std::to_string(m),
+            consider(c.point, c.face, back_to_c(w, T.xyz), "corner " + std::to_string(k) + " through target " + std::to_string(m),
                      c.component, c.index);
           }
         }

@@ -38,6 +38,7 @@ namespace straightstrip {
 struct CandidateOptions {
   int directions_per_corner = 16;
   bool bitangents = true;  // also the geodesics through a corner and another corner or end of U
+  int vertices_per_corner = 24;  // and through the nearest vertices the butterfly reaches
 };
 
 struct CandidateStats {

@@ -228,11 +228,15 @@ SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v, int face) {
   return p;
 }
 
-// At a flat vertex the straightest continuation is the straight one, θl = θr = π: carry −b
-// round the vertex by hinge maps until a face's closed corner holds it. No angle, no root:
-// on a planar mesh this stays rational.
+// The straight continuation of the incoming ray through the faces on one side of the curve:
+// carry −b round the vertex by hinge maps, counter-clockwise (turn = +1: through the faces on
+// the curve's right, so θr = π) or clockwise (−1: θl = π), until a face's closed corner holds
+// it. At a flat vertex both are the straightest exit, θl = θr = π; at a non-flat one they are
+// the two edges of the quasi-geodesic exit cone (ALGORITHM.md §1). No angle, no root: on a
+// planar mesh this stays rational.
 template <Kernel K>
-Ray<K> straight_through_flat_vertex(const Mesh<K>& mesh, int v, int h0, const Ray<K>& back, DegeneracyLog& log) {
+Ray<K> straight_through_side(const Mesh<K>& mesh, int v, int h0, const Ray<K>& back, DegeneracyLog& log,
+                             int turn = +1) {
   Vec3<K> d = -back.direction;
   int h = h0;
   for (int turns = 0;; ++turns) {
@@ -249,18 +253,26 @@ Ray<K> straight_through_flat_vertex(const Mesh<K>& mesh, int v, int h0, const Ra
       }
       return Ray<K>{f, d};
     }
-    const int p = Mesh<K>::prev(h);
-    if (turns > mesh.num_faces() || mesh.twin(p) < 0)
-      throw std::logic_error("straight_through_flat_vertex: no face holds the continuation");
-    d = mesh.unfold_across(p, d);
-    h = mesh.twin(p);
+    if (turn > 0) {
+      const int p = Mesh<K>::prev(h);
+      if (turns > mesh.num_faces() || mesh.twin(p) < 0)
+        throw WalkError("the continuation through vertex " + std::to_string(v) + " leaves the mesh");
+      d = mesh.unfold_across(p, d);
+      h = mesh.twin(p);
+    } else {
+      if (turns > mesh.num_faces() || mesh.twin(h) < 0)
+        throw WalkError("the continuation through vertex " + std::to_string(v) + " leaves the mesh");
+      d = mesh.unfold_across(h, d);
+      h = Mesh<K>::next(mesh.twin(h));
+    }
   }
 }
 
 // Walks from `state` until the boundary, appending every point after the start to `out`.
 template <Kernel K>
 void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfIntersectionGuard<K>& guard,
-               std::vector<SurfacePoint<K>>& out, WalkStats& stats, long max_steps, DegeneracyLog& log) {
+               std::vector<SurfacePoint<K>>& out, WalkStats& stats, long max_steps, DegeneracyLog& log,
+               VertexRule rule = VertexRule::straightest) {
   using FT = typename K::FT;
   long order = order_step > 0 ? 0 : -1;
   for (;;) try {
@@ -309,7 +321,16 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
         return;
       }
       guard.visit_vertex(v);
-      const Ray<K> exit = straightest_exit(mesh, v, Ray<K>{f, -state.direction}, log);
+      Ray<K> exit;
+      if (rule == VertexRule::straightest || mesh.kind(v) == VertexKind::flat) {
+        exit = straightest_exit(mesh, v, Ray<K>{f, -state.direction}, log);
+      } else {
+        // The cone edge that turns the curve most to the right (or left): at a saddle the
+        // continuation through that side's faces, at a spherical vertex through the other's.
+        const bool saddle = mesh.kind(v) == VertexKind::saddle;
+        const int turn = (rule == VertexRule::rightmost) == saddle ? +1 : -1;
+        exit = straight_through_side(mesh, v, mesh.halfedge_from(f, v), Ray<K>{f, -state.direction}, log, turn);
+      }
       log.record({DegeneracyKind::walk_through_vertex, {v}, {f, exit.face},
                   std::string("continued by the straightest rule (") + std::string(to_string(mesh.kind(v))) +
                       " vertex)"});
@@ -419,7 +440,7 @@ Ray<K> straightest_exit(const Mesh<K>& mesh, int v, const Ray<K>& back, Degenera
   using FT = typename K::FT;
   const int h0 = mesh.halfedge_from(back.face, v);
   if (h0 < 0) throw std::logic_error("straightest_exit: vertex is not a corner of the ray's face");
-  if (mesh.kind(v) == VertexKind::flat) return straight_through_flat_vertex(mesh, v, h0, back, log);
+  if (mesh.kind(v) == VertexKind::flat) return straight_through_side(mesh, v, h0, back, log);
 
   // The angle β from the corner's first edge to the backward ray.
   const Vec3<K> e1 = mesh.edge_vector(h0);
@@ -644,7 +665,7 @@ Polyline<K> walk_to_boundary(const Mesh<K>& mesh, const SurfacePoint<K>& start, 
   Polyline<K> out;
   out.points.push_back(start);
   WalkStats stats;
-  half_walk(mesh, state, +1, guard, out.points, stats, max_steps, log);
+  half_walk(mesh, state, +1, guard, out.points, stats, max_steps, log, options.at_vertices);
   return out;
 }
 

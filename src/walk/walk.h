@@ -28,11 +28,17 @@ class WalkError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// How a walk leaves an interior non-flat vertex it meets: by Polthier–Schmies' straightest
+// rule, or along the edge of the quasi-geodesic exit cone (ALGORITHM.md §1) that turns it
+// most to the right or to the left (candidates that must bend towards S).
+enum class VertexRule { straightest, rightmost, leftmost };
+
 struct WalkOptions {
   // Faces entered, summed over both halves, before the walk is declared endless;
   // 0 means 16·faces + 64 (a geodesic that does not cross itself enters a face rarely more
   // than a few times; one that winds forever is caught here).
   long max_steps = 0;
+  VertexRule at_vertices = VertexRule::straightest;  // walk_to_boundary only; S is straightest
 };
 
 struct WalkStats {
