@@ -194,8 +194,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   };
   auto forward = [&](double a, double b) { return std::fmod(b - a + 2 * loop_length, loop_length); };
   // A neighbour spans the side as U does: its ends lie on the boundary arc between S's ends
-  // that holds U's ends, in U's order (a curve from U's end to a nearby boundary point would
-  // cut a corner off instead of bounding a strip).
+  // that holds U's ends, in U's order, and outside U's ends (a curve from U's end to a nearby
+  // boundary point would cut a corner off instead of bounding a strip).
   const auto s0 = loop_position(S.points.front()), s1 = loop_position(S.points.back());
   std::optional<double> ue0, ue1;
   if (!U.polylines.empty()) {
@@ -209,7 +209,16 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
     const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
     if (forward(from, *n0) > forward(from, to) || forward(from, *n1) > forward(from, to)) return false;
-    return (forward(from, *n0) < forward(from, *n1)) == (forward(from, *ue0) < forward(from, *ue1));
+    const bool u_order = forward(from, *ue0) < forward(from, *ue1);
+    if ((forward(from, *n0) < forward(from, *n1)) != u_order) return false;
+    // And it brackets U: the boundary between an end of U and the neighbour's end on that
+    // side lies beyond U, farther than δ from S, so it must not fall inside the strip.
+    // (Positions are loop index + edge parameter in double: 1e-9 of an edge is rounding.)
+    const double first_u = std::min(forward(from, *ue0), forward(from, *ue1));
+    const double last_u = std::max(forward(from, *ue0), forward(from, *ue1));
+    const double first_n = std::min(forward(from, *n0), forward(from, *n1));
+    const double last_n = std::max(forward(from, *n0), forward(from, *n1));
+    return first_n <= first_u + 1e-9 && last_n >= last_u - 1e-9;
   };
   // Not shown to lie outside R: some window of S holds y within δ, or none holds y at all.
   // (Uncovered points near the boundary lie beyond S's end perpendiculars, where U is
