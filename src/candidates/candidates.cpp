@@ -283,13 +283,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     try {
       if (ways >= 0) ahead = walk_to_boundary(mesh, at, face, d, log, ahead_rule);
       if (ways <= 0) behind = walk_to_boundary(mesh, at, face, V(-d), log, behind_rule);
-    } catch (const WalkError&) {
+    } catch (const WalkError&) {  // crosses itself, or leaves the mesh at once from U's end
       ++stats.rejected_walk;
       return;
     } catch (const UndecidableSign&) {
-      ++stats.rejected_walk;
-      return;
-    } catch (const std::logic_error&) {  // the direction leaves the mesh at once (from U's end on the boundary)
       ++stats.rejected_walk;
       return;
     }

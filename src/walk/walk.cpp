@@ -345,6 +345,12 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
       if (side[i] == Sign::positive && side[j] == Sign::negative) exit = i;
     }
     if (exit < 0) {
+      const bool on_boundary = (state.where == PointKind::edge && mesh.twin(state.element) < 0) ||
+                               (state.where == PointKind::vertex && mesh.is_boundary_vertex(state.element));
+      if (on_boundary) {  // started on the boundary, pointing out of the mesh
+        throw WalkError("the direction leaves the mesh at once from the boundary point " +
+                        xyz_text(state.x.to_double()));
+      }
       throw std::logic_error("straightest walk: no exit from face " + std::to_string(f) + " at " +
                              xyz_text(state.x.to_double()));
     }
