@@ -3,6 +3,7 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,6 +48,11 @@ Mesh<K>::Mesh(RawMesh raw, Topology topology) : raw_(std::move(raw)), topology_(
         {K::rational_from_input(p[0]), K::rational_from_input(p[1]), K::rational_from_input(p[2])});
     points_.push_back(Point(K::from_input(p[0]), K::from_input(p[1]), K::from_input(p[2])));
   }
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (const auto& p : raw_.points)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k].nearest), hi[k] = std::max(hi[k], p[k].nearest);
+  for (int k = 0; k < 3 && nv > 0; ++k) diagonal_ += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  diagonal_ = std::sqrt(diagonal_);
   normals_.reserve(nf);
   rational_normals_.reserve(nf);
   normal_norm2_.reserve(nf);

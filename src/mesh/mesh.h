@@ -94,6 +94,9 @@ class Mesh {
   VertexKind kind(int v) const;
   double total_angle(int v) const { return total_turn(v).approx_radians(); }
   double area() const { return area_; }
+  // The bounding box's diagonal, in double: the scale of positions (tolerance scales, reach
+  // bounds).
+  double diagonal() const { return diagonal_; }
   // 1 / |x| for x a Rational squared length, with the kernel's shared radicals.
   FT inverse_length(const Rational& length2) const;
 
@@ -119,6 +122,7 @@ class Mesh {
   mutable std::vector<VertexKind> kinds_;
   mutable std::vector<char> have_kind_;
   double area_ = 0;
+  double diagonal_ = 0;
 };
 
 extern template class Mesh<DoubleKernel>;

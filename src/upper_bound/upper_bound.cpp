@@ -39,15 +39,7 @@ class Tracer {
   Tracer(const Mesh<K>& mesh, const WindowPropagation<K>& wp, const Polyline<K>& S, int side, const FT& delta,
          DegeneracyLog& log, UpperBoundStats& stats)
       : mesh_(mesh), wp_(wp), S_(S), side_(side), delta_(delta), delta_d_(K::to_double(delta)), log_(log),
-        stats_(stats) {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int v = 0; v < mesh.num_vertices(); ++v) {
-      const auto p = mesh.point(v).to_double();
-      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
-    }
-    diagonal_ = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                          (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  }
+        stats_(stats), diagonal_(mesh.diagonal()) {}
 
   // Windows of one face with one distance function (the same one, not merely equal values):
   // neighbours there (a shared ray, on opposite sides) of the same kind and, for vertex
