@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <queue>
 
@@ -82,7 +81,9 @@ double polygon_area(const std::vector<P2>& poly) {
 }  // namespace
 
 template <Kernel K>
-bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same) {
+bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same, long shared_a,
+                     long shared_b) {
+  auto at_shared = [](long i, long shared) { return shared >= 0 && (i == shared || i + 1 == shared); };
   const auto by_face = segments_by_face(mesh, b);
   for (size_t i = 0; i + 1 < a.points.size(); ++i) {
     for (int f : common_faces(mesh, a.points[i], a.points[i + 1])) {
@@ -92,6 +93,7 @@ bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K
       const Vec3<K>& q = a.points[i + 1].xyz;
       for (int j : it->second) {
         if (same && std::abs(static_cast<long>(j) - static_cast<long>(i)) <= 1) continue;
+        if (at_shared(static_cast<long>(i), shared_a) && at_shared(j, shared_b)) continue;
         const Vec3<K>& r = b.points[static_cast<size_t>(j)].xyz;
         const Vec3<K>& s = b.points[static_cast<size_t>(j) + 1].xyz;
         const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
@@ -123,8 +125,7 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
   };
   add(S, side > 0);
   add(N, false);
-  auto piece = [&](int f) {
-    const Chart ch = chart_of(mesh, f);
+  auto piece = [&](int f, const Chart& ch) {
     const auto& t = mesh.face(f);
     std::vector<P2> poly;
     for (int v : t) poly.push_back(ch.map(mesh.point(v).to_double()));
@@ -145,10 +146,10 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
   while (!todo.empty()) {
     const int f = todo.front();
     todo.pop();
-    const std::vector<P2> poly = piece(f);
+    const Chart ch = chart_of(mesh, f);
+    const std::vector<P2> poly = piece(f, ch);
     area += polygon_area(poly);
     if (poly.empty()) continue;
-    const Chart ch = chart_of(mesh, f);
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * f + i;
       const int g = mesh.twin(h);
@@ -250,25 +251,52 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   };
   using FT = typename K::FT;
   using V = Vec3<K>;
-  Polyline<K> bound;  // U as one polyline per component, for the crossing tests
-  std::vector<Polyline<K>> components;
+  std::vector<Polyline<K>> components;  // U as one polyline per component
   for (const auto& comp : U.polylines) {
     Polyline<K> p;
     for (const auto& q : comp) p.points.push_back(q.point);
     components.push_back(std::move(p));
   }
   std::optional<Candidate<K>> best;
-  std::function<void(const Polyline<K>&, const Polyline<K>&, const std::string&, int, int)> validate;
-  std::function<void(const SurfacePoint<K>&, int, const V&, const std::string&, int, int, int, int)> consider_once;
-  // `ways`: 0 both ways from `at`; +1 only ahead (`at` starts N), −1 only behind (`at` ends it).
-  // Each direction twice: straightest through the vertices it meets, and bending towards S
-  // at each of them along the edge of its exit cone (the candidate ahead of `at` runs along
-  // U with S on its right, the one behind against it).
-  auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
-                      int skip_component, int skip_index, int ways = 0) {
-    for (int variant = 0; variant < 2; ++variant) consider_once(at, face, d, origin, skip_component, skip_index, ways, variant);
+  auto validate = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
+                           int skip_component, int skip_index) {
+    Candidate<K> c;
+    c.origin = origin;
+    for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
+    for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
+    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+    if (!spans(c.curve)) {
+      ++stats.outside_region;
+      return;
+    }
+    for (size_t i = 0; i < c.curve.points.size(); ++i)
+      if (i != touch && !in_region(c.curve.points[i])) {
+        ++stats.outside_region;
+        return;
+      }
+    if (polylines_cross(mesh, c.curve, S)) {
+      ++stats.crossing_source;
+      return;
+    }
+    if (polylines_cross(mesh, c.curve, c.curve, true)) {
+      ++stats.crossing_self;
+      return;
+    }
+    // Crossing U: the segments meeting at the touching point are not tested against U's at its
+    // corner (they share that point: a test would compare it with itself).
+    for (size_t k = 0; k < components.size(); ++k) {
+      const bool touched = static_cast<int>(k) == skip_component;
+      if (polylines_cross(mesh, c.curve, components[k], false, touched ? static_cast<long>(touch) : -1L,
+                          touched ? static_cast<long>(skip_index) : -1L)) {
+        ++stats.crossing_bound;
+        return;
+      }
+    }
+    ++stats.valid;
+    c.area = area_between(mesh, S, c.curve, side);
+    if (!best || c.area > best->area) best = std::move(c);
   };
-  consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
+  auto consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
                       int skip_component, int skip_index, int ways, int variant) {
     ++stats.traced;
     const std::string origin = variant == 0 ? origin0 : origin0 + ", bending towards S at vertices";
@@ -299,65 +327,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       ++stats.rejected_walk;
     }
   };
-  auto validate_impl = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
-                           int skip_component, int skip_index) {
-    Candidate<K> c;
-    c.origin = origin;
-    for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
-    for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
-    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
-    // Crossing S, U or itself; the segments meeting at the touching point are left out of
-    // the test against U (they share that point with U: a test would compare it with itself).
-    if (!spans(c.curve)) {
-      ++stats.outside_region;
-      return;
-    }
-    for (size_t i = 0; i < c.curve.points.size(); ++i)
-      if (i != touch && !in_region(c.curve.points[i])) {
-        ++stats.outside_region;
-        return;
-      }
-    if (polylines_cross(mesh, c.curve, S)) {
-      ++stats.crossing_source;
-      return;
-    }
-    if (polylines_cross(mesh, c.curve, c.curve, true)) {
-      ++stats.crossing_self;
-      return;
-    }
-    ++stats.crossing_bound;  // taken back below if it crosses U nowhere
-    for (size_t k = 0; k < components.size(); ++k) {
-      if (static_cast<int>(k) != skip_component) {
-        if (polylines_cross(mesh, c.curve, components[k])) return;
-        continue;
-      }
-      // Split the candidate at the touching point and U at its corner.
-      Polyline<K> c0, c1, u0, u1;
-      c0.points.assign(c.curve.points.begin(), c.curve.points.begin() + static_cast<long>(touch) + 1);
-      c1.points.assign(c.curve.points.begin() + static_cast<long>(touch), c.curve.points.end());
-      const auto& up = components[k].points;
-      if (skip_index < 0) {
-        if (polylines_cross(mesh, c.curve, components[k])) return;
-        continue;
-      }
-      u0.points.assign(up.begin(), up.begin() + skip_index + 1);
-      u1.points.assign(up.begin() + skip_index, up.end());
-      // The first and last segments of each part touch at the shared point: drop them.
-      auto trim_front = [](Polyline<K> p) { if (!p.points.empty()) p.points.erase(p.points.begin()); return p; };
-      auto trim_back = [](Polyline<K> p) { if (!p.points.empty()) p.points.pop_back(); return p; };
-      const Polyline<K> c0t = trim_back(c0), c1t = trim_front(c1), u0t = trim_back(u0), u1t = trim_front(u1);
-      if (polylines_cross(mesh, c0t, u0t) || polylines_cross(mesh, c0t, u1t) || polylines_cross(mesh, c1t, u0t) ||
-          polylines_cross(mesh, c1t, u1t))
-        return;
-      // The two segments at the touching point against U's neighbours of the corner: they
-      // can only touch there, unless one crosses the other's far part (checked above).
-    }
-    --stats.crossing_bound;
-    ++stats.valid;
-    c.area = area_between(mesh, S, c.curve, side);
-    if (!best || c.area > best->area) best = std::move(c);
+  // `ways`: 0 both ways from `at`; +1 only ahead (`at` starts N), −1 only behind (`at` ends it).
+  // Each direction twice: straightest through the vertices it meets, and bending towards S
+  // at each of them along the edge of its exit cone (the candidate ahead of `at` runs along
+  // U with S on its right, the one behind against it).
+  auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
+                      int skip_component, int skip_index, int ways = 0) {
+    for (int variant = 0; variant < 2; ++variant) consider_once(at, face, d, origin, skip_component, skip_index, ways, variant);
   };
-  validate = validate_impl;
 
   // Butterflies at convex corners (thesis Fig. 3.4). Targets for bitangents: the corners, then
   // U's ends on the boundary.
@@ -367,18 +344,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     targets.push_back(comp.front().point);
     targets.push_back(comp.back().point);
   }
-  double diagonal = 0;
-  {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int v = 0; v < mesh.num_vertices(); ++v) {
-      const auto p = mesh.point(v).to_double();
-      for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], p[i]), hi[i] = std::max(hi[i], p[i]);
-    }
-    for (int i = 0; i < 3; ++i) diagonal += (hi[i] - lo[i]) * (hi[i] - lo[i]);
-    diagonal = std::sqrt(diagonal);
-  }
   // Longer than any geodesic across the mesh that does not wind: the butterfly's reach.
-  const FT reach = K::from_input(*parse_decimal(round_trip_text(4 * diagonal + 1)));
+  const FT reach = K::from_input(*parse_decimal(round_trip_text(4 * mesh.diagonal() + 1)));
   for (size_t k = 0; k < U.convex_corners.size(); ++k) {
     const ConvexCorner<K>& c = U.convex_corners[k];
     if (c.point.kind != PointKind::face) continue;  // on an edge or vertex: logged by the tracer
@@ -533,7 +500,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
 }
 
 #define STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(K)                                                               \
-  template bool polylines_cross<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, bool);              \
+  template bool polylines_cross<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, bool, long, long);  \
   template double area_between<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, int);                \
   template std::optional<Candidate<K>> best_candidate<K>(const Mesh<K>&, const Polyline<K>&,                 \
                                                          const WindowPropagation<K>&, const typename K::FT&,  \

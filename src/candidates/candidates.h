@@ -58,9 +58,12 @@ struct Candidate {
 };
 
 // Whether two mesh polylines cross properly inside a common face (exact orientations).
-// `same` skips neighbouring segments (a polyline against itself).
+// `same` skips neighbouring segments (a polyline against itself); `shared_a`, `shared_b`
+// (point indices, −1 for none) name one point the two share, whose segments are not tested
+// against each other (they meet there).
 template <Kernel K>
-bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same = false);
+bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same = false,
+                     long shared_a = -1, long shared_b = -1);
 
 // The area between S and N on `side` (N oriented along U), face by face, in double.
 template <Kernel K>
