@@ -4,13 +4,7 @@
 # failure mode "R reaches the boundary everywhere", and bad arguments refused with exit 2 and
 # no output file.
 #   bound_outputs.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
-set -u
-bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+. "$(dirname "$0")/common.bash"
 "$bin" gen grid --faces 2000 -o grid.off > /dev/null || exit 1
 "$bin" gen hat --faces 2000 -o hat.off > /dev/null || exit 1
 for k in double exact; do

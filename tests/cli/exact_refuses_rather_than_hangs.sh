@@ -4,11 +4,7 @@
 # far too long; the exact kernel must refuse at once (exit 1, one line saying why and what to
 # do) and write nothing, while the double kernel decides within its tolerance.
 #   exact_refuses_rather_than_hangs.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
-set -u
-bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
+. "$(dirname "$0")/common.bash"
 "$bin" gen hat --faces 800 -o hat.off > /dev/null || exit 1
 timeout 60 "$bin" walk hat.off --kernel exact --point 0,0,1 --direction 1,0,0 -o w.json > out.txt 2> err.txt
 status=$?

@@ -4,13 +4,7 @@
 # valid neighbour exists without severing must fail with exit 1, a message naming the side
 # and the curve, and no tiling file.
 #   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
-set -u
-bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+. "$(dirname "$0")/common.bash"
 tile_check() {  # name mesh kernel args...
   local name=$1 mesh=$2 kernel=$3; shift 3
   if "$bin" tile "$mesh" --kernel "$kernel" "$@" -o "$name-$kernel.json" > out.txt 2>&1; then

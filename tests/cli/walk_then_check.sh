@@ -2,12 +2,7 @@
 # The acceptance path of the walk: generate meshes, walk under both kernels, write OFF/OBJ/PLY
 # copies a user might bring, and have the independent checker pass every curve file.
 #   walk_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
-set -u
-bin=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-cd "$tmp" || exit 1
-failures=0
+. "$(dirname "$0")/common.bash"
 run() {
   local what=$1; shift
   if "$@" > out.txt 2> err.txt; then
