@@ -8,6 +8,8 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <cstdio>
+#include <cstdlib>
 
 namespace straightstrip {
 namespace {
@@ -173,6 +175,12 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
   return area;
 }
 
+// Double kernel only: consecutive points of a candidate closer than this (relative to the
+// mesh's diagonal) mean a curve grazing a vertex. It is ten times DoubleKernel::kRelativeZero,
+// the resolution of the walk's side tests, and below the checker's "one location" η (1e-9 of
+// the diagonal) times ten, so a curve the checker would call repeated is refused here first.
+constexpr double kGrazingDistance = 1e-8;
+
 template <Kernel K>
 std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPropagation<K>& W,
                                            const typename K::FT& delta, const UpperBound<K>& U, int side,
@@ -193,7 +201,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       return static_cast<double>(loop_index[static_cast<size_t>(mesh.vertex_halfedge(p.vertex))]);
     return std::nullopt;
   };
-  auto forward = [&](double a, double b) { return std::fmod(b - a + 2 * loop_length, loop_length); };
+  // Along the loop from a to b; a point a rounding before a (a neighbour ending at S's end,
+  // reached by a walk in double) counts as at a, not a whole loop ahead.
+  auto forward = [&](double a, double b) {
+    const double f = std::fmod(b - a + 2 * loop_length, loop_length);
+    return f > loop_length - 1e-9 ? 0.0 : f;
+  };
   // A neighbour spans the side as U does: its ends lie on the boundary arc between S's ends
   // that holds U's ends, in U's order, and outside U's ends (a curve from U's end to a nearby
   // boundary point would cut a corner off instead of bounding a strip).
@@ -209,12 +222,15 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (!n0 || !n1) return false;
     const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
     const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
-    if (forward(from, *n0) > forward(from, to) || forward(from, *n1) > forward(from, to)) return false;
+    // (Positions are loop index + edge parameter in double: 1e-9 of an edge is rounding, as
+    // where a neighbour shares S's end.)
+    const double span = forward(from, to) + 1e-9;
+    if (forward(from, *n0) > span || forward(from, *n1) > span) return false;
     const bool u_order = forward(from, *ue0) < forward(from, *ue1);
+
     if ((forward(from, *n0) < forward(from, *n1)) != u_order) return false;
     // And it brackets U: the boundary between an end of U and the neighbour's end on that
     // side lies beyond U, farther than δ from S, so it must not fall inside the strip.
-    // (Positions are loop index + edge parameter in double: 1e-9 of an edge is rounding.)
     const double first_u = std::min(forward(from, *ue0), forward(from, *ue1));
     const double last_u = std::max(forward(from, *ue0), forward(from, *ue1));
     const double first_n = std::min(forward(from, *n0), forward(from, *n1));
@@ -224,16 +240,67 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // Not shown to lie outside R: some window of S holds y within δ, or none holds y at all.
   // (Uncovered points near the boundary lie beyond S's end perpendiculars, where U is
   // completed along the boundary and the boundary bounds the width: thesis Fig. 3.1.)
+  // R also holds the points within δ of S's ends beyond their perpendiculars (the caps, where
+  // S meets the boundary obliquely): point-source windows from each end over the cone from
+  // the end's perpendicular on R's side to the boundary edge, reaching δ.
+  // S's end (0: start, 1: end) inside a boundary edge: its face, the direction walking from
+  // it along S, the boundary edge's direction on R's side (side +1: R is left of S) and the
+  // turn from the one to the other (+1 counter-clockwise); nullopt for an end at a vertex.
+  struct SourceEnd {
+    SurfacePoint<K> point;
+    int face = -1;
+    Vec3<K> dir, edge;
+    int turn = 0;
+  };
+  auto source_end = [&](int end) -> std::optional<SourceEnd> {
+    if (S.points.size() < 2) return std::nullopt;
+    const SurfacePoint<K>& P = end == 0 ? S.points.front() : S.points.back();
+    const SurfacePoint<K>& Q = end == 0 ? S.points[1] : S.points[S.points.size() - 2];
+    if (P.kind != PointKind::edge || mesh.twin(P.halfedge) >= 0) return std::nullopt;
+    SourceEnd e{P, Mesh<K>::face_of(P.halfedge), Q.xyz - P.xyz, mesh.edge_vector(P.halfedge), end == 0 ? side : -side};
+    if (e.dir.approx_norm() == 0) return std::nullopt;
+    e.point.face = e.face;
+    const Vec3<K>& n = mesh.normal(e.face);
+    const double scale = e.dir.approx_norm() * e.edge.approx_norm() * n.approx_norm();
+    if ((K::sign(dot<K>(cross<K>(e.dir, e.edge), n), scale) == Sign::positive) != (e.turn > 0)) e.edge = -e.edge;
+    return e;
+  };
+  std::vector<WindowPropagation<K>> caps;
+  for (int end = 0; end < 2; ++end) {
+    const auto e = source_end(end);
+    if (!e) continue;
+    const int f = e->face, turn = e->turn;
+    const Vec3<K>& dir = e->dir;
+    const Vec3<K>& edge = e->edge;
+    Vec3<K> perp = cross<K>(mesh.normal(f), dir);  // dir turned a quarter counter-clockwise
+    if (turn < 0) perp = -perp;
+    // A cap only where the boundary edge lies beyond the perpendicular.
+    if (K::sign(dot<K>(edge, dir), dir.approx_norm() * edge.approx_norm()) != Sign::negative) continue;
+    // From perp to edge, turning away from dir: clockwise when turn > 0.
+    const PointSource<K> ps{f, e->point.xyz, turn > 0 ? perp : edge, turn > 0 ? edge : perp};
+    WindowStats ws;
+    DegeneracyLog quiet;
+    try {
+      caps.emplace_back(mesh, ps, delta, quiet, ws);
+    } catch (const std::exception&) {  // a degenerate cone (edge along the perpendicular): no cap
+    }
+  }
   auto in_region = [&](const SurfacePoint<K>& y) {
     bool covered = false;
-    for (int f : incident_faces(mesh, y)) {
-      for (int id : W.windows_in_face(f)) {
-        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
-        if (!W.covers(w, y.xyz)) continue;
-        covered = true;
-        if (K::sign(W.window_distance(w, y.xyz) - delta, K::to_double(delta)) != Sign::positive) return true;
+    auto held = [&](const WindowPropagation<K>& P) {
+      for (int f : incident_faces(mesh, y)) {
+        for (int id : P.windows_in_face(f)) {
+          const Window<K>& w = P.windows()[static_cast<size_t>(id)];
+          if (!P.covers(w, y.xyz)) continue;
+          covered = true;
+          if (K::sign(P.window_distance(w, y.xyz) - delta, K::to_double(delta)) != Sign::positive) return true;
+        }
       }
-    }
+      return false;
+    };
+    if (held(W)) return true;
+    for (const auto& cap : caps)
+      if (held(cap)) return true;
     if (covered) return false;
     // Uncovered: accepted only within δ (in space, a lower bound of the distance on M) of
     // the mesh boundary, where it belongs to the completion region.
@@ -249,6 +316,19 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     }
     return false;
   };
+  // (d − δ)/δ at y by the nearest covering window, in double; 0 when none covers it.
+  auto excess = [&](const SurfacePoint<K>& y) {
+    double d = -1;
+    for (int f : incident_faces(mesh, y))
+      for (int id : W.windows_in_face(f)) {
+        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+        if (!W.covers(w, y.xyz)) continue;
+        const double dw = K::to_double(W.window_distance(w, y.xyz));
+        if (d < 0 || dw < d) d = dw;
+      }
+    const double dd = K::to_double(delta);
+    return d < 0 ? 0.0 : std::max(0.0, (d - dd) / dd);
+  };
   using FT = typename K::FT;
   using V = Vec3<K>;
   std::vector<Polyline<K>> components;  // U as one polyline per component
@@ -258,29 +338,46 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     components.push_back(std::move(p));
   }
   std::optional<Candidate<K>> best;
-  auto validate = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
-                           int skip_component, int skip_index) {
-    Candidate<K> c;
-    c.origin = origin;
-    for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
-    for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
-    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+  // `touch`: the index of the point where the candidate touches U (SIZE_MAX: none is a point
+  // of its polyline), U's component and point there (−1: none).
+  auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index) {
+    const std::string& origin = c.origin;
+    // Under the double kernel, a curve grazing a vertex closer than its tolerance has edge
+    // points that round to one location (the checker reports them as repeated points): such
+    // a curve is a vertex passage the double kernel cannot decide, and is not taken. (The
+    // exact kernel puts such a curve through the vertex or decides which side it passes.)
+    if constexpr (!K::is_exact) {
+      const double apart = kGrazingDistance * mesh.diagonal();
+      for (size_t i = 0; i + 1 < c.curve.points.size(); ++i)
+        if ((c.curve.points[i + 1].xyz - c.curve.points[i].xyz).approx_norm() <= apart) {
+          ++stats.rejected_walk;
+          return -1.0;
+        }
+    }
     if (!spans(c.curve)) {
-      ++stats.outside_region;
-      return;
+      ++stats.not_spanning;
+      if (std::getenv("SS_DEBUG_CANDIDATES")) {
+        const auto a = c.curve.points.front().xyz.to_double(), b = c.curve.points.back().xyz.to_double();
+        std::fprintf(stderr, "no span: %s: ends %g %g %g / %g %g %g\n", origin.c_str(), a[0], a[1], a[2], b[0], b[1], b[2]);
+      }
+      return -1.0;
     }
     for (size_t i = 0; i < c.curve.points.size(); ++i)
       if (i != touch && !in_region(c.curve.points[i])) {
         ++stats.outside_region;
-        return;
+        double worst = 0;  // a diagnostic for the failure message: how near the best miss came
+        for (size_t j = 0; j < c.curve.points.size(); ++j) worst = std::max(worst, excess(c.curve.points[j]));
+        if (stats.least_excess < 0 || worst < stats.least_excess) stats.least_excess = worst;
+        if (std::getenv("SS_DEBUG_CANDIDATES")) std::fprintf(stderr, "leaves R: %s: point %zu of %zu, worst %g\n", origin.c_str(), i, c.curve.points.size(), worst);
+        return -1.0;
       }
     if (polylines_cross(mesh, c.curve, S)) {
       ++stats.crossing_source;
-      return;
+      return -1.0;
     }
     if (polylines_cross(mesh, c.curve, c.curve, true)) {
       ++stats.crossing_self;
-      return;
+      return -1.0;
     }
     // Crossing U: the segments meeting at the touching point are not tested against U's at its
     // corner (they share that point: a test would compare it with itself).
@@ -289,12 +386,23 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       if (polylines_cross(mesh, c.curve, components[k], false, touched ? static_cast<long>(touch) : -1L,
                           touched ? static_cast<long>(skip_index) : -1L)) {
         ++stats.crossing_bound;
-        return;
+        return -1.0;
       }
     }
     ++stats.valid;
     c.area = area_between(mesh, S, c.curve, side);
+    const double area = c.area;
     if (!best || c.area > best->area) best = std::move(c);
+    return area;
+  };
+  auto validate = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
+                      int skip_component, int skip_index) {
+    Candidate<K> c;
+    c.origin = origin;
+    for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
+    for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
+    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+    return validate_curve(std::move(c), touch, skip_component, skip_index);
   };
   auto consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
                       int skip_component, int skip_index, int ways, int variant) {
@@ -313,121 +421,145 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       if (ways <= 0) behind = walk_to_boundary(mesh, at, face, V(-d), log, behind_rule);
     } catch (const WalkError&) {  // crosses itself, or leaves the mesh at once from U's end
       ++stats.rejected_walk;
-      return;
+      return -1.0;
     } catch (const UndecidableSign&) {
       ++stats.rejected_walk;
-      return;
+      return -1.0;
     }
     try {
-      validate(ahead, behind, origin, skip_component, skip_index);
+      return validate(ahead, behind, origin, skip_component, skip_index);
     } catch (const UndecidableSign&) {
       // An exact tie the kernel cannot afford to prove: the candidate is not taken.
       log.record({DegeneracyKind::candidate_tangent, {}, {face},
                   "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
       ++stats.rejected_walk;
     }
+    return -1.0;
   };
   // `ways`: 0 both ways from `at`; +1 only ahead (`at` starts N), −1 only behind (`at` ends it).
   // Each direction twice: straightest through the vertices it meets, and bending towards S
   // at each of them along the edge of its exit cone (the candidate ahead of `at` runs along
   // U with S on its right, the one behind against it).
+  // Returns the larger area of the valid variants, −1 when neither is valid.
   auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
                       int skip_component, int skip_index, int ways = 0) {
-    for (int variant = 0; variant < 2; ++variant) consider_once(at, face, d, origin, skip_component, skip_index, ways, variant);
+    double area = -1;
+    for (int variant = 0; variant < 2; ++variant)
+      area = std::max(area, consider_once(at, face, d, origin, skip_component, skip_index, ways, variant));
+    return area;
+  };
+  // A quasi-geodesic of a butterfly that bends at interior vertices (within their exit
+  // cones): `legs` from the apex outward, each a start (the apex, then each vertex), the face
+  // and the walking direction there. Walked leg by leg (each to the next vertex, the last to
+  // the boundary), and behind a corner apex straight on to the boundary; oriented as the
+  // apex's candidates are (to_n).
+  struct Leg {
+    int vertex = -1;  // −1: the apex
+    int face = -1;
+    V dir;
+  };
+  auto consider_bent = [&](const auto& A, const std::vector<Leg>& legs, const std::string& origin) {
+    ++stats.traced;
+    Polyline<K> walked;  // in walking order from the apex's far side
+    size_t apex_index = 0;
+    try {
+      if (A.ways == 0) {
+        const Polyline<K> behind = walk_to_boundary(mesh, A.point, A.face, V(-legs.front().dir), log);
+        for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) walked.points.push_back(*it);
+        apex_index = walked.points.size() - 1;
+      } else {
+        walked.points.push_back(A.point);
+      }
+      for (size_t i = 0; i < legs.size(); ++i) {
+        SurfacePoint<K> at = A.point;
+        if (legs[i].vertex >= 0) {
+          at = SurfacePoint<K>{};
+          at.kind = PointKind::vertex;
+          at.vertex = legs[i].vertex;
+          at.xyz = mesh.point(legs[i].vertex);
+        }
+        at.face = legs[i].face;
+        WalkOptions leg;
+        leg.stop_vertex = i + 1 < legs.size() ? legs[i + 1].vertex : -1;
+        const Polyline<K> part = walk_to_boundary(mesh, at, legs[i].face, legs[i].dir, log, leg);
+        // A leg that misses its vertex (passes beside it in double) is not this curve.
+        if (leg.stop_vertex >= 0 &&
+            (part.points.back().kind != PointKind::vertex || part.points.back().vertex != leg.stop_vertex)) {
+          ++stats.rejected_walk;
+          return;
+        }
+        for (size_t j = 1; j < part.points.size(); ++j) walked.points.push_back(part.points[j]);
+      }
+    } catch (const WalkError&) {
+      ++stats.rejected_walk;
+      return;
+    } catch (const UndecidableSign&) {
+      ++stats.rejected_walk;
+      return;
+    }
+    Candidate<K> c;
+    c.origin = origin;
+    size_t touch = apex_index;
+    if (A.to_n > 0) {
+      c.curve = std::move(walked);
+    } else {
+      c.curve.points.assign(walked.points.rbegin(), walked.points.rend());
+      touch = c.curve.points.size() - 1 - apex_index;
+    }
+    try {
+      validate_curve(std::move(c), A.component >= 0 ? touch : static_cast<size_t>(-1), A.component, A.index);
+    } catch (const UndecidableSign&) {
+      log.record({DegeneracyKind::candidate_tangent, {}, {A.face},
+                  "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
+      ++stats.rejected_walk;
+    }
   };
 
-  // Butterflies at convex corners (thesis Fig. 3.4). Targets for bitangents: the corners, then
-  // U's ends on the boundary.
-  std::vector<SurfacePoint<K>> targets;
-  for (const auto& c : U.convex_corners) targets.push_back(c.point);
-  for (const auto& comp : U.polylines) {
-    targets.push_back(comp.front().point);
-    targets.push_back(comp.back().point);
-  }
-  // Longer than any geodesic across the mesh that does not wind: the butterfly's reach.
-  const FT reach = K::from_input(*parse_decimal(round_trip_text(4 * mesh.diagonal() + 1)));
+  // Butterflies (thesis Fig. 3.4). An apex is a point a neighbour can pass through or end at,
+  // with the cone of walking directions it may leave in:
+  //  - a convex corner of U, both halves of its double cone (N passes through it);
+  //  - an end of U on the boundary, from U's direction turned towards R to the boundary edge
+  //    (N starts or ends there, touching U at its end: where the surface spreads geodesics
+  //    apart, as in a saddle valley, a geodesic tangent to U inside leaves R, and the best
+  //    neighbour touches U only at its ends);
+  //  - an end of S, from S's direction turned towards R to the boundary edge (N shares S's
+  //    end: on a hemisphere the only non-crossing great arcs share their poles, thesis
+  //    Fig. 2.2).
+  // A bitangent is the geodesic from an apex through another apex (a target): where validity
+  // changes as the direction turns. The point-source windows of the apex's cone find them: a
+  // window holding the target unfolds the apex beside it, and the direction from the apex's
+  // image to the target, carried back through the window's ancestry by the hinge maps, is
+  // the direction at the apex.
+  struct Apex {
+    SurfacePoint<K> point;
+    int face = -1;
+    V u, v;            // the cone's edges (walking directions in `face`)
+    int to_n = +1;     // N's direction is to_n × the walking direction
+    int ways = 0;      // consider()'s: 0 through, +1 N starts here, −1 N ends here
+    int component = -1, index = -1;  // on U, for the crossing test (−1: not on U)
+    bool corner = false;
+    int group = 0;     // the point's: a corner's two halves share it
+    bool target = true;  // a target for the others' bitangents (a corner's first half only)
+    std::string name;
+  };
+  std::vector<Apex> apexes;
+  auto unit = [](const V& x) { return K::from_input(*parse_decimal(round_trip_text(1 / x.approx_norm()))) * x; };
+  // Strictly inside the cone between u and v: a ray along a boundary edge or along S itself is
+  // not a candidate, and the window engine wants its apex's cone open.
+  auto open_cone = [&](const V& u, const V& v) {
+    const FT t = FT(1) / FT(1024);
+    return std::pair<V, V>{(FT(1) - t) * u + t * v, t * u + (FT(1) - t) * v};
+  };
   for (size_t k = 0; k < U.convex_corners.size(); ++k) {
     const ConvexCorner<K>& c = U.convex_corners[k];
     if (c.point.kind != PointKind::face) continue;  // on an edge or vertex: logged by the tracer
-    const double li = c.incoming.approx_norm(), lo = c.outgoing.approx_norm();
-    if (li == 0 || lo == 0) continue;
-    // Directions from U's incoming to its outgoing direction (scaled to about one length):
-    // exact rational combinations, so the walks start exactly.
-    const V in = K::from_input(*parse_decimal(round_trip_text(1 / li))) * c.incoming;
-    const V out = K::from_input(*parse_decimal(round_trip_text(1 / lo))) * c.outgoing;
-    const int n = std::max(0, options.directions_per_corner);
-    for (int j = 0; j <= n + 1; ++j) {
-      const FT t = K::from_input(*parse_decimal(round_trip_text(static_cast<double>(j) / (n + 1))));
-      const V d = (FT(1) - t) * in + t * out;
-      consider(c.point, c.face, d, "corner " + std::to_string(k) + ", direction " + std::to_string(j), c.component,
-               c.index);
-    }
-    // Bitangents: the geodesics of the butterfly that also pass through another convex corner
-    // or an end of U, where validity changes (a neighbour touching U twice). The point-source
-    // windows of each half of the butterfly find them: a window holding the other point
-    // unfolds c beside it, and the direction from c's image to the point, carried back
-    // through the window's ancestry by the hinge maps, is the direction at c.
-    if (!options.bitangents) continue;
-    for (int half = 0; half < 2; ++half) {
-      // The cone from U's incoming direction counter-clockwise to its outgoing one: clockwise
-      // from `out` to `in` (and its opposite for the other half).
-      const PointSource<K> ps{c.face, c.point.xyz, half == 0 ? out : V(-out), half == 0 ? in : V(-in)};
-      WindowStats ws;
-      DegeneracyLog quiet;
-      std::optional<WindowPropagation<K>> B;
-      try {
-        B.emplace(mesh, ps, reach, quiet, ws);
-      } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
-        continue;
-      }
-      stats.butterfly_windows += ws.windows_created;
-      // The direction at c of a straight geodesic of window w to x (a point of w's face).
-      auto back_to_c = [&](const Window<K>& w, const V& x) {
-        V d = x - w.source_point;
-        for (const Window<K>* y = &w; y->origin == WindowOrigin::through_edge;
-             y = &B->windows()[static_cast<size_t>(y->parent)])
-          d = mesh.unfold_across(y->halfedge, d);
-        return half == 1 ? V(-d) : d;
-      };
-      // Through the interior vertices the butterfly reaches straight from c: the curves that
-      // bend there (quasi-geodesics), nearest first, at most `vertices_per_corner`.
-      {
-        std::vector<std::pair<double, const PseudoSource<K>*>> reached;
-        for (const PseudoSource<K>& q : B->pseudo_sources()) {
-          if (q.window < 0 || B->windows()[static_cast<size_t>(q.window)].pseudo_source >= 0) continue;
-          reached.emplace_back(K::to_double(q.sigma), &q);
-        }
-        std::sort(reached.begin(), reached.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        if (reached.size() > static_cast<size_t>(options.vertices_per_corner))
-          reached.resize(static_cast<size_t>(options.vertices_per_corner));
-        for (const auto& [sigma, q] : reached) {
-          const Window<K>& w = B->windows()[static_cast<size_t>(q->window)];
-          consider(c.point, c.face, back_to_c(w, mesh.point(q->vertex)),
-                   "corner " + std::to_string(k) + " through vertex " + std::to_string(q->vertex), c.component, c.index);
-        }
-      }
-      for (size_t m = 0; m < targets.size(); ++m) {
-        if (m == k) continue;
-        const SurfacePoint<K>& T = targets[m];
-        for (int f : incident_faces(mesh, T)) {
-          for (int id : B->windows_in_face(f)) {
-            const Window<K>& w = B->windows()[static_cast<size_t>(id)];
-            if (w.pseudo_source >= 0) continue;  // through a vertex first: not a straight geodesic from c
-            bool holds = false;
-            try {
-              holds = B->covers(w, T.xyz);
-            } catch (const UndecidableSign&) {
-            }
-            if (!holds) continue;
-            consider(c.point, c.face, back_to_c(w, T.xyz), "corner " + std::to_string(k) + " through target " + std::to_string(m),
-                     c.component, c.index);
-          }
-        }
-      }
-    }
+    if (c.incoming.approx_norm() == 0 || c.outgoing.approx_norm() == 0) continue;
+    const V in = unit(c.incoming), out = unit(c.outgoing);
+    for (int half = 0; half < 2; ++half)
+      apexes.push_back({c.point, c.face, half == 0 ? in : V(-in), half == 0 ? out : V(-out), half == 0 ? +1 : -1, 0,
+                        c.component, c.index, true, static_cast<int>(k), half == 0, "corner " + std::to_string(k)});
   }
-  // At U's ends on the mesh boundary (a curve can touch U there): directions from U's own,
-  // turned towards R (on U's right) until the boundary edge.
+  // U's ends on the boundary: the cone between U's direction and the boundary edge on R's side.
   for (size_t k = 0; k < U.components.size(); ++k) {
     const auto& comp = U.components[k];
     for (int end = 0; end < 2; ++end) {
@@ -437,29 +569,186 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       if (how != PieceEnd::mesh_boundary || h < 0 || Mesh<K>::face_of(h) != piece.face) continue;
       const UpperBoundPoint<K>& E = end == 0 ? U.polylines[k].front() : U.polylines[k].back();
       if (E.point.kind != PointKind::edge) continue;
-      // Along U (for N oriented along U: leaving E at U's start, arriving at its end).
-      const V along = piece.b - piece.a;
+      V along = piece.b - piece.a;
+      if (along.approx_norm() == 0) continue;
       const V& n = mesh.normal(piece.face);
-      // The boundary edge's direction on R's side (right of `along`).
       V edge = mesh.edge_vector(h);
       if (K::sign(dot<K>(cross<K>(along, edge), n), along.approx_norm() * edge.approx_norm() * n.approx_norm()) ==
           Sign::positive)
-        edge = -edge;
-      if (end == 1) edge = -edge;  // arriving at E: N comes from inside, against the edge's side
-      const double la = along.approx_norm(), le = edge.approx_norm();
-      if (la == 0 || le == 0) continue;
-      const V a = K::from_input(*parse_decimal(round_trip_text(1 / la))) * along;
-      const V e = K::from_input(*parse_decimal(round_trip_text(1 / le))) * edge;
-      const int m = std::max(0, options.directions_per_corner);
-      for (int j = 0; j <= m; ++j) {  // not the edge itself
-        const FT t = K::from_input(*parse_decimal(round_trip_text(static_cast<double>(j) / (m + 1))));
-        const V d = (FT(1) - t) * a + t * e;
-        SurfacePoint<K> at = E.point;
-        at.face = piece.face;
-        consider(at, piece.face, d, "end " + std::to_string(end) + " of U's component " + std::to_string(k) +
-                                        ", direction " + std::to_string(j),
-                 static_cast<int>(k), end == 0 ? 0 : static_cast<int>(U.polylines[k].size()) - 1, end == 0 ? +1 : -1);
+        edge = -edge;  // on R's side: right of U's direction
+      if (end == 1) along = -along;  // walking from U's last point back into the mesh
+      const auto [u, v] = open_cone(unit(along), unit(edge));
+      SurfacePoint<K> at = E.point;
+      at.face = piece.face;
+      apexes.push_back({at, piece.face, u, v, end == 0 ? +1 : -1, end == 0 ? +1 : -1, static_cast<int>(k),
+                        end == 0 ? 0 : static_cast<int>(U.polylines[k].size()) - 1, false,
+                        static_cast<int>(apexes.size()) + 1000000, true, "end " + std::to_string(end) + " of U's component " + std::to_string(k)});
+    }
+  }
+  // S's ends on the boundary edges: the cone between S's direction and the boundary edge on
+  // R's side (side +1: R is left of S).
+  for (int end = 0; end < 2; ++end) {
+    const auto e = source_end(end);
+    if (!e) continue;
+    const auto [u, v] = open_cone(unit(e->dir), unit(e->edge));
+    apexes.push_back({e->point, e->face, u, v, end == 0 ? +1 : -1, end == 0 ? +1 : -1, -1, -1, false,
+                      static_cast<int>(apexes.size()) + 1000000, true, std::string(end == 0 ? "S's start" : "S's end")});
+  }
+  // The butterfly's reach: a bitangent joins two points of R's closure (on U or S's ends) by
+  // a geodesic inside R, which follows S; twice S's length and 4δ more is beyond any that
+  // does not wind back along the strip (and never beyond 4 diagonals of the mesh).
+  double s_length = 0;
+  for (size_t i = 0; i + 1 < S.points.size(); ++i) s_length += (S.points[i + 1].xyz - S.points[i].xyz).approx_norm();
+  const FT reach = K::from_input(*parse_decimal(
+      round_trip_text(std::min(4 * mesh.diagonal(), 2 * s_length + 4 * K::to_double(delta)) + 1e-3 * mesh.diagonal())));
+  // The butterflies propagate only over the faces that can hold a candidate: those R reaches
+  // (windows of S or of its end caps), those U and S pass through, and one ring of faces
+  // round them (U's completion runs beyond the windows).
+  std::vector<char> near_region(static_cast<size_t>(mesh.num_faces()), 0);
+  {
+    auto mark = [&](const SurfacePoint<K>& p) {
+      for (int f : incident_faces(mesh, p)) near_region[static_cast<size_t>(f)] = 1;
+    };
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      bool r = !W.windows_in_face(f).empty();
+      for (const auto& cap : caps) r = r || !cap.windows_in_face(f).empty();
+      if (r) near_region[static_cast<size_t>(f)] = 1;
+    }
+    for (const auto& comp : U.polylines)
+      for (const auto& q : comp) mark(q.point);
+    for (const auto& q : S.points) mark(q);
+    std::vector<char> ring = near_region;
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      if (!near_region[static_cast<size_t>(f)]) continue;
+      for (int v : mesh.face(f)) {
+        SurfacePoint<K> at;
+        at.kind = PointKind::vertex;
+        at.vertex = v;
+        at.face = f;
+        for (int g : incident_faces(mesh, at)) ring[static_cast<size_t>(g)] = 1;
       }
+    }
+    near_region = std::move(ring);
+  }
+  auto sign_of_turn = [&](int f, const V& a, const V& b) {
+    const V& n = mesh.normal(f);
+    return K::sign(dot<K>(cross<K>(a, b), n), a.approx_norm() * b.approx_norm() * n.approx_norm());
+  };
+  for (size_t k = 0; k < apexes.size(); ++k) {
+    const Apex& A = apexes[k];
+    // The cone from `left` clockwise to `right`.
+    const bool ccw = sign_of_turn(A.face, A.u, A.v) == Sign::positive;
+    const PointSource<K> ps{A.face, A.point.xyz, ccw ? A.v : A.u, ccw ? A.u : A.v, &near_region, options.max_bends};
+    WindowStats ws;
+    DegeneracyLog quiet;
+    std::optional<WindowPropagation<K>> B;
+    try {
+      B.emplace(mesh, ps, reach, quiet, ws);
+    } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
+      continue;
+    }
+    stats.butterfly_windows += ws.windows_created;
+    // N's direction at the apex of a straight geodesic of window w to x (a point of w's face).
+    auto back_to_apex = [&](const Window<K>& w, const V& x) {
+      V d = x - w.source_point;
+      for (const Window<K>* y = &w; y->origin == WindowOrigin::through_edge;
+           y = &B->windows()[static_cast<size_t>(y->parent)])
+        d = mesh.unfold_across(y->halfedge, d);
+      return A.to_n < 0 ? V(-d) : d;
+    };
+    // Through the interior vertices the butterfly reaches straight from a corner: the curves
+    // that bend there (quasi-geodesics), nearest first, at most `vertices_per_corner`.
+    if (A.corner) {
+      std::vector<std::pair<double, const PseudoSource<K>*>> reached;
+      for (const PseudoSource<K>& q : B->pseudo_sources()) {
+        if (q.window < 0 || B->windows()[static_cast<size_t>(q.window)].pseudo_source >= 0) continue;
+        reached.emplace_back(K::to_double(q.sigma), &q);
+      }
+      std::sort(reached.begin(), reached.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      if (reached.size() > static_cast<size_t>(options.vertices_per_corner))
+        reached.resize(static_cast<size_t>(options.vertices_per_corner));
+      for (const auto& [sigma, q] : reached) {
+        const Window<K>& w = B->windows()[static_cast<size_t>(q->window)];
+        consider(A.point, A.face, back_to_apex(w, mesh.point(q->vertex)), A.name + " through vertex " + std::to_string(q->vertex),
+                 A.component, A.index, A.ways);
+      }
+    }
+    if (!options.bitangents) continue;
+    for (size_t m = 0; m < apexes.size(); ++m) {
+      const SurfacePoint<K>& T = apexes[m].point;
+      if (!apexes[m].target || apexes[m].group == A.group) continue;
+      for (int f : incident_faces(mesh, T)) {
+        for (int id : B->windows_in_face(f)) {
+          const Window<K>& w = B->windows()[static_cast<size_t>(id)];
+          bool holds = false;
+          try {
+            holds = B->covers(w, T.xyz);
+          } catch (const UndecidableSign&) {
+          }
+          if (!holds) continue;
+          if (w.pseudo_source < 0) {
+            consider(A.point, A.face, back_to_apex(w, T.xyz), A.name + " through " + apexes[m].name, A.component,
+                     A.index, A.ways);
+          } else {
+            // Through vertices first: the quasi-geodesic from the apex bending at each vertex
+            // (within its exit cone) on the way to the target. Each fan's parent is the
+            // window that reached its vertex.
+            std::vector<Leg> legs;
+            const Window<K>* cur = &w;
+            V toward = T.xyz;
+            for (;;) {
+              V d = toward - cur->source_point;
+              const Window<K>* y = cur;
+              for (; y->origin == WindowOrigin::through_edge; y = &B->windows()[static_cast<size_t>(y->parent)])
+                d = mesh.unfold_across(y->halfedge, d);
+              legs.push_back({y->origin == WindowOrigin::fan_sector ? y->pseudo_source : -1, y->face, d});
+              if (y->origin != WindowOrigin::fan_sector || y->parent < 0) break;
+              toward = mesh.point(y->pseudo_source);
+              cur = &B->windows()[static_cast<size_t>(y->parent)];
+            }
+            if (legs.back().vertex >= 0) continue;  // did not trace back to the apex
+            std::reverse(legs.begin(), legs.end());
+            std::string via;
+            for (size_t i = 1; i < legs.size(); ++i) {
+              if (i > 1) via.push_back(',');
+              via.append(std::to_string(legs[i].vertex));
+            }
+            consider_bent(A, legs, A.name + " through vertices " + via + " to " + apexes[m].name);
+          }
+        }
+      }
+    }
+  }
+  // Sampled directions at each apex (a corner once, for its double cone): the cone's two
+  // edges and `directions_per_corner` evenly between them.
+  for (const Apex& A : apexes) {
+    if (!A.target) continue;
+    const int n = std::max(0, options.directions_per_corner);
+    auto at_t = [&](double t, const std::string& name) {
+      const FT e = K::from_input(*parse_decimal(round_trip_text(t)));
+      const V w = (FT(1) - e) * A.u + e * A.v;
+      return consider(A.point, A.face, A.to_n > 0 ? w : V(-w), A.name + ", " + name, A.component, A.index, A.ways);
+    };
+    std::vector<double> area(static_cast<size_t>(n) + 2, -1);
+    for (int j = 0; j <= n + 1; ++j)
+      area[static_cast<size_t>(j)] = at_t(static_cast<double>(j) / (n + 1), "direction " + std::to_string(j));
+    // Then zoom in on the best sample: the area changes monotonically as the curve turns about
+    // the apex only between the directions where it stops being valid or sweeps across a mesh
+    // vertex (where its continuation jumps), and the best candidate of the cone is the limit
+    // at one of those, which the samples only bracket. Halve the spacing round the best
+    // direction so far, `refinement_steps` times.
+    const auto top = std::max_element(area.begin(), area.end());
+    if (*top < 0) continue;
+    double t_best = static_cast<double>(top - area.begin()) / (n + 1), a_best = *top;
+    for (int step = 0, spacing = 2; step < options.refinement_steps; ++step, spacing *= 2) {
+      const double h = 1.0 / (n + 1) / spacing;
+      double t_next = t_best, a_next = a_best;
+      for (const double t : {t_best - h, t_best + h}) {
+        if (t < 0 || t > 1) continue;
+        const double a = at_t(t, "direction " + round_trip_text(t * (n + 1)));
+        if (a > a_next) t_next = t, a_next = a;
+      }
+      t_best = t_next, a_best = a_next;
     }
   }
   // Along straight runs of U (developable regions): one candidate per run of straight pieces.

@@ -39,6 +39,12 @@ struct CandidateOptions {
   int directions_per_corner = 16;
   bool bitangents = true;  // also the geodesics through a corner and another corner or end of U
   int vertices_per_corner = 24;  // and through the nearest vertices the butterfly reaches
+  // Bitangents may bend at up to this many interior vertices (within their exit cones) on the
+  // way to their target: the butterfly follows quasi-geodesics through that many vertices.
+  int max_bends = 1;
+  // Bisection steps between two sampled directions of an apex where validity changes.
+  // (12 halvings: 1/4096 of the sample spacing, finer than any sweep the tests compare with.)
+  int refinement_steps = 12;
 };
 
 struct CandidateStats {
@@ -46,6 +52,8 @@ struct CandidateStats {
   long valid = 0;        // of those, valid
   long rejected_walk = 0;  // the walk failed (crossed itself, hit a refused exact tie, ...)
   long outside_region = 0;  // a point of the candidate lies beyond δ from S
+  long not_spanning = 0;    // its ends do not bracket U along the boundary
+  double least_excess = -1;  // over candidates leaving R: the smallest max (d − δ)/δ, in double (−1: none)
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
   long butterfly_windows = 0;  // point-source windows propagated for bitangents
 };

@@ -32,6 +32,9 @@ namespace {
 
 constexpr const char* kDefaultShape = "roof";
 constexpr long kDefaultFaces = 20000;
+// Domes of a tenth of a unit: as undulating as the roof gets before the tiling needs severing
+// (thesis 3.5, Fig. 5.1; at the generator's 0.15 no neighbour exists on the fourth curve).
+constexpr double kDefaultUndulation = 0.1;
 
 std::array<ss::InputNumber, 3> parse_triple(const std::string& text, const std::string& option) {
   std::array<ss::InputNumber, 3> out;
@@ -71,7 +74,7 @@ struct WalkArgs {
 // The built-in default: the synthetic roof, written beside the output so that a viewer can
 // open the mesh with the curves.
 ss::RawMesh default_mesh(const std::string& output, std::string& written_to) {
-  ss::RawMesh raw = ss::generate(kDefaultShape, kDefaultFaces);
+  ss::RawMesh raw = ss::generate(kDefaultShape, kDefaultFaces, 1, {{"undulation", kDefaultUndulation}});
   std::filesystem::path dir = std::filesystem::path(output).parent_path();
   written_to = (dir / "default_roof.off").string();
   ss::write_off_file(raw, written_to);

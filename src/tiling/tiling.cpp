@@ -5,8 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace straightstrip {
+namespace {
+std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+}  // namespace
+
 namespace {
 
 std::array<double, 3> sub(const std::array<double, 3>& a, const std::array<double, 3>& b) {
@@ -104,7 +113,10 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
                           std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +
                           " convex corners; " + std::to_string(cs.traced) + " candidates traced: " +
-                          std::to_string(cs.outside_region) + " leave R, " + std::to_string(cs.crossing_source) +
+                          std::to_string(cs.not_spanning) + " end beyond U's ends, " +
+                          std::to_string(cs.outside_region) + " leave R" +
+                          (cs.least_excess >= 0 ? " (the nearest by " + short_number(cs.least_excess) + " δ)" : std::string()) +
+                          ", " + std::to_string(cs.crossing_source) +
                           " cross S, " + std::to_string(cs.crossing_bound) + " cross U, " +
                           std::to_string(cs.crossing_self) + " cross themselves, " + std::to_string(cs.rejected_walk) +
                           " could not be traced): severing (thesis 3.5) would be needed and is not implemented yet");

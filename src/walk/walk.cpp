@@ -272,7 +272,7 @@ Ray<K> straight_through_side(const Mesh<K>& mesh, int v, int h0, const Ray<K>& b
 template <Kernel K>
 void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfIntersectionGuard<K>& guard,
                std::vector<SurfacePoint<K>>& out, WalkStats& stats, long max_steps, DegeneracyLog& log,
-               VertexRule rule = VertexRule::straightest) {
+               VertexRule rule = VertexRule::straightest, int stop_vertex = -1) {
   using FT = typename K::FT;
   long order = order_step > 0 ? 0 : -1;
   for (;;) try {
@@ -320,6 +320,7 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
         log.record({DegeneracyKind::walk_through_vertex, {v}, {f}, "ended at boundary vertex"});
         return;
       }
+      if (v == stop_vertex) return;
       guard.visit_vertex(v);
       Ray<K> exit;
       if (rule == VertexRule::straightest || mesh.kind(v) == VertexKind::flat) {
@@ -351,8 +352,11 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
         throw WalkError("the direction leaves the mesh at once from the boundary point " +
                         xyz_text(state.x.to_double()));
       }
-      throw std::logic_error("straightest walk: no exit from face " + std::to_string(f) + " at " +
-                             xyz_text(state.x.to_double()));
+      // Only the double kernel gets here: its tolerant side tests can call a vertex on the
+      // line and its edges' ends on one side (a walk grazing a vertex). The curve is refused
+      // rather than guessed.
+      throw WalkError("the walk found no exit from face " + std::to_string(f) + " at " +
+                      xyz_text(state.x.to_double()) + " (it grazes a vertex closer than the double kernel decides)");
     }
     const int h = 3 * f + exit;
     const FT t = sigma[exit] / (sigma[exit] - sigma[(exit + 1) % 3]);
@@ -671,7 +675,7 @@ Polyline<K> walk_to_boundary(const Mesh<K>& mesh, const SurfacePoint<K>& start, 
   Polyline<K> out;
   out.points.push_back(start);
   WalkStats stats;
-  half_walk(mesh, state, +1, guard, out.points, stats, max_steps, log, options.at_vertices);
+  half_walk(mesh, state, +1, guard, out.points, stats, max_steps, log, options.at_vertices, options.stop_vertex);
   return out;
 }
 

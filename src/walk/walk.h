@@ -39,6 +39,9 @@ struct WalkOptions {
   // than a few times; one that winds forever is caught here).
   long max_steps = 0;
   VertexRule at_vertices = VertexRule::straightest;  // walk_to_boundary only; S is straightest
+  // walk_to_boundary only: when ≥ 0, the walk ends on reaching this vertex (one leg of a
+  // quasi-geodesic that bends there).
+  int stop_vertex = -1;
 };
 
 struct WalkStats {

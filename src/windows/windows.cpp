@@ -62,6 +62,8 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
+  const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
+  int max_bends = -1;                          // point-source mode: see PointSource
   std::int64_t outer_rays[2] = {-1, -1};
 
   Impl(WindowPropagation<K>& o, const Mesh<K>& m, int s, const FT& d, DegeneracyLog& l, WindowStats& st)
@@ -238,7 +240,9 @@ struct WindowPropagation<K>::Impl {
     const FT& lo = piece.lo;
     const FT& hi = piece.hi;
     const int k = mesh.twin(e);
+    if (region && !(*region)[static_cast<size_t>(Mesh<K>::face_of(k))]) return;
     Window<K> c;
+    c.bends = w.bends;
     // The child's ray 0 starts at the interval's hi end (seen from the twin, parameters run
     // backwards), ray 1 at its lo end.
     auto id_for = [&](int from, const FT& t, int lr) -> std::int64_t {
@@ -377,6 +381,8 @@ struct WindowPropagation<K>::Impl {
     ++stats.pseudo_sources;
     out.pseudo_sources_.push_back({c, sigma, parent, mesh.kind(c)});
     const int event = static_cast<int>(out.pseudo_sources_.size()) - 1;
+    if (max_bends >= 0 && parent >= 0 && out.windows_[parent].bends >= max_bends) return;
+    const std::int32_t bends = parent >= 0 ? out.windows_[parent].bends + 1 : 0;
     if (from.along_first || from.along_second || to.along_first || to.along_second) {
       log.record({DegeneracyKind::window_edge_through_vertex, {c}, {Mesh<K>::face_of(from.halfedge)},
                   "a pseudo-source cone boundary runs exactly along a mesh edge: the edge's far vertex is reached"});
@@ -456,6 +462,7 @@ struct WindowPropagation<K>::Impl {
       w.parent = parent;
       w.kind = WindowKind::vertex;
       w.origin = WindowOrigin::fan_sector;
+      w.bends = bends;
       w.face = g;
       w.halfedge = -1;
       w.base[0] = mesh.point(c);
@@ -700,6 +707,8 @@ struct WindowPropagation<K>::Impl {
 
   void run_point(const PointSource<K>& ps) {
     emitted.assign(mesh.num_vertices(), {});
+    region = ps.faces;
+    max_bends = ps.max_bends;
     Window<K> w;
     w.kind = WindowKind::vertex;
     w.origin = WindowOrigin::point_sector;

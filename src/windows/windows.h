@@ -117,6 +117,9 @@ struct Window {
   // Corners of `face` (bit k: face(face)[k]) lying exactly on ray 0 and ray 1, as decided
   // during propagation: two of them mean the ray runs along that edge.
   std::array<std::uint8_t, 2> ray_vertices{0, 0};
+  // Point-source mode: the interior vertices its geodesics pass through (bend at) since the
+  // point.
+  std::int32_t bends = 0;
 };
 
 
@@ -140,6 +143,13 @@ struct PointSource {
   int face = -1;
   Vec3<K> point;
   Vec3<K> left, right;
+  // When set, windows cross only into the faces marked here (a caller that needs geodesics
+  // within a region only, such as the candidates within R, saves the rest of the mesh).
+  const std::vector<char>* faces = nullptr;
+  // When ≥ 0, vertices reached after this many bends are recorded as pseudo-sources but emit
+  // no exit cone: the quasi-geodesics through more vertices are not followed. (Every vertex's
+  // cone multiplies the windows, so an unbounded butterfly grows exponentially with its reach.)
+  int max_bends = -1;
 };
 
 template <Kernel K>

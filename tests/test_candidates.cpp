@@ -1,0 +1,103 @@
+// Candidate neighbours (thesis 3.2–3.3; ALGORITHM.md §4): the reference area between two
+// curves against closed forms on flat meshes, and the butterfly search against a brute-force
+// sweep of directions (ORACLES.md "Brute force": the search must never lose to it).
+#include "mesh_builders.h"
+
+#include "candidates/candidates.h"
+#include "kernel/double_kernel.h"
+#include "mesh/generators.h"
+#include "upper_bound/upper_bound.h"
+#include "walk/walk.h"
+#include "windows/windows.h"
+
+#include <catch2/catch.hpp>
+
+using namespace straightstrip;
+using namespace straightstrip::test;
+
+namespace {
+
+using K = DoubleKernel;
+
+// The area between S (y = 0.41, along +x) and a line N, on side +1 (above S) with N along +x
+// or on side −1 (below) with N along −x, as the tiling orients a neighbour (R on its right).
+double plane_area(const Mesh<K>& mesh, const std::array<InputNumber, 3>& n_point,
+                  const std::array<InputNumber, 3>& n_direction, int side) {
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.5", "0.41", "0"), triple("1", "0", "0"), log);
+  const auto N = trace_source_geodesic(mesh, n_point, n_direction, log);
+  return area_between(mesh, S.curve, N.curve, side);
+}
+
+}  // namespace
+
+TEST_CASE("the reference area between two curves equals the closed form on flat meshes", "[candidates]") {
+  for (const RawMesh& raw : {flat_grid(20, 20, "0.05"), generate("jittered_grid", 800)}) {
+    INFO(raw.file);
+    const auto mesh = make_mesh<K>(raw);
+    // A parallel line 0.12 above S: a 1 × 0.12 rectangle.
+    CHECK(plane_area(mesh, triple("0.5", "0.53", "0"), triple("1", "0", "0"), +1) == Approx(0.12).epsilon(1e-12));
+    // A line of slope 0.1 through (0.5, 0.6): a trapezoid of mean height 0.6 − 0.41.
+    CHECK(plane_area(mesh, triple("0.5", "0.6", "0"), triple("1", "0.1", "0"), +1) == Approx(0.19).epsilon(1e-12));
+    // Below S, N oriented against it: 1 × 0.11.
+    CHECK(plane_area(mesh, triple("0.5", "0.3", "0"), triple("-1", "0", "0"), -1) == Approx(0.11).epsilon(1e-12));
+  }
+}
+
+namespace {
+
+struct SearchCase {
+  const char* shape;
+  long faces;
+  std::map<std::string, double> parameters;
+  double delta;
+};
+
+}  // namespace
+
+TEST_CASE("the butterfly search never loses to a brute-force sweep of directions", "[candidates]") {
+  // The first neighbour on each side of the default source (the bounding-box centre, along x).
+  const std::vector<SearchCase> cases = {
+      {"hull", 1000, {}, 0.1}, {"fuselage", 1000, {}, 0.1}, {"roof", 1000, {{"undulation", 0.1}}, 0.1}};
+  for (const SearchCase& sc : cases) {
+    const auto mesh = make_mesh<K>(generate(sc.shape, sc.faces, 1, sc.parameters));
+    DegeneracyLog log;
+    std::array<InputNumber, 3> centre;
+    for (int k = 0; k < 3; ++k) {
+      double lo = 1e300, hi = -1e300;
+      for (int v = 0; v < mesh.num_vertices(); ++v) {
+        lo = std::min(lo, mesh.point(v).to_double()[static_cast<size_t>(k)]);
+        hi = std::max(hi, mesh.point(v).to_double()[static_cast<size_t>(k)]);
+      }
+      centre[static_cast<size_t>(k)] = decimal((lo + hi) / 2);
+    }
+    const auto S = trace_source_geodesic(mesh, centre, triple("1", "0", "0"), log);
+    for (int side : {+1, -1}) {
+      INFO(sc.shape << " side " << side);
+      WindowStats ws;
+      const auto W = propagate_from_source(mesh, S.curve, side, sc.delta, log, ws);
+      const auto U = trace_upper_bound(mesh, W, S.curve, side, sc.delta, log);
+      if (U.status != UpperBoundStatus::found) continue;
+      CandidateStats search_stats, sweep_stats;
+      const auto chosen = best_candidate(mesh, S.curve, W, sc.delta, U, side, log, search_stats);
+      // The sweep: 1,000 directions per apex, each traced straightest and bending, validated
+      // and measured face by face, with no bitangents, no curves through vertices and no
+      // refinement.
+      CandidateOptions sweep;
+      sweep.directions_per_corner = 1000;
+      sweep.refinement_steps = 0;
+      sweep.bitangents = false;
+      sweep.vertices_per_corner = 0;
+      const auto swept = best_candidate(mesh, S.curve, W, sc.delta, U, side, log, sweep_stats, sweep);
+      REQUIRE(chosen);
+      CHECK(chosen->area > 0);
+      if (swept) {
+        // Both areas come from the same face-by-face sum; 1e-9 of the area is its rounding.
+        CHECK(swept->area <= chosen->area * (1 + 1e-9));
+        UNSCOPED_INFO(sc.shape << " side " << side << ": search " << chosen->area << " (" << chosen->origin
+                               << "), sweep " << swept->area << " (" << swept->origin << ")");
+      }
+      CHECK(sweep_stats.traced > 1000);
+    }
+  }
+}
