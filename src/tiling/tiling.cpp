@@ -46,7 +46,13 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
     for (int f : incident_faces(mesh, y)) {
       for (int id : W.windows_in_face(f)) {
         const Window<K>& w = W.windows()[static_cast<size_t>(id)];
-        if (w.dominated || !W.covers(w, y.xyz)) continue;
+        if (w.dominated) continue;
+        bool holds = true;  // a point exactly on a window's ray, which the exact kernel cannot
+        try {               // prove: on its closed boundary, where its distance still holds
+          holds = W.covers(w, y.xyz);
+        } catch (const UndecidableSign&) {
+        }
+        if (!holds) continue;
         const double d = K::to_double(W.window_distance(w, y.xyz));
         if (d >= best) continue;
         best = d;
@@ -88,11 +94,21 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                           std::to_string(side) + ": the tiling does not converge");
       }
       const Polyline<K>& inner = T.curves[static_cast<size_t>(cur)].curve;
+      // An exact tie the exact kernel refuses is reported with the stage, side and curve.
+      auto at_stage = [&](const char* stage, auto&& run) {
+        try {
+          return run();
+        } catch (const UndecidableSign& e) {
+          throw UndecidableSign(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) +
+                                ", side " + std::to_string(side) + ")");
+        }
+      };
       WindowStats ws;
-      const WindowPropagation<K> W = propagate_from_source(mesh, inner, side, delta, log, ws);
+      const WindowPropagation<K> W =
+          at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws); });
       T.stats.windows += ws.windows_created;
       T.stats.pseudo_sources += ws.pseudo_sources;
-      const UpperBound<K> U = trace_upper_bound(mesh, W, inner, side, delta, log);
+      const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log); });
       TilingStrip strip;
       strip.inner = cur;
       strip.side = side;
@@ -106,7 +122,8 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       }
       T.stats.convex_corners += static_cast<long>(U.convex_corners.size());
       CandidateStats cs;
-      const auto best = best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates);
+      const auto best =
+          at_stage("candidate search", [&] { return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates); });
       T.stats.candidates_traced += cs.traced;
       T.stats.candidates_valid += cs.valid;
       if (!best) {
@@ -132,7 +149,7 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       strip.outer = next.id;
       strip.area = best->area;
       strip.usage = strip.area / (delta_d * strip.inner_length);
-      strip.width_profile = width_profile(mesh, W, inner, best->curve, side);
+      strip.width_profile = at_stage("width profile", [&] { return width_profile(mesh, W, inner, best->curve, side); });
       for (const auto& p : strip.width_profile) strip.max_width = std::max(strip.max_width, p[1]);
       T.strips.push_back(std::move(strip));
       T.curves.push_back(std::move(next));
