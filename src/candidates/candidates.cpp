@@ -8,8 +8,6 @@
 #include <cmath>
 #include <map>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 
 namespace straightstrip {
 namespace {
@@ -341,7 +339,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // `touch`: the index of the point where the candidate touches U (SIZE_MAX: none is a point
   // of its polyline), U's component and point there (−1: none).
   auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index) {
-    const std::string& origin = c.origin;
     // Under the double kernel, a curve grazing a vertex closer than its tolerance has edge
     // points that round to one location (the checker reports them as repeated points): such
     // a curve is a vertex passage the double kernel cannot decide, and is not taken. (The
@@ -356,10 +353,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     }
     if (!spans(c.curve)) {
       ++stats.not_spanning;
-      if (std::getenv("SS_DEBUG_CANDIDATES")) {
-        const auto a = c.curve.points.front().xyz.to_double(), b = c.curve.points.back().xyz.to_double();
-        std::fprintf(stderr, "no span: %s: ends %g %g %g / %g %g %g\n", origin.c_str(), a[0], a[1], a[2], b[0], b[1], b[2]);
-      }
       return -1.0;
     }
     for (size_t i = 0; i < c.curve.points.size(); ++i)
@@ -368,7 +361,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         double worst = 0;  // a diagnostic for the failure message: how near the best miss came
         for (size_t j = 0; j < c.curve.points.size(); ++j) worst = std::max(worst, excess(c.curve.points[j]));
         if (stats.least_excess < 0 || worst < stats.least_excess) stats.least_excess = worst;
-        if (std::getenv("SS_DEBUG_CANDIDATES")) std::fprintf(stderr, "leaves R: %s: point %zu of %zu, worst %g\n", origin.c_str(), i, c.curve.points.size(), worst);
         return -1.0;
       }
     if (polylines_cross(mesh, c.curve, S)) {

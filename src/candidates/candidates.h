@@ -1,26 +1,28 @@
 // Candidate neighbours N of a source S (thesis 3.2–3.3, Fig. 3.4; ALGORITHM.md §4): geodesics
 // from boundary to boundary that touch the upper bound U and cross neither S nor U.
 //
-// What is here (an interim search, see the Open note): candidates are traced by the
-// straightest walk (walk.h) both ways from
-//  - each convex corner of U, in directions of its admissible double cone (the butterfly):
-//    the cone's two edges and `directions_per_corner` directions evenly between them;
-//  - each straight piece of U, along it (on developable regions N runs along U: on a plane N
-//    is U itself).
+// What is here: candidates through *apexes*, the points a neighbour can pass through or end
+// at: U's convex corners (both halves of the butterfly, Fig. 3.4), U's ends on the boundary
+// (where surfaces spreading geodesics apart leave the best neighbour touching U only there)
+// and S's ends (on a hemisphere neighbours share S's poles, Fig. 2.2). At each apex its cone
+// is sampled, then zoomed in on the best direction; its point-source windows (windows.h,
+// restricted to the faces near R, bending at most `max_bends` times at vertices within their
+// exit cones) give the bitangents, the curves through another apex. Along straight runs of
+// U a candidate runs along U (on a plane N is U itself).
 // Each is validated exactly: no segment of N crosses a segment of S, of U (completion
 // included) or of N itself, where "crosses" is a proper crossing inside a common face
-// decided by exact orientations (touching is allowed: N must touch U), and every point of N
-// but the touching one lies in R (some window of S holds it within δ). Both are needed: a
-// geodesic tangent to U where U bends towards S leaves R without crossing U again. The enclosed area
-// between S and N is measured face by face (`area_between`, the slow reference the issue
-// asks for: faces between the curves are summed whole, the faces the curves cut are clipped
-// by the curves' segments, in double), and the valid candidate of largest area wins; ties go
-// to the earlier candidate in U's order, then the earlier direction.
+// decided by exact orientations (touching is allowed: N must touch U), every point of N
+// but the touching one lies in R (some window of S, or of S's end caps, holds it within δ),
+// and N's ends lie on the boundary between S's ends and U's ends. The enclosed area between
+// S and N is measured face by face (`area_between`, the slow reference: faces between the
+// curves are summed whole, the faces the curves cut are clipped by the curves' segments, in
+// double), and the valid candidate of largest area wins; ties go to the earlier candidate in
+// the search order (apexes: corners in U's order, then U's ends, then S's ends; bitangents
+// before samples).
 //
-// Open (issue 5): the butterfly windows of the point-source mode (windows.h) enumerating all
-// quasi-geodesics through a corner, with the area carried from window to window in closed
-// form (thesis Fig. 3.5), replace the sampled directions; candidates through vertices then
-// come from the exit cones instead of the straightest rule only.
+// Open (issue 5): the area carried from window to window in closed form (thesis Fig. 3.5)
+// instead of the face-by-face sum, and the butterfly's quasi-geodesics through any number of
+// vertices.
 #pragma once
 
 #include "kernel/degeneracy.h"
