@@ -46,6 +46,20 @@ TEST_CASE("the reference area between two curves equals the closed form on flat 
 
 namespace {
 
+// S's windows and upper bound on one side; nullopt when R already reaches the boundary.
+struct SideBound {
+  WindowPropagation<K> W;
+  UpperBound<K> U;
+};
+std::optional<SideBound> bound_side(const Mesh<K>& mesh, const Polyline<K>& S, int side, double delta,
+                                    DegeneracyLog& log) {
+  WindowStats ws;
+  SideBound b{propagate_from_source(mesh, S, side, delta, log, ws), {}};
+  b.U = trace_upper_bound(mesh, b.W, S, side, delta, log);
+  if (b.U.status != UpperBoundStatus::found) return std::nullopt;
+  return b;
+}
+
 struct SearchCase {
   const char* shape;
   long faces;
@@ -74,10 +88,10 @@ TEST_CASE("the butterfly search never loses to a brute-force sweep of directions
     const auto S = trace_source_geodesic(mesh, centre, triple("1", "0", "0"), log);
     for (int side : {+1, -1}) {
       INFO(sc.shape << " side " << side);
-      WindowStats ws;
-      const auto W = propagate_from_source(mesh, S.curve, side, sc.delta, log, ws);
-      const auto U = trace_upper_bound(mesh, W, S.curve, side, sc.delta, log);
-      if (U.status != UpperBoundStatus::found) continue;
+      const auto b = bound_side(mesh, S.curve, side, sc.delta, log);
+      if (!b) continue;
+      const auto& W = b->W;
+      const auto& U = b->U;
       CandidateStats search_stats, sweep_stats;
       const auto chosen = best_candidate(mesh, S.curve, W, sc.delta, U, side, log, search_stats);
       // The sweep: 1,000 directions per apex, each traced straightest and bending, validated
@@ -99,5 +113,36 @@ TEST_CASE("the butterfly search never loses to a brute-force sweep of directions
       }
       CHECK(sweep_stats.traced > 1000);
     }
+  }
+}
+
+TEST_CASE("areas carried within butterfly windows equal the face-by-face reference", "[candidates]") {
+  const std::vector<SearchCase> cases = {{"hull", 1000, {}, 0.1},
+                                         {"fuselage", 1000, {}, 0.1},
+                                         {"roof", 1000, {{"undulation", 0.1}}, 0.1},
+                                         {"hat", 1000, {}, 0.1}};
+  for (const SearchCase& sc : cases) {
+    long carried = 0;
+    const auto mesh = make_mesh<K>(generate(sc.shape, sc.faces, 1, sc.parameters));
+    DegeneracyLog log;
+    // Off the meshes' symmetry lines, so that the butterflies' windows are generic.
+    const auto S = trace_source_geodesic(mesh, triple(std::string(sc.shape) == "hat" ? "0.3" : "1.7", "0.23", "0.9"),
+                                         triple("1", "0.05", "0"), log);
+    for (int side : {+1, -1}) {
+      const auto b = bound_side(mesh, S.curve, side, sc.delta, log);
+      if (!b) continue;
+      CandidateOptions options;
+      options.verify_carried_areas = true;
+      CandidateStats stats;
+      best_candidate(mesh, S.curve, b->W, sc.delta, b->U, side, log, stats, options);
+      UNSCOPED_INFO(sc.shape << " side " << side << ": " << stats.areas_carried << " carried, " << stats.areas_summed
+                             << " summed, largest relative difference " << stats.carried_area_error);
+      carried += stats.areas_carried;
+      // Each carried area adds two triangles to a summed one; both in double over a few
+      // hundred faces: 1e-9 relative is their rounding, far below any wrong triangle.
+      CHECK(stats.carried_area_error < 1e-9);
+    }
+    INFO(sc.shape);
+    CHECK(carried > 20);  // the test compares something on every mesh
   }
 }

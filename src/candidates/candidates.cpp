@@ -336,6 +336,113 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     components.push_back(std::move(p));
   }
   std::optional<Candidate<K>> best;
+  // Areas carried within butterfly windows (thesis 3.3, Fig. 3.5). Two candidates through one
+  // apex whose halves run in the same window of its butterfly (the same edges crossed, from
+  // the apex to the same boundary edge: straight lines in the window's unfolding) enclose
+  // areas that differ by the triangles between their ends and the apex unfolded into the
+  // window's face (the boundary edge closes each triangle). The first candidate of a window
+  // pair is summed face by face (the reference); the next ones in it are carried from it in
+  // constant time, and a candidate in another window pair becomes the new reference.
+  struct AreaCarry {
+    // The apex group's butterflies, each with the half of N it holds: +1 the half leaving the
+    // apex (N's direction is the walk's), −1 the half arriving at it.
+    std::vector<std::pair<const WindowPropagation<K>*, int>> halves;
+    bool has_reference = false;
+    double reference_area = 0;
+    std::vector<int> reference_windows;
+    std::vector<std::array<double, 3>> reference_ends;
+  };
+  AreaCarry* area_carry = nullptr;
+  auto edge_key = [&](int h) {
+    const int t = mesh.twin(h);
+    return t >= 0 ? std::min(h, t) : h;
+  };
+  // The window of butterfly B holding the walked half (from the apex out to a boundary edge)
+  // as one of its straight geodesics, or null.
+  auto terminal_window = [&](const WindowPropagation<K>& B,
+                             const std::vector<const SurfacePoint<K>*>& half) -> const Window<K>* {
+    if (half.size() < 2) return nullptr;
+    std::vector<int> crossed;
+    for (size_t i = 1; i + 1 < half.size(); ++i) {
+      if (half[i]->kind != PointKind::edge) return nullptr;  // through a vertex: not one window's
+      crossed.push_back(edge_key(half[i]->halfedge));
+    }
+    const SurfacePoint<K>& e = *half.back();
+    if (e.kind != PointKind::edge || mesh.twin(e.halfedge) >= 0) return nullptr;
+    for (int id : B.windows_in_face(Mesh<K>::face_of(e.halfedge))) {
+      const Window<K>& w = B.windows()[static_cast<size_t>(id)];
+      if (w.bends != 0 || w.pseudo_source >= 0) continue;
+      std::vector<int> path;
+      const Window<K>* y = &w;
+      for (; y->origin == WindowOrigin::through_edge; y = &B.windows()[static_cast<size_t>(y->parent)])
+        path.push_back(edge_key(y->halfedge));
+      if (y->origin != WindowOrigin::point_sector) continue;
+      std::reverse(path.begin(), path.end());
+      if (path != crossed) continue;
+      bool holds = false;
+      try {
+        holds = B.covers(w, e.xyz);
+      } catch (const UndecidableSign&) {
+      }
+      if (holds) return &w;
+    }
+    return nullptr;
+  };
+  auto measure_area = [&](const Candidate<K>& c, size_t touch) {
+    if (!area_carry || touch >= c.curve.points.size()) {
+      ++stats.areas_summed;
+      return area_between(mesh, S, c.curve, side);
+    }
+    AreaCarry& carry = *area_carry;
+    std::vector<int> windows;
+    std::vector<std::array<double, 3>> ends, apex_images, normals;
+    for (const auto& [B, dir] : carry.halves) {
+      if (!B) break;
+      std::vector<const SurfacePoint<K>*> half;
+      if (dir > 0) {
+        for (size_t i = touch; i < c.curve.points.size(); ++i) half.push_back(&c.curve.points[i]);
+      } else {
+        for (size_t i = touch + 1; i-- > 0;) half.push_back(&c.curve.points[i]);
+      }
+      const Window<K>* w = terminal_window(*B, half);
+      if (!w) break;
+      windows.push_back(w->id);
+      ends.push_back(half.back()->xyz.to_double());
+      apex_images.push_back(w->source_point.to_double());
+      auto n = mesh.normal(w->face).to_double();
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (double& x : n) x /= len;
+      normals.push_back(n);
+    }
+    const bool in_windows = windows.size() == carry.halves.size();
+    if (in_windows && carry.has_reference && windows == carry.reference_windows) {
+      double area = carry.reference_area;
+      for (size_t h = 0; h < windows.size(); ++h) {
+        const auto& a = apex_images[h];
+        const auto& e1 = carry.reference_ends[h];
+        const auto& e2 = ends[h];
+        const double u[3] = {e1[0] - a[0], e1[1] - a[1], e1[2] - a[2]}, v[3] = {e2[0] - a[0], e2[1] - a[1], e2[2] - a[2]};
+        const double cr[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+        const double triangle = 0.5 * (cr[0] * normals[h][0] + cr[1] * normals[h][1] + cr[2] * normals[h][2]);
+        area += carry.halves[h].second > 0 ? triangle : -triangle;
+      }
+      ++stats.areas_carried;
+      if (options.verify_carried_areas) {
+        const double summed = area_between(mesh, S, c.curve, side);
+        stats.carried_area_error = std::max(stats.carried_area_error, std::abs(area - summed) / std::max(summed, 1e-300));
+      }
+      return area;
+    }
+    ++stats.areas_summed;
+    const double area = area_between(mesh, S, c.curve, side);
+    if (in_windows) {
+      carry.has_reference = true;
+      carry.reference_area = area;
+      carry.reference_windows = windows;
+      carry.reference_ends = ends;
+    }
+    return area;
+  };
   // `touch`: the index of the point where the candidate touches U (SIZE_MAX: none is a point
   // of its polyline), U's component and point there (−1: none).
   auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index) {
@@ -382,7 +489,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
     }
     ++stats.valid;
-    c.area = area_between(mesh, S, c.curve, side);
+    c.area = measure_area(c, touch);
     const double area = c.area;
     if (!best || c.area > best->area) best = std::move(c);
     return area;
@@ -626,20 +733,11 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const V& n = mesh.normal(f);
     return K::sign(dot<K>(cross<K>(a, b), n), a.approx_norm() * b.approx_norm() * n.approx_norm());
   };
-  for (size_t k = 0; k < apexes.size(); ++k) {
+  // Each apex's butterfly, kept until its group (a corner's two halves) is sampled.
+  std::vector<std::optional<WindowPropagation<K>>> fly(apexes.size());
+  auto bitangents_from = [&](size_t k) {
     const Apex& A = apexes[k];
-    // The cone from `left` clockwise to `right`.
-    const bool ccw = sign_of_turn(A.face, A.u, A.v) == Sign::positive;
-    const PointSource<K> ps{A.face, A.point.xyz, ccw ? A.v : A.u, ccw ? A.u : A.v, &near_region, options.max_bends};
-    WindowStats ws;
-    DegeneracyLog quiet;
-    std::optional<WindowPropagation<K>> B;
-    try {
-      B.emplace(mesh, ps, reach, quiet, ws);
-    } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
-      continue;
-    }
-    stats.butterfly_windows += ws.windows_created;
+    const std::optional<WindowPropagation<K>>& B = fly[k];
     // N's direction at the apex of a straight geodesic of window w to x (a point of w's face).
     auto back_to_apex = [&](const Window<K>& w, const V& x) {
       V d = x - w.source_point;
@@ -665,7 +763,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
                  A.component, A.index, A.ways);
       }
     }
-    if (!options.bitangents) continue;
+    if (!options.bitangents) return;
     for (size_t m = 0; m < apexes.size(); ++m) {
       const SurfacePoint<K>& T = apexes[m].point;
       if (!apexes[m].target || apexes[m].group == A.group) continue;
@@ -710,11 +808,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         }
       }
     }
-  }
-  // Sampled directions at each apex (a corner once, for its double cone): the cone's two
-  // edges and `directions_per_corner` evenly between them.
-  for (const Apex& A : apexes) {
-    if (!A.target) continue;
+  };
+  // Sampled directions at an apex (a corner once, for its double cone): the cone's two edges
+  // and `directions_per_corner` evenly between them. Their areas are carried from one to the
+  // next within a butterfly window (see AreaCarry).
+  auto sample_apex = [&](const Apex& A, AreaCarry& carry) {
+    area_carry = &carry;
     const int n = std::max(0, options.directions_per_corner);
     auto at_t = [&](double t, const std::string& name) {
       const FT e = K::from_input(*parse_decimal(round_trip_text(t)));
@@ -730,7 +829,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     // at one of those, which the samples only bracket. Halve the spacing round the best
     // direction so far, `refinement_steps` times.
     const auto top = std::max_element(area.begin(), area.end());
-    if (*top < 0) continue;
+    if (*top < 0) {
+      area_carry = nullptr;
+      return;
+    }
     double t_best = static_cast<double>(top - area.begin()) / (n + 1), a_best = *top;
     for (int step = 0, spacing = 2; step < options.refinement_steps; ++step, spacing *= 2) {
       const double h = 1.0 / (n + 1) / spacing;
@@ -742,6 +844,29 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
       t_best = t_next, a_best = a_next;
     }
+    area_carry = nullptr;
+  };
+  for (size_t k = 0; k < apexes.size(); ++k) {
+    const Apex& A = apexes[k];
+    // The cone from `left` clockwise to `right`.
+    const bool ccw = sign_of_turn(A.face, A.u, A.v) == Sign::positive;
+    const PointSource<K> ps{A.face, A.point.xyz, ccw ? A.v : A.u, ccw ? A.u : A.v, &near_region, options.max_bends};
+    WindowStats ws;
+    DegeneracyLog quiet;
+    try {
+      fly[k].emplace(mesh, ps, reach, quiet, ws);
+      stats.butterfly_windows += ws.windows_created;
+      bitangents_from(k);
+    } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
+    }
+    if (k + 1 < apexes.size() && apexes[k + 1].group == A.group) continue;
+    // The group is complete: sample its first apex, carrying areas in its butterflies.
+    size_t first = k;
+    while (first > 0 && apexes[first - 1].group == A.group) --first;
+    AreaCarry carry;
+    for (size_t j = first; j <= k; ++j) carry.halves.emplace_back(fly[j] ? &*fly[j] : nullptr, apexes[j].to_n);
+    sample_apex(apexes[first], carry);
+    for (size_t j = first; j <= k; ++j) fly[j].reset();
   }
   // Along straight runs of U (developable regions): one candidate per run of straight pieces.
   for (size_t k = 0; k < U.components.size(); ++k) {

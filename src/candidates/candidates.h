@@ -14,15 +14,17 @@
 // decided by exact orientations (touching is allowed: N must touch U), every point of N
 // but the touching one lies in R (some window of S, or of S's end caps, holds it within δ),
 // and N's ends lie on the boundary between S's ends and U's ends. The enclosed area between
-// S and N is measured face by face (`area_between`, the slow reference: faces between the
-// curves are summed whole, the faces the curves cut are clipped by the curves' segments, in
-// double), and the valid candidate of largest area wins; ties go to the earlier candidate in
-// the search order (apexes: corners in U's order, then U's ends, then S's ends; bitangents
-// before samples).
+// S and N: for an apex's sampled directions, carried within its butterfly's windows (thesis
+// 3.3, Fig. 3.5: two curves in one window differ by the triangle between their ends and the
+// unfolded apex), and otherwise measured face by face (`area_between`, the slow reference:
+// faces between the curves are summed whole, the faces the curves cut are clipped by the
+// curves' segments, in double). The valid candidate of largest area wins; ties go to the
+// earlier candidate in the search order (apexes: corners in U's order, then U's ends, then
+// S's ends; for each, bitangents, then its samples; straight runs of U last).
 //
-// Open (issue 5): the area carried from window to window in closed form (thesis Fig. 3.5)
-// instead of the face-by-face sum, and the butterfly's quasi-geodesics through any number of
-// vertices.
+// Open (issue 5): areas carried for the bitangents too and across adjacent windows and
+// butterflies (each window's first candidate is still summed), and the butterfly's
+// quasi-geodesics through any number of vertices.
 #pragma once
 
 #include "kernel/degeneracy.h"
@@ -47,6 +49,8 @@ struct CandidateOptions {
   // Bisection steps between two sampled directions of an apex where validity changes.
   // (12 halvings: 1/4096 of the sample spacing, finer than any sweep the tests compare with.)
   int refinement_steps = 12;
+  // Also sum every carried area face by face and record the difference (tests).
+  bool verify_carried_areas = false;
 };
 
 struct CandidateStats {
@@ -58,6 +62,9 @@ struct CandidateStats {
   double least_excess = -1;  // over candidates leaving R: the smallest max (d − δ)/δ, in double (−1: none)
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
   long butterfly_windows = 0;  // point-source windows propagated for bitangents
+  long areas_summed = 0;        // enclosed areas summed face by face (area_between)
+  long areas_carried = 0;       // ... and carried within a butterfly window (thesis Fig. 3.5)
+  double carried_area_error = 0;  // with verify_carried_areas: the largest relative difference
 };
 
 template <Kernel K>

@@ -429,7 +429,10 @@ int run_tile(const TileArgs& args) {
                           {"pseudo_sources", tiling.stats.pseudo_sources},
                           {"convex_corners", tiling.stats.convex_corners},
                           {"candidates_traced", tiling.stats.candidates_traced},
-                          {"candidates_valid", tiling.stats.candidates_valid}}},
+                          {"candidates_valid", tiling.stats.candidates_valid},
+                          {"butterfly_windows", tiling.stats.butterfly_windows},
+                          {"areas_summed", tiling.stats.areas_summed},
+                          {"areas_carried", tiling.stats.areas_carried}}},
                         {"degeneracies", degeneracies}};
   add_run_stats<K>(doc["stats"], log, by_kind);
 

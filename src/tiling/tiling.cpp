@@ -126,6 +126,9 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
           at_stage("candidate search", [&] { return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates); });
       T.stats.candidates_traced += cs.traced;
       T.stats.candidates_valid += cs.valid;
+      T.stats.areas_summed += cs.areas_summed;
+      T.stats.areas_carried += cs.areas_carried;
+      T.stats.butterfly_windows += cs.butterfly_windows;
       if (!best) {
         throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
                           std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +

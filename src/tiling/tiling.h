@@ -63,6 +63,9 @@ struct TilingStats {
   long convex_corners = 0;
   long candidates_traced = 0;
   long candidates_valid = 0;
+  long areas_summed = 0;   // candidate areas summed face by face
+  long areas_carried = 0;  // ... and carried within butterfly windows (thesis Fig. 3.5)
+  long butterfly_windows = 0;
   double seconds = 0;
 };
 
