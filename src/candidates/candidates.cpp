@@ -80,11 +80,20 @@ double polygon_area(const std::vector<P2>& poly) {
 
 }  // namespace
 
+namespace {
+
+// polylines_cross with b's segments already indexed by face (a candidate is tested against S
+// and U many times: their index is built once).
 template <Kernel K>
-bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same, long shared_a,
-                     long shared_b) {
-  auto at_shared = [](long i, long shared) { return shared >= 0 && (i == shared || i + 1 == shared); };
-  const auto by_face = segments_by_face(mesh, b);
+bool polylines_cross_indexed(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b,
+                             const std::map<int, std::vector<int>>& by_face, bool same,
+                             const std::vector<std::array<long, 2>>& shared) {
+  auto at = [](long i, long point) { return i == point || i + 1 == point; };
+  auto meet = [&](long i, long j) {
+    for (const auto& s : shared)
+      if (at(i, s[0]) && at(j, s[1])) return true;
+    return false;
+  };
   for (size_t i = 0; i + 1 < a.points.size(); ++i) {
     for (int f : common_faces(mesh, a.points[i], a.points[i + 1])) {
       const auto it = by_face.find(f);
@@ -93,7 +102,7 @@ bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K
       const Vec3<K>& q = a.points[i + 1].xyz;
       for (int j : it->second) {
         if (same && std::abs(static_cast<long>(j) - static_cast<long>(i)) <= 1) continue;
-        if (at_shared(static_cast<long>(i), shared_a) && at_shared(j, shared_b)) continue;
+        if (meet(static_cast<long>(i), j)) continue;
         const Vec3<K>& r = b.points[static_cast<size_t>(j)].xyz;
         const Vec3<K>& s = b.points[static_cast<size_t>(j) + 1].xyz;
         const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
@@ -105,6 +114,14 @@ bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K
     }
   }
   return false;
+}
+
+}  // namespace
+
+template <Kernel K>
+bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same,
+                     const std::vector<std::array<long, 2>>& shared) {
+  return polylines_cross_indexed(mesh, a, b, segments_by_face(mesh, b), same, shared);
 }
 
 // Flood fill over faces from S's side: faces not touched by S or N count whole, faces they
@@ -330,11 +347,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   using FT = typename K::FT;
   using V = Vec3<K>;
   std::vector<Polyline<K>> components;  // U as one polyline per component
+  std::vector<std::map<int, std::vector<int>>> components_by_face;
   for (const auto& comp : U.polylines) {
     Polyline<K> p;
     for (const auto& q : comp) p.points.push_back(q.point);
+    components_by_face.push_back(segments_by_face(mesh, p));
     components.push_back(std::move(p));
   }
+  const std::map<int, std::vector<int>> s_by_face = segments_by_face(mesh, S);
   std::optional<Candidate<K>> best;
   // Areas carried within butterfly windows (thesis 3.3, Fig. 3.5). Two candidates through one
   // apex whose halves run in the same window of its butterfly (the same edges crossed, from
@@ -444,8 +464,15 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     return area;
   };
   // `touch`: the index of the point where the candidate touches U (SIZE_MAX: none is a point
-  // of its polyline), U's component and point there (−1: none).
-  auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index) {
+  // of its polyline), U's component and point there (−1: none). `end`: a second point the
+  // candidate shares by construction, with U (an end of U) or with S (an end of S).
+  struct SharedEnd {
+    size_t index = static_cast<size_t>(-1);  // in the candidate
+    int component = -1, u_index = -1;        // on U, or −1
+    long s_index = -1;                       // on S, or −1
+  };
+  auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index,
+                            const SharedEnd& end = {}) {
     // Under the double kernel, a curve grazing a vertex closer than its tolerance has edge
     // points that round to one location (the checker reports them as repeated points): such
     // a curve is a vertex passage the double kernel cannot decide, and is not taken. (The
@@ -463,14 +490,16 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       return -1.0;
     }
     for (size_t i = 0; i < c.curve.points.size(); ++i)
-      if (i != touch && !in_region(c.curve.points[i])) {
+      if (i != touch && i != end.index && !in_region(c.curve.points[i])) {
         ++stats.outside_region;
         double worst = 0;  // a diagnostic for the failure message: how near the best miss came
         for (size_t j = 0; j < c.curve.points.size(); ++j) worst = std::max(worst, excess(c.curve.points[j]));
         if (stats.least_excess < 0 || worst < stats.least_excess) stats.least_excess = worst;
         return -1.0;
       }
-    if (polylines_cross(mesh, c.curve, S)) {
+    if (polylines_cross_indexed(mesh, c.curve, S, s_by_face, false,
+                        end.s_index >= 0 ? std::vector<std::array<long, 2>>{{static_cast<long>(end.index), end.s_index}}
+                                         : std::vector<std::array<long, 2>>{})) {
       ++stats.crossing_source;
       return -1.0;
     }
@@ -481,9 +510,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     // Crossing U: the segments meeting at the touching point are not tested against U's at its
     // corner (they share that point: a test would compare it with itself).
     for (size_t k = 0; k < components.size(); ++k) {
-      const bool touched = static_cast<int>(k) == skip_component;
-      if (polylines_cross(mesh, c.curve, components[k], false, touched ? static_cast<long>(touch) : -1L,
-                          touched ? static_cast<long>(skip_index) : -1L)) {
+      std::vector<std::array<long, 2>> shared;
+      if (static_cast<int>(k) == skip_component) shared.push_back({static_cast<long>(touch), skip_index});
+      if (static_cast<int>(k) == end.component) shared.push_back({static_cast<long>(end.index), end.u_index});
+      if (polylines_cross_indexed(mesh, c.curve, components[k], components_by_face[k], false, shared)) {
         ++stats.crossing_bound;
         return -1.0;
       }
@@ -494,17 +524,42 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (!best || c.area > best->area) best = std::move(c);
     return area;
   };
-  auto validate = [&](const Polyline<K>& ahead, const Polyline<K>& behind, const std::string& origin,
-                      int skip_component, int skip_index) {
+  // A bitangent's target on the boundary (an end of U or of S): the walk towards it ends on
+  // its boundary edge, at it (the direction was made to reach it through the window holding
+  // it: exactly under the exact kernel, to rounding under the double kernel), so that end is
+  // replaced by the target itself and counted as shared, not compared with itself.
+  struct EndTarget {
+    SurfacePoint<K> point;
+    int component = -1, u_index = -1;  // on U
+    long s_index = -1;                 // on S
+  };
+  // Replaces the walk's last point by the target's when both lie on one boundary edge.
+  auto snap_to = [&](Polyline<K>& walked, const EndTarget& T) {
+    SurfacePoint<K>& last = walked.points.back();
+    if (walked.points.size() < 2 || last.kind != PointKind::edge || T.point.kind != PointKind::edge ||
+        last.halfedge != T.point.halfedge)
+      return false;
+    const int face = last.face;
+    last = T.point;
+    last.face = face;
+    return true;
+  };
+  // `target_ahead`: the target ends the walk ahead of `at` (else the one behind).
+  auto validate = [&](Polyline<K> ahead, Polyline<K> behind, const std::string& origin, int skip_component,
+                      int skip_index, const EndTarget* target, bool target_ahead) {
     Candidate<K> c;
     c.origin = origin;
+    SharedEnd end;
+    const bool snapped = target && snap_to(target_ahead ? ahead : behind, *target);
     for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
     for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
+    if (snapped) end = {target_ahead ? c.curve.points.size() - 1 : 0, target->component, target->u_index, target->s_index};
     const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
-    return validate_curve(std::move(c), touch, skip_component, skip_index);
+    return validate_curve(std::move(c), touch, skip_component, skip_index, end);
   };
   auto consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
-                      int skip_component, int skip_index, int ways, int variant) {
+                           int skip_component, int skip_index, int ways, int variant, const EndTarget* target,
+                           bool target_ahead) {
     ++stats.traced;
     const std::string origin = variant == 0 ? origin0 : origin0 + ", bending towards S at vertices";
     WalkOptions ahead_rule, behind_rule;
@@ -526,7 +581,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       return -1.0;
     }
     try {
-      return validate(ahead, behind, origin, skip_component, skip_index);
+      return validate(std::move(ahead), std::move(behind), origin, skip_component, skip_index, target, target_ahead);
     } catch (const UndecidableSign&) {
       // An exact tie the kernel cannot afford to prove: the candidate is not taken.
       log.record({DegeneracyKind::candidate_tangent, {}, {face},
@@ -541,10 +596,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // U with S on its right, the one behind against it).
   // Returns the larger area of the valid variants, −1 when neither is valid.
   auto consider = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin,
-                      int skip_component, int skip_index, int ways = 0) {
+                      int skip_component, int skip_index, int ways = 0, const EndTarget* target = nullptr,
+                      bool target_ahead = true) {
     double area = -1;
     for (int variant = 0; variant < 2; ++variant)
-      area = std::max(area, consider_once(at, face, d, origin, skip_component, skip_index, ways, variant));
+      area = std::max(area, consider_once(at, face, d, origin, skip_component, skip_index, ways, variant, target,
+                                          target_ahead));
     return area;
   };
   // A quasi-geodesic of a butterfly that bends at interior vertices (within their exit
@@ -557,7 +614,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     int face = -1;
     V dir;
   };
-  auto consider_bent = [&](const auto& A, const std::vector<Leg>& legs, const std::string& origin) {
+  auto consider_bent = [&](const auto& A, const std::vector<Leg>& legs, const std::string& origin,
+                           const EndTarget* target) {
     ++stats.traced;
     Polyline<K> walked;  // in walking order from the apex's far side
     size_t apex_index = 0;
@@ -596,17 +654,21 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       ++stats.rejected_walk;
       return;
     }
+    const bool snapped = target && snap_to(walked, *target);
     Candidate<K> c;
     c.origin = origin;
     size_t touch = apex_index;
+    SharedEnd end;
     if (A.to_n > 0) {
       c.curve = std::move(walked);
+      if (snapped) end = {c.curve.points.size() - 1, target->component, target->u_index, target->s_index};
     } else {
       c.curve.points.assign(walked.points.rbegin(), walked.points.rend());
       touch = c.curve.points.size() - 1 - apex_index;
+      if (snapped) end = {0, target->component, target->u_index, target->s_index};
     }
     try {
-      validate_curve(std::move(c), A.component >= 0 ? touch : static_cast<size_t>(-1), A.component, A.index);
+      validate_curve(std::move(c), A.component >= 0 ? touch : static_cast<size_t>(-1), A.component, A.index, end);
     } catch (const UndecidableSign&) {
       log.record({DegeneracyKind::candidate_tangent, {}, {A.face},
                   "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
@@ -767,6 +829,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     for (size_t m = 0; m < apexes.size(); ++m) {
       const SurfacePoint<K>& T = apexes[m].point;
       if (!apexes[m].target || apexes[m].group == A.group) continue;
+      // A target on the boundary (an end of U or of S) ends the curve.
+      std::optional<EndTarget> end;
+      if (!apexes[m].corner) {
+        end = EndTarget{T, apexes[m].component, apexes[m].index, -1};
+        if (apexes[m].component < 0) end->s_index = apexes[m].to_n > 0 ? 0 : static_cast<long>(S.points.size()) - 1;
+      }
       for (int f : incident_faces(mesh, T)) {
         for (int id : B->windows_in_face(f)) {
           const Window<K>& w = B->windows()[static_cast<size_t>(id)];
@@ -778,7 +846,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           if (!holds) continue;
           if (w.pseudo_source < 0) {
             consider(A.point, A.face, back_to_apex(w, T.xyz), A.name + " through " + apexes[m].name, A.component,
-                     A.index, A.ways);
+                     A.index, A.ways, end ? &*end : nullptr, A.to_n > 0);
           } else {
             // Through vertices first: the quasi-geodesic from the apex bending at each vertex
             // (within its exit cone) on the way to the target. Each fan's parent is the
@@ -803,7 +871,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
               if (i > 1) via.push_back(',');
               via.append(std::to_string(legs[i].vertex));
             }
-            consider_bent(A, legs, A.name + " through vertices " + via + " to " + apexes[m].name);
+            consider_bent(A, legs, A.name + " through vertices " + via + " to " + apexes[m].name, end ? &*end : nullptr);
           }
         }
       }
@@ -906,7 +974,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
 }
 
 #define STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(K)                                                               \
-  template bool polylines_cross<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, bool, long, long);  \
+  template bool polylines_cross<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, bool,             \
+                                   const std::vector<std::array<long, 2>>&);                                \
   template double area_between<K>(const Mesh<K>&, const Polyline<K>&, const Polyline<K>&, int);                \
   template std::optional<Candidate<K>> best_candidate<K>(const Mesh<K>&, const Polyline<K>&,                 \
                                                          const WindowPropagation<K>&, const typename K::FT&,  \

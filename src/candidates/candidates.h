@@ -33,6 +33,7 @@
 #include "upper_bound/upper_bound.h"
 #include "windows/windows.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,12 +76,12 @@ struct Candidate {
 };
 
 // Whether two mesh polylines cross properly inside a common face (exact orientations).
-// `same` skips neighbouring segments (a polyline against itself); `shared_a`, `shared_b`
-// (point indices, −1 for none) name one point the two share, whose segments are not tested
-// against each other (they meet there).
+// `same` skips neighbouring segments (a polyline against itself); `shared` names points the
+// two share (index in a, index in b), whose segments are not tested against each other
+// (they meet there).
 template <Kernel K>
 bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b, bool same = false,
-                     long shared_a = -1, long shared_b = -1);
+                     const std::vector<std::array<long, 2>>& shared = {});
 
 // The area between S and N on `side` (N oriented along U), face by face, in double.
 template <Kernel K>
