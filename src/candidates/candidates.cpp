@@ -292,7 +292,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     // A cap only where the boundary edge lies beyond the perpendicular.
     if (K::sign(dot<K>(edge, dir), dir.approx_norm() * edge.approx_norm()) != Sign::negative) continue;
     // From perp to edge, turning away from dir: clockwise when turn > 0.
-    const PointSource<K> ps{f, e->point.xyz, turn > 0 ? perp : edge, turn > 0 ? edge : perp};
+    const PointSource<K> ps{f, e->point.xyz, turn > 0 ? perp : edge, turn > 0 ? edge : perp, nullptr, -1,
+                            e->point.halfedge};
     WindowStats ws;
     DegeneracyLog quiet;
     try {
@@ -613,6 +614,40 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     int vertex = -1;  // −1: the apex
     int face = -1;
     V dir;
+    std::vector<int> path;  // the halfedges it enters faces through, from its start outward
+  };
+  // A leg that ends at a vertex, along its window's path: each edge crossing is where the line
+  // meets the path's next edge (no side tests, so nothing to decide: the window put the
+  // vertex on the line, and a walk would have to prove that exact zero).
+  auto leg_along_path = [&](const SurfacePoint<K>& start, const Leg& leg, int end_vertex) {
+    Polyline<K> out;
+    out.points.push_back(start);
+    V x = start.xyz, dir = leg.dir;
+    int f = leg.face;
+    for (int entry : leg.path) {
+      const int e = mesh.twin(entry);
+      if (e < 0 || Mesh<K>::face_of(e) != f) throw WalkError("a butterfly window's path is not a chain of faces");
+      const V a = mesh.point(mesh.source(e)), b = mesh.point(mesh.target(e));
+      const V& n = mesh.normal(f);
+      const FT sa = dot<K>(cross<K>(a - x, dir), n), sb = dot<K>(cross<K>(b - x, dir), n);
+      SurfacePoint<K> q;
+      q.kind = PointKind::edge;
+      q.halfedge = e;
+      q.t = sa / (sa - sb);
+      q.face = Mesh<K>::face_of(entry);
+      q.xyz = a + q.t * (b - a);
+      out.points.push_back(q);
+      dir = mesh.unfold_across(e, dir);
+      f = q.face;
+      x = q.xyz;
+    }
+    SurfacePoint<K> v;
+    v.kind = PointKind::vertex;
+    v.vertex = end_vertex;
+    v.face = f;
+    v.xyz = mesh.point(end_vertex);
+    out.points.push_back(v);
+    return out;
   };
   auto consider_bent = [&](const auto& A, const std::vector<Leg>& legs, const std::string& origin,
                            const EndTarget* target) {
@@ -636,15 +671,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           at.xyz = mesh.point(legs[i].vertex);
         }
         at.face = legs[i].face;
-        WalkOptions leg;
-        leg.stop_vertex = i + 1 < legs.size() ? legs[i + 1].vertex : -1;
-        const Polyline<K> part = walk_to_boundary(mesh, at, legs[i].face, legs[i].dir, log, leg);
-        // A leg that misses its vertex (passes beside it in double) is not this curve.
-        if (leg.stop_vertex >= 0 &&
-            (part.points.back().kind != PointKind::vertex || part.points.back().vertex != leg.stop_vertex)) {
-          ++stats.rejected_walk;
-          return;
-        }
+        const Polyline<K> part = i + 1 < legs.size() ? leg_along_path(at, legs[i], legs[i + 1].vertex)
+                                                     : walk_to_boundary(mesh, at, legs[i].face, legs[i].dir, log);
         for (size_t j = 1; j < part.points.size(); ++j) walked.points.push_back(part.points[j]);
       }
     } catch (const WalkError&) {
@@ -857,9 +885,13 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
             for (;;) {
               V d = toward - cur->source_point;
               const Window<K>* y = cur;
-              for (; y->origin == WindowOrigin::through_edge; y = &B->windows()[static_cast<size_t>(y->parent)])
+              std::vector<int> path;
+              for (; y->origin == WindowOrigin::through_edge; y = &B->windows()[static_cast<size_t>(y->parent)]) {
                 d = mesh.unfold_across(y->halfedge, d);
-              legs.push_back({y->origin == WindowOrigin::fan_sector ? y->pseudo_source : -1, y->face, d});
+                path.push_back(y->halfedge);
+              }
+              std::reverse(path.begin(), path.end());
+              legs.push_back({y->origin == WindowOrigin::fan_sector ? y->pseudo_source : -1, y->face, d, std::move(path)});
               if (y->origin != WindowOrigin::fan_sector || y->parent < 0) break;
               toward = mesh.point(y->pseudo_source);
               cur = &B->windows()[static_cast<size_t>(y->parent)];
@@ -918,14 +950,19 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const Apex& A = apexes[k];
     // The cone from `left` clockwise to `right`.
     const bool ccw = sign_of_turn(A.face, A.u, A.v) == Sign::positive;
-    const PointSource<K> ps{A.face, A.point.xyz, ccw ? A.v : A.u, ccw ? A.u : A.v, &near_region, options.max_bends};
+    const int on_edge = A.point.kind == PointKind::edge
+                            ? (Mesh<K>::face_of(A.point.halfedge) == A.face ? A.point.halfedge : mesh.twin(A.point.halfedge))
+                            : -1;
+    const PointSource<K> ps{A.face,       A.point.xyz,        ccw ? A.v : A.u, ccw ? A.u : A.v,
+                            &near_region, options.max_bends, on_edge};
     WindowStats ws;
     DegeneracyLog quiet;
     try {
       fly[k].emplace(mesh, ps, reach, quiet, ws);
       stats.butterfly_windows += ws.windows_created;
       bitangents_from(k);
-    } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
+    } catch (const std::exception& e) {  // a refused exact tie or a degenerate cone: no bitangents here
+      fprintf(stderr, "DBG butterfly %s failed: %.200s\n", A.name.c_str(), e.what());
     }
     if (k + 1 < apexes.size() && apexes[k + 1].group == A.group) continue;
     // The group is complete: sample its first apex, carrying areas in its butterflies.

@@ -64,6 +64,7 @@ struct WindowPropagation<K>::Impl {
   const std::vector<SurfacePoint<K>>* source = nullptr;
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
+  int point_edge = -1;                         // point-source mode: PointSource::on_edge
   std::int64_t outer_rays[2] = {-1, -1};
 
   Impl(WindowPropagation<K>& o, const Mesh<K>& m, int s, const FT& d, DegeneracyLog& l, WindowStats& st)
@@ -556,6 +557,10 @@ struct WindowPropagation<K>::Impl {
         cycle.push_back({true, tri[k], 0});
       }
       if (at_vertex) std::rotate(cycle.begin(), cycle.begin() + 1, cycle.end());
+      if (point_edge >= 0)  // the point's own edge: the cone meets it at the point only
+        cycle.erase(std::remove_if(cycle.begin(), cycle.end(),
+                                   [&](const Item& it) { return !it.is_vertex && it.element == point_edge; }),
+                    cycle.end());
       items = std::move(cycle);
     } else {
       // A strip of S: every edge and vertex of f, sorted left to right across the strip, i.e.
@@ -709,6 +714,7 @@ struct WindowPropagation<K>::Impl {
     emitted.assign(mesh.num_vertices(), {});
     region = ps.faces;
     max_bends = ps.max_bends;
+    point_edge = ps.on_edge;
     Window<K> w;
     w.kind = WindowKind::vertex;
     w.origin = WindowOrigin::point_sector;

@@ -133,7 +133,7 @@ struct WindowStats {
 };
 
 // The point-source mode (thesis 3.2, Fig. 3.4: the butterfly search): every geodesic leaving
-// `point` (strictly inside `face`) in a direction of the cone from `left` clockwise to
+// `point` (inside `face`, or inside one of its edges: `on_edge`) in a direction of the cone from `left` clockwise to
 // `right` (tangent vectors of `face`, the cone narrower than π), followed as quasi-geodesics
 // through interior vertices (ALGORITHM.md §1) and ended at the boundary. Its windows are
 // vertex windows with σ = 0 at the point; in each the geodesics are straight lines from the
@@ -150,6 +150,11 @@ struct PointSource {
   // no exit cone: the quasi-geodesics through more vertices are not followed. (Every vertex's
   // cone multiplies the windows, so an unbounded butterfly grows exponentially with its reach.)
   int max_bends = -1;
+  // The halfedge of `face` holding `point` when it lies inside one of the face's edges rather
+  // than strictly inside the face (an end of S or of U on the boundary); −1 otherwise. The
+  // cone must open into the face; that edge is then not crossed (it meets the cone only at
+  // the point, which the exact kernel could not afford to confirm).
+  int on_edge = -1;
 };
 
 template <Kernel K>
