@@ -5,6 +5,7 @@
 
 #include "candidates/candidates.h"
 #include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
@@ -144,5 +145,46 @@ TEST_CASE("areas carried within butterfly windows equal the face-by-face referen
     }
     INFO(sc.shape);
     CHECK(carried > 20);  // the test compares something on every mesh
+  }
+}
+
+TEST_CASE("the double and exact kernels choose the same neighbour on a curved mesh", "[candidates]") {
+  // The roof (domes 0.1 high, 1K faces), S off its symmetry lines: generic, so the two
+  // kernels decide every predicate alike and must pick the same candidate, point by point.
+  const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.1}});
+  struct Choice {
+    std::string origin;
+    std::vector<std::array<double, 3>> points;
+    double area = 0;
+  };
+  auto choose = [&](auto kernel_tag, int side) {
+    using KK = decltype(kernel_tag);
+    const auto mesh = make_mesh<KK>(raw);
+    DegeneracyLog log;
+    const auto S = trace_source_geodesic(mesh, triple("1.7", "2.23", "0"), triple("1", "0.05", "0"), log);
+    const auto delta = KK::from_input(exact("0.1"));
+    WindowStats ws;
+    const auto W = propagate_from_source(mesh, S.curve, side, delta, log, ws);
+    const auto U = trace_upper_bound(mesh, W, S.curve, side, delta, log);
+    CandidateStats stats;
+    const auto c = best_candidate(mesh, S.curve, W, delta, U, side, log, stats);
+    Choice out;
+    if (!c) return out;
+    out.origin = c->origin;
+    out.area = c->area;
+    for (const auto& p : c->curve.points) out.points.push_back(p.xyz.to_double());
+    return out;
+  };
+  for (int side : {+1, -1}) {
+    INFO("side " << side);
+    const Choice d = choose(DoubleKernel{}, side), x = choose(ExactKernel{}, side);
+    REQUIRE(!d.origin.empty());
+    CHECK(x.origin == d.origin);
+    REQUIRE(x.points.size() == d.points.size());
+    double worst = 0;
+    for (size_t i = 0; i < d.points.size(); ++i)
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(d.points[i][k] - x.points[i][k]));
+    CHECK(worst < 1e-9);  // the double curve's rounding, carried over a few hundred edges
+    CHECK(x.area == Approx(d.area).epsilon(1e-9));
   }
 }

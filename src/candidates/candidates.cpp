@@ -196,6 +196,13 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
 // the diagonal) times ten, so a curve the checker would call repeated is refused here first.
 constexpr double kGrazingDistance = 1e-8;
 
+// Areas are sums in double over the faces between two curves (both kernels: the area is a
+// measurement, not a decision). One curve reached from two apexes (a bitangent from either
+// end), or two candidates of equal area, differ only by that rounding, some 1e-15 relative
+// over a few thousand faces; a candidate must beat the best so far by more than this to
+// replace it, so ties go to the earlier candidate under both kernels alike.
+constexpr double kAreaTie = 1e-12;
+
 template <Kernel K>
 std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPropagation<K>& W,
                                            const typename K::FT& delta, const UpperBound<K>& U, int side,
@@ -522,7 +529,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     ++stats.valid;
     c.area = measure_area(c, touch);
     const double area = c.area;
-    if (!best || c.area > best->area) best = std::move(c);
+    if (!best || c.area > best->area * (1 + kAreaTie)) best = std::move(c);
     return area;
   };
   // A bitangent's target on the boundary (an end of U or of S): the walk towards it ends on
@@ -961,8 +968,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       fly[k].emplace(mesh, ps, reach, quiet, ws);
       stats.butterfly_windows += ws.windows_created;
       bitangents_from(k);
-    } catch (const std::exception& e) {  // a refused exact tie or a degenerate cone: no bitangents here
-      fprintf(stderr, "DBG butterfly %s failed: %.200s\n", A.name.c_str(), e.what());
+    } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
     }
     if (k + 1 < apexes.size() && apexes[k + 1].group == A.group) continue;
     // The group is complete: sample its first apex, carrying areas in its butterflies.
