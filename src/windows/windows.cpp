@@ -116,6 +116,24 @@ struct WindowPropagation<K>::Impl {
     for (int i = 0; i < n; ++i) s[i] = sg(g[i], [&] { return constraint_scale(w, i, x); });
     return n;
   }
+  // A strip of S and a mesh vertex that is an end of its own segment (S passes through the
+  // vertex): the vertex lies on S's line by construction. Its distance from the line is
+  // exactly zero, which the exact kernel could not afford to prove when the segment's other
+  // end came from a long chain of unfoldings.
+  bool own_vertex(const Window<K>& w, int vertex) const {
+    if (w.origin != WindowOrigin::source_segment || !source || w.segment < 0) return false;
+    for (int end = 0; end < 2; ++end) {
+      const size_t i = static_cast<size_t>(w.segment + end);
+      if (i < source->size() && (*source)[i].kind == PointKind::vertex && (*source)[i].vertex == vertex) return true;
+    }
+    return false;
+  }
+  // The side of S's line a vertex of w's face lies on (g[2]'s sign).
+  Sign line_side(const Window<K>& w, int vertex) const {
+    if (own_vertex(w, vertex)) return Sign::zero;
+    const V& x = mesh.point(vertex);
+    return sg(dot<K>(x - w.source_point, w.axis), [&] { return constraint_scale(w, 2, x); });
+  }
   bool covers(const Window<K>& w, const V& x) const {
     Sign s[3];
     const int n = constraint_signs(w, x, s);
@@ -516,11 +534,7 @@ struct WindowPropagation<K>::Impl {
     // The part of edge e inside w (nullopt: none, or e lies on S's line and carries nothing).
     auto edge_piece = [&](int e) -> std::optional<Clipped> {
       if (w.origin == WindowOrigin::source_segment) {
-        FT g[3];
-        constraints(w, mesh.point(mesh.source(e)), g);
-        const Sign a = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.source(e))); });
-        constraints(w, mesh.point(mesh.target(e)), g);
-        const Sign b = sg(g[2], [&] { return constraint_scale(w, 2, mesh.point(mesh.target(e))); });
+        const Sign a = line_side(w, mesh.source(e)), b = line_side(w, mesh.target(e));
         if (a == Sign::zero && b == Sign::zero) return std::nullopt;
         std::optional<Clipped> piece;
         if (through_source_point(w, e, piece)) return piece;
@@ -607,7 +621,16 @@ struct WindowPropagation<K>::Impl {
       const Item& it = items[item];
       if (it.is_vertex) {
         Sign s[3];
-        const int n = constraint_signs(w, mesh.point(it.element), s);
+        int n;
+        if (own_vertex(w, it.element)) {  // on S's line, at a base point: s[2] is zero by construction
+          FT g[3];
+          constraints(w, mesh.point(it.element), g);
+          for (int i = 0; i < 2; ++i) s[i] = sg(g[i], [&] { return constraint_scale(w, i, mesh.point(it.element)); });
+          s[2] = Sign::zero;
+          n = 3;
+        } else {
+          n = constraint_signs(w, mesh.point(it.element), s);
+        }
         bool in = true;
         for (int i = 0; i < n; ++i) in = in && s[i] != Sign::negative;
         if (n == 3 && s[2] == Sign::zero) in = false;  // on S's own line: a vertex of S, done apart
