@@ -493,6 +493,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           return -1.0;
         }
     }
+    // A mesh polyline's consecutive points share a face (FORMAT.md). Some bent bitangents built
+    // along their window's path break that (seen on the 1K roof with domes 0.1: the last
+    // crossing lies on no face of the vertex; the cause is not yet found): they are not taken.
+    for (size_t i = 0; i + 1 < c.curve.points.size(); ++i)
+      if (common_faces(mesh, c.curve.points[i], c.curve.points[i + 1]).empty()) {
+        ++stats.rejected_walk;
+        return -1.0;
+      }
     if (!spans(c.curve)) {
       ++stats.not_spanning;
       return -1.0;

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The thesis' Table 5.1 columns (faces, seconds, strips, material usage) for the generated
+# meshes on a face-count ladder: `tile` with δ = 0.1 from the bounding-box centre along x
+# (the default source), then `check` on every tiling written. Optional exact-kernel rows use
+# the roof with domes 0.03 and a source off its symmetry lines (the generated hull and
+# fuselage are mirror-symmetric, and the exact kernel refuses the exact ties they produce).
+# Results go to bench/results/tile_table-<date>.tsv with the machine, compiler and commit.
+# Not part of the test suite (the 20K hull alone takes minutes).
+#   bench/tile_table.sh [max_faces_double] [max_faces_exact]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+. bench/lib.sh
+bin=${STRAIGHTSTRIP_BIN:-build/straightstrip}
+max_double=${1:-20000}
+max_exact=${2:-2000}
+mkdir -p bench/results
+out="bench/results/tile_table-$(date -u +%Y%m%dT%H%M%S).tsv"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+bench_header mesh faces kernel status seconds strips usage worst_width_ratio check windows butterfly_windows \
+  areas_carried areas_summed > "$out"
+run() {  # label faces kernel gen-args -- tile-args
+  local label=$1 faces=$2 kernel=$3
+  shift 3
+  local gen=() tile=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do gen+=("$1"); shift; done
+  [ $# -gt 0 ] && shift
+  tile=("$@")
+  $bin gen "${gen[@]}" --faces "$faces" -o "$tmp/m.off" > /dev/null
+  if $bin tile "$tmp/m.off" --kernel "$kernel" --width 0.1 "${tile[@]}" -o "$tmp/t.json" > /dev/null 2> "$tmp/err.txt"; then
+    local check=pass
+    $bin check "$tmp/m.off" "$tmp/t.json" > "$tmp/check.txt" 2>&1 || check=fail
+    python3 - "$tmp/t.json" "$tmp/check.txt" "$label" "$kernel" "$check" >> "$out" <<'PY'
+import json, re, sys
+t = json.load(open(sys.argv[1]))
+s = t["stats"]
+worst = re.search(r"worst d/δ = ([0-9.]+)", open(sys.argv[2]).read())
+print("\t".join(str(x) for x in [sys.argv[3], t["mesh"]["faces"], sys.argv[4], "tiled", "%.2f" % s["seconds"],
+      len(t["strips"]), "%.4f" % t["material_usage"], worst.group(1) if worst else "", sys.argv[5], s["windows"],
+      s.get("butterfly_windows", ""), s.get("areas_carried", ""), s.get("areas_summed", "")]))
+PY
+  else
+    printf "%s\t%s\t%s\tfailed: %s\n" "$label" "$faces" "$kernel" "$(tail -1 "$tmp/err.txt" | cut -c1-200)" >> "$out"
+  fi
+  echo "$label $faces $kernel: $(tail -1 "$out" | cut -f4-8)" >&2
+}
+for faces in 1000 2000 5000 20000; do
+  [ "$faces" -gt "$max_double" ] && continue
+  run "roof (domes 0.1)" "$faces" double roof --undulation 0.1
+  run "roof (domes 0.03)" "$faces" double roof --undulation 0.03
+  run "ship hull" "$faces" double hull
+  run "fuselage" "$faces" double fuselage
+  run "hat" "$faces" double hat
+done
+for faces in 1000 2000 5000; do
+  [ "$faces" -gt "$max_exact" ] && continue
+  run "roof (domes 0.03), S off-axis" "$faces" exact roof --undulation 0.03 -- --point 1.7,2.23,0 --direction 1,0.05,0
+  run "roof (domes 0.03), S off-axis" "$faces" double roof --undulation 0.03 -- --point 1.7,2.23,0 --direction 1,0.05,0
+done
+echo "wrote $out" >&2
