@@ -493,9 +493,9 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           return -1.0;
         }
     }
-    // A mesh polyline's consecutive points share a face (FORMAT.md). Some bent bitangents built
-    // along their window's path break that (seen on the 1K roof with domes 0.1: the last
-    // crossing lies on no face of the vertex; the cause is not yet found): they are not taken.
+    // A mesh polyline's consecutive points share a face (FORMAT.md): a safeguard (a bent
+    // bitangent whose vertex was reached along a fan's edge broke it before such chains were
+    // skipped).
     for (size_t i = 0; i + 1 < c.curve.points.size(); ++i)
       if (common_faces(mesh, c.curve.points[i], c.curve.points[i + 1]).empty()) {
         ++stats.rejected_walk;
@@ -908,10 +908,16 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
               std::reverse(path.begin(), path.end());
               legs.push_back({y->origin == WindowOrigin::fan_sector ? y->pseudo_source : -1, y->face, d, std::move(path)});
               if (y->origin != WindowOrigin::fan_sector || y->parent < 0) break;
+              // A vertex reached along a fan's edge (from that fan's own vertex, not straight
+              // through the parent's face) would need a leg along the edge: not built.
+              if (B->pseudo_sources()[static_cast<size_t>(y->source_event)].along_edge) {
+                legs.back().vertex = -2;
+                break;
+              }
               toward = mesh.point(y->pseudo_source);
               cur = &B->windows()[static_cast<size_t>(y->parent)];
             }
-            if (legs.back().vertex >= 0) continue;  // did not trace back to the apex
+            if (legs.back().vertex != -1) continue;  // did not trace back to the apex
             std::reverse(legs.begin(), legs.end());
             std::string via;
             for (size_t i = 1; i < legs.size(); ++i) {

@@ -37,6 +37,7 @@ struct WindowPropagation<K>::Impl {
     int window;
     Key order;
     std::pair<int, std::int64_t> ray_base{0, -1};  // see vertex_ray
+    bool along_edge = false;  // reached along a pseudo-source cone's edge (PseudoSource::along_edge)
   };
   struct Emitted {
     int face;
@@ -465,6 +466,7 @@ struct WindowPropagation<K>::Impl {
       if (mesh.kind(x) == VertexKind::flat) return;
       VertexEvent ev{x, face, r, sigma + K::sqrt(dot<K>(r, r)), parent, child_key(order, rank_x)};
       ev.ray_base = {1, edge_ray};
+      ev.along_edge = true;
       queue_event(std::move(ev));
       note_vertex(child_key(order, rank_x), mesh.kind(x));
     };
@@ -504,6 +506,11 @@ struct WindowPropagation<K>::Impl {
   }
 
   void emit_pseudo_source(const VertexEvent& ev) {
+    const size_t index = out.pseudo_sources_.size();  // the one emit_fan records first
+    emit(ev);
+    out.pseudo_sources_[index].along_edge = ev.along_edge;
+  }
+  void emit(const VertexEvent& ev) {
     const VertexKind kind = mesh.kind(ev.vertex);
     const FanRay ccw = carry_round(ev.vertex, ev.face, ev.incoming, +1);
     const FanRay cw = carry_round(ev.vertex, ev.face, ev.incoming, -1);

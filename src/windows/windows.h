@@ -164,6 +164,9 @@ struct PseudoSource {
   FT sigma{0};
   int window = -1;  // the window that reached it (−1 for a vertex of S)
   VertexKind kind = VertexKind::flat;
+  // Reached along an edge of another pseudo-source's cone: the path to it then runs through
+  // that pseudo-source (`window` reached that one, not this vertex).
+  bool along_edge = false;
 };
 
 template <Kernel K>
