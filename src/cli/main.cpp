@@ -144,13 +144,24 @@ Input read_input(const std::string& mesh, const std::string& output, bool triang
   return in;
 }
 
+// The input as the geometric commands use it: the mesh under kernel K, with the file it came
+// from and the user's point and direction.
+template <ss::Kernel K>
+struct Loaded {
+  std::string mesh_file;
+  std::array<ss::InputNumber, 3> point, direction;
+  ss::Mesh<K> mesh;
+};
+template <ss::Kernel K>
+Loaded<K> load(Input in) {
+  return {in.mesh_file, in.point, in.direction, ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+}
+
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
-  const std::string mesh_file = in.mesh_file;
-  const auto point = in.point, direction = in.direction;
-  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  const auto& [mesh_file, point, direction, mesh] = in;
 
   ss::DegeneracyLog log;
   ss::WalkOptions options;
@@ -224,12 +235,10 @@ ss::InputNumber parse_width(const std::string& text) {
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
-  const std::string mesh_file = in.mesh_file;
+  const auto& [mesh_file, point, direction, mesh] = in;
   const ss::InputNumber width = parse_width(args.width);
-  const auto point = in.point, direction = in.direction;
-  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
@@ -349,11 +358,9 @@ struct TileArgs {
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  Input in = read_input(args.mesh, args.output, args.triangulate, args.point, args.direction);
-  const std::string mesh_file = in.mesh_file;
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  const auto& [mesh_file, point, direction, mesh] = in;
   const ss::InputNumber width = parse_width(args.width);
-  const auto point = in.point, direction = in.direction;
-  const ss::Mesh<K> mesh(std::move(in.raw), std::move(in.topology));
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
