@@ -493,14 +493,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           return -1.0;
         }
     }
-    // A mesh polyline's consecutive points share a face (FORMAT.md): a safeguard (a bent
-    // bitangent whose vertex was reached along a fan's edge broke it before such chains were
-    // skipped).
-    for (size_t i = 0; i + 1 < c.curve.points.size(); ++i)
-      if (common_faces(mesh, c.curve.points[i], c.curve.points[i + 1]).empty()) {
-        ++stats.rejected_walk;
-        return -1.0;
-      }
     if (!spans(c.curve)) {
       ++stats.not_spanning;
       return -1.0;
@@ -697,6 +689,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       ++stats.rejected_walk;
       return;
     }
+    // A mesh polyline's consecutive points share a face (FORMAT.md). Walks make them so; legs
+    // built along window paths are checked (a vertex reached along a fan's edge broke it
+    // before such chains were skipped).
+    for (size_t i = 0; i + 1 < walked.points.size(); ++i)
+      if (common_faces(mesh, walked.points[i], walked.points[i + 1]).empty()) {
+        ++stats.rejected_walk;
+        return;
+      }
     const bool snapped = target && snap_to(walked, *target);
     Candidate<K> c;
     c.origin = origin;
