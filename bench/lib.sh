@@ -2,7 +2,9 @@
 # build type, commit), so that numbers never travel without the machine that made them.
 bench_header() {  # columns...
   echo "# cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //') ($(nproc) cores)"
-  echo "# compiler: $(c++ --version | head -1); build: $(grep -m1 CMAKE_BUILD_TYPE build/CMakeCache.txt 2>/dev/null || echo unknown)"
+  local cache
+  cache="$(dirname "${bin:-build/straightstrip}")/CMakeCache.txt"  # the build the scripts' binary came from
+  echo "# compiler: $(c++ --version | head -1); build: $(grep -m1 CMAKE_BUILD_TYPE "$cache" 2>/dev/null || echo unknown)"
   echo "# commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
   local IFS=$'\t'
   echo "$*"
