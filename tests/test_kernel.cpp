@@ -83,6 +83,36 @@ TEST_CASE("an exact zero behind nested radicals is decided by CORE", "[kernel]")
   CHECK(K::sign(nested - r2 - r3 - K::from_rational(mpq_class(1, 1000000)), 0) == Sign::negative);
 }
 
+TEST_CASE("exact zeros among many radicals are decided in their multi-quadratic field, not by CORE", "[kernel]") {
+  // Π √p_i − √(Π p_i) over the first sixteen primes: zero, with seventeen distinct radicals,
+  // past what CORE's root bound can afford (2^17 times the leaves' bits).
+  const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
+  FT product = FT(1);
+  mpz_class all = 1;
+  for (int p : primes) {
+    product = product * K::sqrt_of_rational(mpq_class(p));
+    all *= p;
+  }
+  const FT whole = K::sqrt_of_rational(mpq_class(all));
+  const long core_before = FT::core_signs(), field_before = FT::field_zeros();
+  CHECK(K::sign(product - whole, 0) == Sign::zero);
+  CHECK(FT::field_zeros() == field_before + 1);
+  CHECK(FT::core_signs() == core_before);
+  // A non-zero value of the same shape is not called zero: 2^-5000 apart, beyond every MPFR
+  // precision tried, so the field proves it non-zero and CORE is left to give its sign.
+  const FT tiny = K::from_rational(mpq_class(mpz_class(1), mpz_class(1) << 5000));
+  CHECK(K::sign(product - whole + tiny, 0) == Sign::positive);
+  // Radicands that share factors without being equal: √6·√10·√15 = 30, and
+  // (√2 + √3)² = 5 + 2√6, with a denominator that is not rational: 1/(√3 − √2) = √3 + √2.
+  const FT r2 = K::sqrt_of_rational(mpq_class(2)), r3 = K::sqrt_of_rational(mpq_class(3));
+  const FT r6 = K::sqrt_of_rational(mpq_class(6)), r10 = K::sqrt_of_rational(mpq_class(10)),
+           r15 = K::sqrt_of_rational(mpq_class(15));
+  CHECK(K::sign(r6 * r10 * r15 - FT(30), 0) == Sign::zero);
+  CHECK(K::sign((r2 + r3) * (r2 + r3) - FT(5) - FT(2) * r6, 0) == Sign::zero);
+  CHECK(K::sign(FT(1) / (r3 - r2) - r3 - r2, 0) == Sign::zero);
+  CHECK(K::sign(FT(1) / (r3 - r2) - r3 - r2 - tiny, 0) == Sign::negative);
+}
+
 TEMPLATE_TEST_CASE("turns add, subtract, halve and compare like angles", "[kernel]", DoubleKernel, ExactKernel) {
   using KK = TestType;
   using T = Turn<KK>;

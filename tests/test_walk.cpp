@@ -364,3 +364,23 @@ TEMPLATE_TEST_CASE("walk errors name the problem", "[walk]", DoubleKernel, Exact
   CHECK_THROWS_WITH(trace_source_geodesic(steep, triple(0.05, 0.02, 5.6), triple(0, 1, 0), log),
                     Catch::Contains("crosses itself"));
 }
+
+TEST_CASE("the exact kernel decides flat vertices of a developable midbody, as the double kernel does", "[walk][exact]") {
+  // The hull's parallel midbody is a prism: each vertex's star lies in two planes meeting
+  // along its generator, so its total angle is 2π exactly, while its corners' cosines and
+  // sines are square roots of a dozen distinct rationals. Those zeros (the corners on one
+  // side sum to exactly π, all of them to exactly 2π) are what CORE could not afford.
+  RawMesh raw = generate("hull", 1000);
+  const auto exact = make_mesh<ExactKernel>(raw);
+  const auto approx = make_mesh<DoubleKernel>(raw);
+  const long field_before = ExactKernel::FT::field_zeros();
+  int flat_not_coplanar = 0;
+  for (int v = 0; v < exact.num_vertices(); ++v) {
+    INFO("vertex " << v);
+    const VertexKind kind = exact.kind(v);
+    CHECK(kind == approx.kind(v));
+    if (kind == VertexKind::flat && !exact.coplanar_star(v)) ++flat_not_coplanar;
+  }
+  CHECK(flat_not_coplanar > 50);
+  CHECK(ExactKernel::FT::field_zeros() > field_before);
+}

@@ -117,6 +117,7 @@ void add_run_stats(nlohmann::json& stats, const ss::DegeneracyLog& log, const st
   stats["degenerate_events"] = log.size();
   stats["degenerate_events_by_kind"] = by_kind;
   stats["exact_refined_signs"] = K::is_exact ? ss::ExactReal::refined_signs() : 0;
+  stats["exact_field_zeros"] = K::is_exact ? ss::ExactReal::field_zeros() : 0;
   stats["exact_core_signs"] = K::is_exact ? ss::ExactReal::core_signs() : 0;
 }
 

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <optional>
+#include <unordered_map>
 #include <stdexcept>
 #include <unordered_set>
 #include <vector>
@@ -18,6 +21,9 @@ namespace exact_detail {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kFirstBits = 128;   // the first MPFR precision tried
 constexpr long kLastBits = 4096;   // beyond this a straddling interval is left to CORE
+// A value the multi-quadratic field proves non-zero is refined up to this precision (a
+// value smaller than 2^-(this) is not met in meshes; CORE is asked after it).
+constexpr long kLastFieldBits = 1 << 20;
 // CORE proves a zero by evaluating to its root bound, whose bit length grows like
 // 2^(distinct radicals) times the bit size of the whole expression (BFMSS). Measured here:
 // 12 radicals of small integers, about a second; 16, a minute; the exit test at the pole of
@@ -325,8 +331,208 @@ const CORE::Expr& to_core(const Node& root) {
   return *root.core;
 }
 
+// Step 3½: zeros decided in the multi-quadratic field. A DAG whose leaves are rationals and
+// radicals √r (r a positive integer) and whose operations are +, −, ×, ÷ (no square root of
+// a non-rational) has its value in Q(√r_1, …, √r_k). Split the radicands into a base of
+// pairwise coprime non-squares b_1 … b_m (factor refinement by gcds); every value of the
+// field is then Σ_T c_T √(Π_{j∈T} b_j) with rational c_T, uniquely: a product of pairwise
+// coprime non-squares is not a square, so the √(Π_T b_j) are square roots of integers that
+// are pairwise distinct modulo squares, and such roots are linearly independent over Q
+// (Besicovitch 1940, "On the linear independence of fractional powers of integers"). A value
+// is zero iff every c_T is. This costs polynomial time in the number of terms, where CORE's
+// root bound grows like 2^k: it decides the zeros of total angles at flat vertices (a sum of
+// six corners has twelve radicals) and of short unfoldings, which CORE is not asked to.
+constexpr int kMaxBase = 64;           // base elements: one bit each in a term's mask
+constexpr size_t kMaxTerms = 1 << 12;  // terms of one polynomial
+constexpr size_t kMaxAllTerms = 1 << 21;  // terms held over the whole DAG at once
+
+struct MultiQuadratic {
+  std::vector<mpz_class> base;  // pairwise coprime non-squares
+  using Poly = std::map<std::uint64_t, mpq_class>;  // mask of base elements → coefficient
+  struct Form {
+    Poly num, den;  // the value num / den
+  };
+  std::unordered_map<const Node*, Form> forms;
+  size_t all_terms = 0;
+  bool failed = false;
+
+  static Poly constant(const mpq_class& q) {
+    Poly p;
+    if (sgn(q) != 0) p.emplace(0, q);
+    return p;
+  }
+
+  Poly add(const Poly& a, const Poly& b, int sign_b) {
+    Poly r = a;
+    for (const auto& [m, c] : b) {
+      auto [it, fresh] = r.emplace(m, sign_b > 0 ? c : mpq_class(-c));
+      if (!fresh) {
+        it->second += sign_b > 0 ? c : mpq_class(-c);
+        if (sgn(it->second) == 0) r.erase(it);
+      }
+    }
+    if (r.size() > kMaxTerms) failed = true;
+    return r;
+  }
+
+  Poly mul(const Poly& a, const Poly& b) {
+    if (a.size() * b.size() > kMaxTerms * 4) {
+      failed = true;
+      return {};
+    }
+    Poly r;
+    for (const auto& [ma, ca] : a)
+      for (const auto& [mb, cb] : b) {
+        mpq_class c = ca * cb;
+        // √B_ma · √B_mb = √B_(ma xor mb) · Π over the shared elements b_j.
+        for (std::uint64_t both = ma & mb; both; both &= both - 1) c *= base[static_cast<size_t>(__builtin_ctzll(both))];
+        auto [it, fresh] = r.emplace(ma ^ mb, c);
+        if (!fresh) {
+          it->second += c;
+          if (sgn(it->second) == 0) r.erase(it);
+        }
+      }
+    if (r.size() > kMaxTerms) failed = true;
+    return r;
+  }
+
+  // Keeps denominators rational where one multiplication can: c·√B is cleared by √B.
+  Form normal(Poly num, Poly den) {
+    if (den.size() == 1 && den.begin()->first != 0) {
+      const Poly root{{den.begin()->first, mpq_class(1)}};
+      num = mul(num, root);
+      den = mul(den, root);
+    }
+    if (den.size() == 1 && den.begin()->first == 0) {
+      const mpq_class d = den.begin()->second;
+      for (auto& [m, c] : num) c /= d;
+      den = constant(1);
+    }
+    return Form{std::move(num), std::move(den)};
+  }
+
+  // The base from the radicands: split any two sharing a factor into their gcd and cofactors
+  // until all are pairwise coprime; squares among them are rational and leave the base.
+  bool make_base(std::vector<mpz_class> radicands) {
+    std::vector<mpz_class> parts;
+    for (auto& r : radicands)
+      if (r > 1) parts.push_back(r);
+    for (bool split = true; split;) {
+      split = false;
+      std::sort(parts.begin(), parts.end());
+      parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+      for (size_t i = 0; i < parts.size() && !split; ++i)
+        for (size_t j = i + 1; j < parts.size() && !split; ++j) {
+          mpz_class g;
+          mpz_gcd(g.get_mpz_t(), parts[i].get_mpz_t(), parts[j].get_mpz_t());
+          if (g == 1) continue;
+          const mpz_class a = parts[i] / g, b = parts[j] / g;
+          parts.erase(parts.begin() + static_cast<long>(j));
+          parts.erase(parts.begin() + static_cast<long>(i));
+          for (const mpz_class& x : {g, a, b})
+            if (x > 1) parts.push_back(x);
+          split = true;
+        }
+      if (parts.size() > 4 * static_cast<size_t>(kMaxBase)) return false;
+    }
+    for (auto& x : parts)
+      if (!mpz_perfect_square_p(x.get_mpz_t())) base.push_back(x);
+    squares.clear();
+    for (auto& x : parts)
+      if (mpz_perfect_square_p(x.get_mpz_t())) squares.push_back(x);
+    return base.size() <= static_cast<size_t>(kMaxBase);
+  }
+  std::vector<mpz_class> squares;  // base parts that are perfect squares
+
+  // √r as c·√(Π_T b_j).
+  Poly radical(const mpz_class& radicand) {
+    mpz_class rest = radicand;
+    mpq_class c = 1;
+    std::uint64_t mask = 0;
+    auto take = [&](const mpz_class& b, bool square, size_t bit) {
+      mpz_class bb = b;
+      const unsigned long e = mpz_remove(rest.get_mpz_t(), rest.get_mpz_t(), bb.get_mpz_t());
+      if (e == 0) return;
+      if (square) {
+        mpz_class root;
+        mpz_sqrt(root.get_mpz_t(), b.get_mpz_t());
+        for (unsigned long i = 0; i < e; ++i) c *= root;
+        return;
+      }
+      for (unsigned long i = 0; i < e / 2; ++i) c *= b;
+      if (e % 2) mask |= std::uint64_t{1} << bit;
+    };
+    for (size_t j = 0; j < base.size(); ++j) take(base[j], false, j);
+    for (const auto& s : squares) take(s, true, 0);
+    if (rest != 1) failed = true;  // cannot happen: the base divides every radicand
+    return Poly{{mask, c}};
+  }
+
+  // num of the root's form, or nullopt past the budget or outside the field.
+  std::optional<Poly> numerator(const Node& root) {
+    std::vector<mpz_class> radicands;
+    std::vector<const Node*> stack{&root};
+    std::unordered_set<const Node*> seen{&root};
+    while (!stack.empty()) {
+      const Node* n = stack.back();
+      stack.pop_back();
+      if (n->op == Op::sqrt) return std::nullopt;  // a nested radical: outside this field
+      if (n->op == Op::radical) {
+        if (n->q.get_den() != 1 || sgn(n->q) <= 0) return std::nullopt;
+        radicands.push_back(n->q.get_num());
+      }
+      for (const Node* c : {n->a.get(), n->b.get()})
+        if (c && seen.insert(c).second) stack.push_back(c);
+    }
+    if (!make_base(std::move(radicands))) return std::nullopt;
+    post_order(
+        root, [&](const Node& n) { return failed || forms.count(&n) > 0; },
+        [&](const Node& n) {
+          Form f;
+          auto child = [&](const std::shared_ptr<const Node>& c) -> const Form& { return forms.at(c.get()); };
+          switch (n.op) {
+            case Op::rational: f = Form{constant(n.q), constant(1)}; break;
+            case Op::radical: f = Form{radical(n.q.get_num()), constant(1)}; break;
+            case Op::neg: {
+              const Form& a = child(n.a);
+              f = Form{add({}, a.num, -1), a.den};
+              break;
+            }
+            case Op::add:
+            case Op::sub: {
+              const Form& a = child(n.a);
+              const Form& b = child(n.b);
+              const int s = n.op == Op::add ? 1 : -1;
+              if (a.den == b.den) f = Form{add(a.num, b.num, s), a.den};
+              else f = normal(add(mul(a.num, b.den), mul(b.num, a.den), s), mul(a.den, b.den));
+              break;
+            }
+            case Op::mul: {
+              const Form& a = child(n.a);
+              const Form& b = child(n.b);
+              f = normal(mul(a.num, b.num), mul(a.den, b.den));
+              break;
+            }
+            case Op::div: {
+              const Form& a = child(n.a);
+              const Form& b = child(n.b);
+              f = normal(mul(a.num, b.den), mul(a.den, b.num));
+              break;
+            }
+            case Op::sqrt: failed = true; break;
+          }
+          all_terms += f.num.size() + f.den.size();
+          if (all_terms > kMaxAllTerms) failed = true;
+          forms.emplace(&n, std::move(f));
+        });
+    if (failed) return std::nullopt;
+    return forms.at(&root).num;
+  }
+};
+
 long g_refined_signs = 0;
 long g_core_signs = 0;
+long g_field_zeros = 0;
 
 std::shared_ptr<const Node> make(Op op, std::shared_ptr<const Node> a, std::shared_ptr<const Node> b) {
   auto n = std::make_shared<Node>();
@@ -369,6 +575,21 @@ int ExactReal::sign() const {
     const auto& i = exact_detail::evaluate(*node_, bits);
     if (mpfr_sgn(i.lo) > 0) return 1;
     if (mpfr_sgn(i.hi) < 0) return -1;
+  }
+  {
+    exact_detail::MultiQuadratic field;
+    if (const auto num = field.numerator(*node_)) {
+      if (num->empty()) {
+        ++exact_detail::g_field_zeros;
+        return 0;
+      }
+      // Proved non-zero: enough precision separates it from zero, so refine until it does.
+      for (long bits = 2 * exact_detail::kLastBits; bits <= exact_detail::kLastFieldBits; bits *= 2) {
+        const auto& i = exact_detail::evaluate(*node_, bits);
+        if (mpfr_sgn(i.lo) > 0) return 1;
+        if (mpfr_sgn(i.hi) < 0) return -1;
+      }
+    }
   }
   ++exact_detail::g_core_signs;
   if (exact_detail::core_precision_estimate(*node_) > exact_detail::kMaxCorePrecisionEstimate) {
@@ -453,5 +674,6 @@ ExactReal operator-(const ExactReal& a) {
 
 long ExactReal::refined_signs() { return exact_detail::g_refined_signs; }
 long ExactReal::core_signs() { return exact_detail::g_core_signs; }
+long ExactReal::field_zeros() { return exact_detail::g_field_zeros; }
 
 }  // namespace straightstrip

@@ -6,6 +6,9 @@
 //  1. a rational: GMP, exactly;
 //  2. the node's double interval (outward rounded, computed when the node is made);
 //  3. MPFR intervals of the whole DAG at 128, 256, ... 4096 bits;
+//  3½. what those leave is almost surely zero: a DAG without nested square roots is
+//     expanded in the multi-quadratic field of its radicals, where zero is decided in
+//     polynomial time (exact_real.cpp says why that is exact);
 //  4. CORE::Expr, whose root bounds decide exact zeros.
 // Why not CGAL's Lazy_exact_nt<CORE::Expr> alone. Along a walk every value is carried
 // through a chain of rotations; interval arithmetic then widens geometrically (the wrapping
@@ -54,8 +57,10 @@ class ExactReal {
   // The double nearest to q (ties to even).
   static double nearest(const mpq_class& q);
 
-  // How many signs needed MPFR (step 3) and CORE (step 4) so far: for stats and tests.
+  // How many signs needed MPFR (step 3), were zeros proved in the multi-quadratic field
+  // (step 3½) and needed CORE (step 4) so far: for stats and tests.
   static long refined_signs();
+  static long field_zeros();
   static long core_signs();
 
  private:

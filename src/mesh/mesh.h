@@ -92,6 +92,9 @@ class Mesh {
   // Θ(v): the sum of v's corner angles (boundary vertices too).
   const Turn<K>& total_turn(int v) const;
   VertexKind kind(int v) const;
+  // Whether v's faces all have one normal direction: flat, decided on the input rationals
+  // alone (kind() asks it before summing angles).
+  bool coplanar_star(int v) const;
   double total_angle(int v) const { return total_turn(v).approx_radians(); }
   double area() const { return area_; }
   // The bounding box's diagonal, in double: the scale of positions (tolerance scales, reach
@@ -101,8 +104,6 @@ class Mesh {
   FT inverse_length(const Rational& length2) const;
 
  private:
-  bool coplanar_star(int v) const;
-
   RawMesh raw_;
   Topology topology_;
   std::vector<Point> points_;
