@@ -345,6 +345,11 @@ const CORE::Expr& to_core(const Node& root) {
 constexpr int kMaxBase = 64;           // base elements: one bit each in a term's mask
 constexpr size_t kMaxTerms = 1 << 12;  // terms of one polynomial
 constexpr size_t kMaxAllTerms = 1 << 21;  // terms held over the whole DAG at once
+// Exact coefficients of a deep DAG grow like its rationals multiplied out (a zoomed walk's
+// DAG is thousands of operations deep), which MPFR avoids and this cannot: past these the
+// field gives up, and the zero is left to CORE's estimate as before.
+constexpr size_t kMaxNodes = 1 << 14;
+constexpr size_t kMaxCoefficientBits = 1 << 14;
 
 struct MultiQuadratic {
   std::vector<mpz_class> base;  // pairwise coprime non-squares
@@ -372,7 +377,16 @@ struct MultiQuadratic {
       }
     }
     if (r.size() > kMaxTerms) failed = true;
+    check_size(r);
     return r;
+  }
+
+  void check_size(const Poly& p) {
+    for (const auto& [m, c] : p)
+      if (mpz_sizeinbase(c.get_num_mpz_t(), 2) + mpz_sizeinbase(c.get_den_mpz_t(), 2) > kMaxCoefficientBits) {
+        failed = true;
+        return;
+      }
   }
 
   Poly mul(const Poly& a, const Poly& b) {
@@ -393,6 +407,7 @@ struct MultiQuadratic {
         }
       }
     if (r.size() > kMaxTerms) failed = true;
+    check_size(r);
     return r;
   }
 
@@ -483,6 +498,7 @@ struct MultiQuadratic {
       }
       for (const Node* c : {n->a.get(), n->b.get()})
         if (c && seen.insert(c).second) stack.push_back(c);
+      if (seen.size() > kMaxNodes) return std::nullopt;
     }
     if (!make_base(std::move(radicands))) return std::nullopt;
     post_order(

@@ -121,13 +121,44 @@ struct WindowPropagation<K>::Impl {
   // vertex): the vertex lies on S's line by construction. Its distance from the line is
   // exactly zero, which the exact kernel could not afford to prove when the segment's other
   // end came from a long chain of unfoldings.
+  // So is it, in a window propagated from that strip, for any vertex S reaches straight from
+  // the segment (S's points between them are edge crossings) when the window crossed the
+  // same edges as S on the way and then only edges ending at the vertex: unfolding across
+  // an edge keeps the edge's end points where they are, so the window's image of S's line
+  // is S's own, and the vertex's image is the vertex.
   bool own_vertex(const Window<K>& w, int vertex) const {
-    if (w.origin != WindowOrigin::source_segment || !source || w.segment < 0) return false;
-    for (int end = 0; end < 2; ++end) {
-      const size_t i = static_cast<size_t>(w.segment + end);
-      if (i < source->size() && (*source)[i].kind == PointKind::vertex && (*source)[i].vertex == vertex) return true;
+    if (w.kind != WindowKind::linear || !source || w.segment < 0) return false;
+    std::vector<int> path;  // edges crossed from the strip outwards
+    const Window<K>* y = &w;
+    while (y->origin == WindowOrigin::through_edge) {
+      path.push_back(edge_key(y->halfedge));
+      if (y->parent < 0) return false;
+      y = &out.windows_[static_cast<size_t>(y->parent)];
+    }
+    if (y->origin != WindowOrigin::source_segment || y->segment != w.segment) return false;
+    std::reverse(path.begin(), path.end());
+    const auto& P = *source;
+    const long n = static_cast<long>(P.size());
+    for (const long step : {1L, -1L}) {
+      size_t crossed = 0;
+      for (long j = step > 0 ? w.segment + 1 : w.segment; j >= 0 && j < n; j += step) {
+        const SurfacePoint<K>& X = P[static_cast<size_t>(j)];
+        if (X.kind == PointKind::vertex) {
+          if (X.vertex != vertex) break;
+          for (size_t k = crossed; k < path.size(); ++k)
+            if (mesh.source(path[k]) != vertex && mesh.target(path[k]) != vertex) return false;
+          return true;
+        }
+        if (X.kind != PointKind::edge) continue;  // the user's point inside a face
+        if (crossed >= path.size() || path[crossed] != edge_key(X.halfedge)) break;
+        ++crossed;
+      }
     }
     return false;
+  }
+  int edge_key(int h) const {
+    const int t = mesh.twin(h);
+    return t >= 0 ? std::min(h, t) : h;
   }
   // The side of S's line a vertex of w's face lies on (g[2]'s sign).
   Sign line_side(const Window<K>& w, int vertex) const {
@@ -191,25 +222,52 @@ struct WindowPropagation<K>::Impl {
     FT gu[3], gx[3];
     const int n = constraints(w, u, gu);
     constraints(w, x, gx);
+    // An exact tie here is a vertex exactly on a window's boundary, or two boundaries
+    // crossing the edge at one point, which the exact kernel could not prove: say which.
+    auto at = [&](auto&& what, auto&& decide) {
+      try {
+        return decide();
+      } catch (const UndecidableSign& tie) {
+        throw UndecidableSign(std::string(tie.what()) + " (" + what() + ", window " + std::to_string(w.id) + " in face " +
+                              std::to_string(w.face) + ", edge " + std::to_string(mesh.source(e)) + "–" +
+                              std::to_string(mesh.target(e)) + ")");
+      }
+    };
     for (int i = 0; i < n; ++i) {
       if (skip & (1u << i)) continue;
-      const Sign su = sg(gu[i], [&] { return constraint_scale(w, i, u); });
-      const Sign sx = sg(gx[i], [&] { return constraint_scale(w, i, x); });
+      auto on_boundary = [&](int v) {
+        return [&, v] { return "is vertex " + std::to_string(v) + " on boundary " + std::to_string(i); };
+      };
+      auto sign_at = [&](int v, const FT& g, const V& p) {
+        if (i == 2 && own_vertex(w, v)) return Sign::zero;
+        return at(on_boundary(v), [&] { return sg(g, [&] { return constraint_scale(w, i, p); }); });
+      };
+      const Sign su = sign_at(mesh.source(e), gu[i], u);
+      const Sign sx = sign_at(mesh.target(e), gx[i], x);
       if (su != Sign::negative && sx != Sign::negative) continue;
       if (su == Sign::negative && sx == Sign::negative) return std::nullopt;
       // A constraint line exactly through an end point crosses the edge there: say so
       // rationally (the quotient would be an exact 0 or 1 that only a costly exact-zero test
       // could recognise later).
       const FT t = su == Sign::zero ? FT(0) : sx == Sign::zero ? FT(1) : FT(gu[i] / (gu[i] - gx[i]));
+      auto against = [&](int other) {
+        return [&, other] {
+          return "where boundaries " + std::to_string(i) + " and " + std::to_string(other) + " cross the edge";
+        };
+      };
       if (su == Sign::negative) {
-        if (!lo_set || sg(t - lo, [] { return 1.0; }) == Sign::positive) lo = t, lo_from = i;
+        if (!lo_set || at(against(lo_from), [&] { return sg(t - lo, [] { return 1.0; }); }) == Sign::positive)
+          lo = t, lo_from = i;
         lo_set = true;
       } else {
-        if (!hi_set || sg(t - hi, [] { return 1.0; }) == Sign::negative) hi = t, hi_from = i;
+        if (!hi_set || at(against(hi_from), [&] { return sg(t - hi, [] { return 1.0; }); }) == Sign::negative)
+          hi = t, hi_from = i;
         hi_set = true;
       }
     }
-    if (sg(hi - lo, [] { return 1.0; }) != Sign::positive) return std::nullopt;
+    if (at([&] { return "whether boundaries " + std::to_string(lo_from) + " and " + std::to_string(hi_from) + " leave a part of the edge"; },
+           [&] { return sg(hi - lo, [] { return 1.0; }); }) != Sign::positive)
+      return std::nullopt;
     return Clipped{lo, hi, lo_from, hi_from};
   }
 
