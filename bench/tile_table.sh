@@ -2,8 +2,8 @@
 # The thesis' Table 5.1 columns (faces, seconds, strips, material usage) for the generated
 # meshes on a face-count ladder: `tile` with δ = 0.1 from the bounding-box centre along x
 # (the default source), then `check` on every tiling written. Optional exact-kernel rows use
-# the roof with domes 0.03 and a source off its symmetry lines (the generated hull and
-# fuselage are mirror-symmetric, and the exact kernel refuses the exact ties they produce).
+# sources off the meshes' mirror planes (on a mirror plane every choice has its mirror
+# twin, an exact tie that is real), each beside the double kernel's row for the same source.
 # Results go to bench/results/tile_table-<date>.tsv with the machine, compiler and commit.
 # Not part of the test suite (the 20K hull alone takes minutes).
 #   bench/tile_table.sh [max_faces_double] [max_faces_exact]
@@ -54,7 +54,11 @@ for faces in 1000 2000 5000 20000; do
 done
 for faces in 1000 2000 5000; do
   [ "$faces" -gt "$max_exact" ] && continue
-  run "roof (domes 0.03), S off-axis" "$faces" exact roof --undulation 0.03 -- --point 1.7,2.23,0 --direction 1,0.05,0
-  run "roof (domes 0.03), S off-axis" "$faces" double roof --undulation 0.03 -- --point 1.7,2.23,0 --direction 1,0.05,0
+  for kernel in exact double; do
+    run "roof (domes 0.03), S off-axis" "$faces" $kernel roof --undulation 0.03 -- --point 1.7,2.23,0 --direction 1,0.05,0
+    run "roof (domes 0.1), S off-axis" "$faces" $kernel roof --undulation 0.1 -- --point 1.7,2.23,0 --direction 1,0.05,0
+    run "ship hull, S off-axis" "$faces" $kernel hull -- --point 1.7,0.23,-0.3 --direction 1,0.05,0
+    run "fuselage, S off-axis" "$faces" $kernel fuselage -- --point 1.7,0.13,0.05 --direction 1,0.05,0.02
+  done
 done
 echo "wrote $out" >&2
