@@ -90,3 +90,48 @@ TEST_CASE("a cylinder prism cut along its axis is tiled by generators δ apart",
   CHECK(steps.size() == T.curves.size());
   CHECK(T.material_usage > 0.9);
 }
+
+TEST_CASE("the two kernels tile the jittered grid identically, every curve on a line kδ from S", "[tiling][exact]") {
+  // The generated 200-face jittered grid (seed 1): flat, with its interior vertices moved off
+  // the grid lines, so the curves cross edges at generic points. S: y = 0.5 from the
+  // bounding-box centre, δ = 0.1. The neighbours are the lines y = 0.5 ± 0.1 k; the last U on
+  // each side runs along the boundary y = 0 or 1, where R reaches it everywhere. Usage is
+  // area 1 / (δ · Σ inner lengths 10) = 1.
+  const RawMesh raw = generate("jittered_grid", 200);
+  const auto exact_mesh = make_mesh<ExactKernel>(raw);
+  const auto double_mesh = make_mesh<DoubleKernel>(raw);
+  DegeneracyLog log;
+  const auto Sx = trace_source_geodesic(exact_mesh, triple("0.5", "0.5", "0"), triple("1", "0", "0"), log);
+  const auto Sd = trace_source_geodesic(double_mesh, triple("0.5", "0.5", "0"), triple("1", "0", "0"), log);
+  const Tiling<ExactKernel> X = tile(exact_mesh, Sx, ExactKernel::from_input(exact("0.1")), log);
+  const Tiling<DoubleKernel> D = tile(double_mesh, Sd, 0.1, log);
+  REQUIRE(X.curves.size() == 9);
+  REQUIRE(D.curves.size() == X.curves.size());
+  std::set<long> levels;
+  for (size_t i = 0; i < X.curves.size(); ++i) {
+    INFO("curve " << i);
+    const auto& x = X.curves[i];
+    const auto& d = D.curves[i];
+    CHECK(x.parent == d.parent);
+    CHECK(x.side == d.side);
+    CHECK(x.origin == d.origin);
+    REQUIRE(x.curve.points.size() == d.curve.points.size());
+    const ExactKernel::FT y0 = x.curve.points.front().xyz.y;
+    for (size_t j = 0; j < x.curve.points.size(); ++j) {
+      const auto& p = x.curve.points[j];
+      const auto& q = d.curve.points[j];
+      CHECK(ExactKernel::sign(p.xyz.y - y0, 1.0) == Sign::zero);  // on one line, exactly
+      CHECK(p.kind == q.kind);
+      CHECK(ExactKernel::to_double(p.xyz.x) == Approx(q.xyz.x).margin(1e-12));
+      CHECK(ExactKernel::to_double(p.xyz.y) == Approx(q.xyz.y).margin(1e-12));
+    }
+    const double k = (ExactKernel::to_double(y0) - 0.5) / 0.1;
+    CHECK(std::abs(k - std::round(k)) < 1e-12);
+    levels.insert(std::lround(k));
+  }
+  CHECK(levels.size() == 9);  // −4 … 4
+  CHECK(X.material_usage == Approx(1.0).margin(1e-12));
+  CHECK(D.material_usage == Approx(1.0).margin(1e-12));
+  REQUIRE(X.strips.size() == D.strips.size());
+  for (size_t i = 0; i < X.strips.size(); ++i) CHECK(X.strips[i].area == Approx(D.strips[i].area).margin(1e-12));
+}

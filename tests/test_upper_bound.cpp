@@ -330,3 +330,26 @@ TEST_CASE("acceptance: U on the 20K roof and the 5K hat, both kernels", "[upper_
     }
   }
 }
+
+TEMPLATE_TEST_CASE("U can end exactly at a boundary vertex that its last face touches only at a corner",
+                   "[upper_bound]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // On the generated 200-face grid (10 × 10 over the unit square), S: y = 0.2 and δ = 0.1 put U on the grid row
+  // y = 0.3, ending at the boundary vertices (0, 0.3) and (1, 0.3). U's last face there
+  // touches the boundary x = 1 only at that vertex, so no boundary edge of its own holds the
+  // end: the completion walk would start on the vertex pointing out of the mesh (under the
+  // double kernel it once failed with "no exit from face").
+  for (int side : {+1, -1}) {
+    INFO("side " << side);
+    const auto b = bounded<K>(generate("grid", 200), triple("0.5", "0.2", "0"), triple("1", "0", "0"), "0.1", side);
+    REQUIRE(b->bound.polylines.size() == 1);
+    const auto& pts = b->bound.polylines[0];
+    const double y = side > 0 ? 0.3 : 0.1;
+    const double x0 = side > 0 ? 0 : 1;  // U runs along S for side +1, against it for −1
+    CHECK(K::to_double(pts.front().point.xyz.x) == Approx(x0).margin(1e-12));
+    CHECK(K::to_double(pts.back().point.xyz.x) == Approx(1 - x0).margin(1e-12));
+    for (const auto& p : pts) CHECK(K::to_double(p.point.xyz.y) == Approx(y).margin(1e-12));
+    CHECK(b->bound.components.front().front().end_a == PieceEnd::mesh_boundary);
+    CHECK(b->bound.components.back().back().end_b == PieceEnd::mesh_boundary);
+  }
+}

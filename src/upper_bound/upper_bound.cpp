@@ -562,7 +562,36 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const UpperBoundPiece<K>& a, const UpperBoundPiece<K>& b) { return a.key < b.key; });
   result.stats.pieces = static_cast<long>(pieces.size());
-  if (pieces.empty()) {
+  // R reaches the boundary everywhere also when U runs along the boundary (δ is exactly the
+  // distance from S to a straight boundary): every piece lies on a boundary edge of its face.
+  // An end the tracer put on a boundary edge is on it by construction (testing it would be a
+  // deep exact zero); a coincidence the exact kernel cannot prove leaves U to the search.
+  auto along_boundary = [&](const UpperBoundPiece<K>& piece) {
+    const Vec3<K>& n = mesh.normal(piece.face);
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * piece.face + i;
+      if (mesh.twin(h) >= 0) continue;
+      const V e = mesh.edge_vector(h);
+      bool on = true;
+      for (int end = 0; end < 2 && on; ++end) {
+        if ((end == 0 ? piece.end_a : piece.end_b) == PieceEnd::mesh_boundary && (end == 0 ? piece.edge_a : piece.edge_b) == h)
+          continue;
+        const V& x = end == 0 ? piece.a : piece.b;
+        // Measured from the edge's farther end: from a nearby end the offset's direction is
+        // rounding, and the double kernel's relative test would see an angle.
+        const V r0 = x - mesh.point(mesh.source(h)), r1 = x - mesh.point(mesh.target(h));
+        const V& r = r0.approx_norm() >= r1.approx_norm() ? r0 : r1;
+        try {
+          on = K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero;
+        } catch (const UndecidableSign&) {
+          on = false;
+        }
+      }
+      if (on) return true;
+    }
+    return false;
+  };
+  if (pieces.empty() || std::all_of(pieces.begin(), pieces.end(), along_boundary)) {
     result.status = UpperBoundStatus::reaches_boundary_everywhere;
     return result;
   }
@@ -604,6 +633,21 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
       const Vec3<K>& n = mesh.normal(end_piece.face);
       const V e = mesh.edge_vector(h), r = from - mesh.point(mesh.source(h));
       if (K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero) {
+        auto& piece = at_start ? comp.front() : comp.back();
+        (at_start ? piece.end_a : piece.end_b) = PieceEnd::mesh_boundary;
+        (at_start ? piece.edge_a : piece.edge_b) = h;
+        return;
+      }
+    }
+    // Or U can end at a boundary vertex of its face whose boundary edges lie in other faces
+    // (S's perpendicular through that corner): a walk from there would start on the vertex.
+    for (int v : mesh.face(end_piece.face)) {
+      if (!mesh.is_boundary_vertex(v)) continue;
+      const V r = from - mesh.point(v);
+      for (int h = 0; h < 3 * mesh.num_faces(); ++h) {
+        if (mesh.twin(h) >= 0 || mesh.source(h) != v) continue;
+        const double scale = mesh.edge_vector(h).approx_norm();
+        if (K::sign(dot<K>(r, r), scale * scale) != Sign::zero) break;
         auto& piece = at_start ? comp.front() : comp.back();
         (at_start ? piece.end_a : piece.end_b) = PieceEnd::mesh_boundary;
         (at_start ? piece.edge_a : piece.edge_b) = h;
