@@ -370,10 +370,16 @@ int run_tile(const TileArgs& args) {
   options.candidates.directions_per_corner = args.directions;
   bool progress_shown = false;
   const bool progress_tty = isatty(2) != 0;
+  double last_logged = -1;
   options.progress = [&](int done, int estimate) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (elapsed < 1.0) return;  // a progress line only for runs over a second
-    // On a terminal one line rewritten in place; otherwise a line per strip.
+    // On a terminal one line rewritten in place; in a log, the first line and then one every
+    // ten seconds, so a log holds a handful of lines, not one per strip.
+    if (!progress_tty) {
+      if (last_logged >= 0 && elapsed - last_logged < 10.0) return;
+      last_logged = elapsed;
+    }
     std::cerr << (progress_tty ? "\r" : "") << "straightstrip: strip " << done << " of about "
               << std::max(done, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
               << (progress_tty ? "" : "\n") << std::flush;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
-# independent checker (plane under both kernels, cylinder, ship hull, fuselage, the default
-# roof); a mesh on which no valid neighbour exists without severing (the hemisphere, whose
+# independent checker (plane and jittered grid under both kernels, cylinder, ship hull,
+# fuselage, roof); a run over a second prints a progress line; a mesh on which no valid neighbour exists without severing (the hemisphere, whose
 # discrete great arcs through S's poles miss them by about an edge) must fail with exit 1, a
 # message naming the side and the curve, and no tiling file.
 #   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
@@ -21,9 +21,23 @@ tile_check() {  # name mesh kernel args...
 "$bin" gen roof --faces 2000 -o roof.off > /dev/null || exit 1
 "$bin" gen fuselage --faces 1000 -o fuselage.off > /dev/null || exit 1
 "$bin" gen hat --faces 1000 -o hat.off > /dev/null || exit 1
+"$bin" gen jittered_grid --faces 200 -o jittered.off > /dev/null || exit 1
 tile_check grid grid.off double --point 0.5,0.41,0 --width 0.1
 tile_check grid grid.off exact --point 0.5,0.41,0 --width 0.1
 tile_check cylinder cylinder.off double --point 0.8775825619,0.4794255386,0.5 --direction 0,0,1 --width 0.1
+tile_check jittered jittered.off double --width 0.1
+tile_check jittered jittered.off exact --width 0.1
+tile_check fuselage fuselage.off double --width 0.1
+tile_check roof roof.off double --point 2.1,3.05,0 --direction 1,0.1,0 --width 0.3
+tile_check hull hull.off double --width 0.1
+# The 2K hull takes seconds: its log has the progress line (strip k of about n, elapsed).
+grep -Eq "strip [0-9]+ of about [0-9]+, [0-9]+ s elapsed" out.txt || fail "tile hull: no progress line: $(head -3 out.txt)"
+# No valid candidate without severing: exit 1, the side and curve named, no file.
+"$bin" tile hat.off --width 0.1 -o hat.json > out.txt 2> err.txt
+code=$?
+[ $code -eq 1 ] || fail "tile hat: exit $code, expected 1"
+grep -Eq "no valid candidate neighbour on side -?1 of curve [0-9]+ " err.txt || fail "tile hat: message: $(cat err.txt)"
+[ -e hat.json ] && fail "tile hat: wrote hat.json"
 
 [ $failures -eq 0 ] && echo "all tile checks passed"
 exit $failures
