@@ -20,4 +20,16 @@ python3 paper_figures/render.py "$out/roof4k.off" "$out/roof_walk.json" -o "$out
 run $bin gen hat --faces 4000 -o "$out/hat4k.off"
 run $bin walk "$out/hat4k.off" --point 0.3,0.2,0.93 --direction 1,-0.5,0 -o "$out/hat_walk.json"
 python3 paper_figures/render.py "$out/hat4k.off" "$out/hat_walk.json" -o "$out/hat_source_geodesic.svg"
+
+# Straight strip tilings (thesis Figs. 1.1, 5.1, 5.5-5.6): the curves on the mesh, and each
+# tiling's width profiles over δ-wide rectangles (`tile` writes them beside the JSON).
+run $bin gen roof --faces 5000 --undulation 0.1 -o "$out/roof5k.off"
+run $bin tile "$out/roof5k.off" --width 0.1 -o "$out/roof_tiling.json"
+python3 paper_figures/render.py "$out/roof5k.off" "$out/roof_tiling.json" -o "$out/roof_tiling_curves.svg"
+run $bin gen hull --faces 2000 -o "$out/hull2k.off"
+run $bin tile "$out/hull2k.off" --width 0.1 -o "$out/hull_tiling.json"
+python3 paper_figures/render.py "$out/hull2k.off" "$out/hull_tiling.json" -o "$out/hull_tiling_curves.svg"
+run $bin gen fuselage --faces 2000 -o "$out/fuselage2k.off"
+run $bin tile "$out/fuselage2k.off" --width 0.1 -o "$out/fuselage_tiling.json"
+python3 paper_figures/render.py "$out/fuselage2k.off" "$out/fuselage_tiling.json" -o "$out/fuselage_tiling_curves.svg"
 echo "wrote $(ls "$out"/*.svg | tr '\n' ' ')"

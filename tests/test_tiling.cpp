@@ -6,12 +6,16 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
+#include "output/width_profile_svg.h"
 #include "tiling/tiling.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 using namespace straightstrip;
 using namespace straightstrip::test;
@@ -134,4 +138,26 @@ TEST_CASE("the two kernels tile the jittered grid identically, every curve on a 
   CHECK(D.material_usage == Approx(1.0).margin(1e-12));
   REQUIRE(X.strips.size() == D.strips.size());
   for (size_t i = 0; i < X.strips.size(); ++i) CHECK(X.strips[i].area == Approx(D.strips[i].area).margin(1e-12));
+}
+
+TEST_CASE("the width-profile picture marks a strip wider than δ, not one a rounding above it", "[tiling][output]") {
+  // A tiling's widths are doubles: 4e-15 above δ is rounding (seen on the 2K hull), 20 %
+  // above is a violation.
+  const double delta = 0.1;
+  std::vector<StripProfile> strips(2);
+  strips[0] = {0, 1, 1.0, 0.9, {{0.0, 0.09}, {0.5, delta * (1 + 4e-15)}, {1.0, 0.09}}};
+  strips[1] = {1, 2, 1.0, 0.9, {{0.0, 0.09}, {0.5, 1.2 * delta}, {1.0, 0.09}}};
+  const auto path = std::filesystem::temp_directory_path() / "straightstrip_profile_test.svg";
+  write_width_profiles_svg(path.string(), strips, delta, "test");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string svg = text.str();
+  std::filesystem::remove(path);
+  const auto row0 = svg.find("strip 0:"), row1 = svg.find("strip 1:");
+  REQUIRE(row0 != std::string::npos);
+  REQUIRE(row1 != std::string::npos);
+  const std::string first = svg.substr(row0, row1 - row0), second = svg.substr(row1);
+  CHECK(first.find("VIOLATION") == std::string::npos);
+  CHECK(second.find("VIOLATION") != std::string::npos);
 }

@@ -7,10 +7,10 @@
 // One row per strip, stacked top to bottom: a light rectangle of length inner_length and
 // height δ (the material piece), and over it the polyline w(s) measured up from the
 // rectangle's bottom edge (w = δ touches the top edge), blue where w ≤ δ and red where
-// w > δ. All rows share one horizontal scale (the longest strip fits the picture); the
-// vertical scale is the same unless rows would be too thin, in which case it is exaggerated
-// uniformly and a caption line says by how much. It is a picture only: nothing here is
-// checked, the checker owns the guarantee.
+// w > δ beyond rounding (kRounding in the .cpp). All rows share one horizontal scale (the
+// longest strip fits the picture); the vertical scale is the same unless rows would be too
+// thin, in which case it is exaggerated uniformly and a caption line says by how much. It
+// is a picture only: nothing here is checked, the checker owns the guarantee.
 #pragma once
 
 #include <array>
