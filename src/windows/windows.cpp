@@ -63,6 +63,7 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
+  std::vector<int> source_vertices;  // the mesh vertices S passes through, sorted
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
   int point_edge = -1;                         // point-source mode: PointSource::on_edge
@@ -128,6 +129,7 @@ struct WindowPropagation<K>::Impl {
   // is S's own, and the vertex's image is the vertex.
   bool own_vertex(const Window<K>& w, int vertex) const {
     if (w.kind != WindowKind::linear || !source || w.segment < 0) return false;
+    if (!std::binary_search(source_vertices.begin(), source_vertices.end(), vertex)) return false;
     std::vector<int> path;  // edges crossed from the strip outwards
     const Window<K>* y = &w;
     while (y->origin == WindowOrigin::through_edge) {
@@ -827,6 +829,9 @@ struct WindowPropagation<K>::Impl {
   void run(const Polyline<K>& S) {
     emitted.assign(mesh.num_vertices(), {});
     source = &S.points;
+    for (const auto& X : S.points)
+      if (X.kind == PointKind::vertex) source_vertices.push_back(X.vertex);
+    std::sort(source_vertices.begin(), source_vertices.end());
     const auto& P = S.points;
     const int n = static_cast<int>(P.size()) - 1;  // segments
     std::vector<int> seg_face(std::max(n, 0), -1);
