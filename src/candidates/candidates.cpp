@@ -949,19 +949,24 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     // vertex (where its continuation jumps), and the best candidate of the cone is the limit
     // at one of those, which the samples only bracket. Halve the spacing round the best
     // direction so far, `refinement_steps` times.
-    const auto top = std::max_element(area.begin(), area.end());
-    if (*top < 0) {
+    // The best sample and each zoom step's move are decided with the tie rule of `best`
+    // (kAreaTie): areas equal but for rounding, as on a plateau of the area, keep the earlier
+    // direction, so that both kernels zoom the same way.
+    size_t top = 0;
+    for (size_t j = 1; j < area.size(); ++j)
+      if (area[j] > area[top] * (1 + kAreaTie) && area[j] >= 0) top = j;
+    if (area[top] < 0) {
       area_carry = nullptr;
       return;
     }
-    double t_best = static_cast<double>(top - area.begin()) / (n + 1), a_best = *top;
+    double t_best = static_cast<double>(top) / (n + 1), a_best = area[top];
     for (int step = 0, spacing = 2; step < options.refinement_steps; ++step, spacing *= 2) {
       const double h = 1.0 / (n + 1) / spacing;
       double t_next = t_best, a_next = a_best;
       for (const double t : {t_best - h, t_best + h}) {
         if (t < 0 || t > 1) continue;
         const double a = at_t(t, "direction " + round_trip_text(t * (n + 1)));
-        if (a > a_next) t_next = t, a_next = a;
+        if (a > a_next * (1 + kAreaTie)) t_next = t, a_next = a;
       }
       t_best = t_next, a_best = a_next;
     }
