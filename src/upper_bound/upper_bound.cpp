@@ -122,8 +122,7 @@ class Tracer {
       tangent_.clear();
       for (int id : wp_.windows_in_face(w.face)) {
         const Window<K>& o = wp_.windows()[static_cast<size_t>(id)];
-        if (o.id != w.id && !o.dominated &&
-            (o.ray_id[1] == w.ray_id[0] || o.ray_id[0] == w.ray_id[1] || fan_of_ancestor(w, o)))
+        if (o.id != w.id && !o.dominated && (o.ray_id[1] == w.ray_id[0] || o.ray_id[0] == w.ray_id[1]))
           tangent_.push_back(o.id);
       }
       stats_.clipped_pairs += static_cast<long>(others.size());
@@ -505,29 +504,6 @@ class Tracer {
   std::vector<int> function_;  // per window: a representative of its function in its face
   std::vector<int> class_;     // per window: its function across faces (find_functions)
   std::vector<int> tangent_;   // the current window's neighbours
-  // Whether vertex window o belongs to the fan that a window A emitted at vertex v, linear
-  // window w descending from A (or from a window with A's function in A's face) across edges
-  // that all end at v. Then v is where A put
-  // it in w's face and o's distance σ + |x − v| has σ = d_w(v); d_w, the distance to a line,
-  // changes by at most |x − v|, so o is nowhere below w and its level curve at most touches
-  // w's (at the foot of v). Testing that would compare equal values computed two ways.
-  bool fan_of_ancestor(const Window<K>& w, const Window<K>& o) const {
-    if (w.kind != WindowKind::linear || o.kind != WindowKind::vertex || o.pseudo_source < 0) return false;
-    const auto& ws = wp_.windows();
-    const Window<K>* fan = &o;
-    while (fan->origin == WindowOrigin::through_edge && fan->parent >= 0) fan = &ws[static_cast<size_t>(fan->parent)];
-    if (fan->origin != WindowOrigin::fan_sector || fan->parent < 0) return false;
-    const int v = o.pseudo_source;
-    for (const Window<K>* y = &w; y->kind == WindowKind::linear;) {
-      // A itself, or a window of A's face with A's distance function (the neighbour that
-      // reached v along their shared ray, whose event was emitted once).
-      if (function_[static_cast<size_t>(y->id)] == function_[static_cast<size_t>(fan->parent)]) return true;
-      if (y->origin != WindowOrigin::through_edge || y->parent < 0) return false;
-      if (mesh_.source(y->halfedge) != v && mesh_.target(y->halfedge) != v) return false;
-      y = &ws[static_cast<size_t>(y->parent)];
-    }
-    return false;
-  }
   bool touches(const Window<K>& o) const {
     for (int n : tangent_)
       if (same_function(wp_.windows()[static_cast<size_t>(n)], o)) return true;
