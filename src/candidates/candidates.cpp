@@ -381,10 +381,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     std::vector<std::array<double, 3>> reference_ends;
   };
   AreaCarry* area_carry = nullptr;
-  auto edge_key = [&](int h) {
-    const int t = mesh.twin(h);
-    return t >= 0 ? std::min(h, t) : h;
-  };
   // The window of butterfly B holding the walked half (from the apex out to a boundary edge)
   // as one of its straight geodesics, or null.
   auto terminal_window = [&](const WindowPropagation<K>& B,
@@ -393,7 +389,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     std::vector<int> crossed;
     for (size_t i = 1; i + 1 < half.size(); ++i) {
       if (half[i]->kind != PointKind::edge) return nullptr;  // through a vertex: not one window's
-      crossed.push_back(edge_key(half[i]->halfedge));
+      crossed.push_back(mesh.edge_key(half[i]->halfedge));
     }
     const SurfacePoint<K>& e = *half.back();
     if (e.kind != PointKind::edge || mesh.twin(e.halfedge) >= 0) return nullptr;
@@ -403,7 +399,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       std::vector<int> path;
       const Window<K>* y = &w;
       for (; y->origin == WindowOrigin::through_edge; y = &B.windows()[static_cast<size_t>(y->parent)])
-        path.push_back(edge_key(y->halfedge));
+        path.push_back(mesh.edge_key(y->halfedge));
       if (y->origin != WindowOrigin::point_sector) continue;
       std::reverse(path.begin(), path.end());
       if (path != crossed) continue;

@@ -24,6 +24,7 @@
 #include "mesh/raw_mesh.h"
 #include "mesh/topology.h"
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -60,6 +61,11 @@ class Mesh {
   int source(int h) const { return topology_.source(h); }
   int target(int h) const { return topology_.target(h); }
   int twin(int h) const { return topology_.twin[h]; }
+  // The undirected edge of halfedge h, named by the smaller of its two halfedges.
+  int edge_key(int h) const {
+    const int t = twin(h);
+    return t >= 0 ? std::min(h, t) : h;
+  }
   static int face_of(int h) { return Topology::face_of(h); }
   static int next(int h) { return Topology::next(h); }
   static int prev(int h) { return Topology::prev(h); }

@@ -550,6 +550,18 @@ SurfacePoint<K> surface_point(const Mesh<K>& mesh, int f, const Vec3<K>& x, int 
   return p;
 }
 
+// Whether x lies on the line of boundary halfedge h (of x's face). Measured from the edge's
+// farther end: from a nearby end the offset's direction is rounding, and the double kernel's
+// relative test would see an angle.
+template <Kernel K>
+bool on_edge_line(const Mesh<K>& mesh, int h, const Vec3<K>& x) {
+  const Vec3<K>& n = mesh.normal(Mesh<K>::face_of(h));
+  const Vec3<K> e = mesh.edge_vector(h);
+  const Vec3<K> r0 = x - mesh.point(mesh.source(h)), r1 = x - mesh.point(mesh.target(h));
+  const Vec3<K>& r = r0.approx_norm() >= r1.approx_norm() ? r0 : r1;
+  return K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero;
+}
+
 }  // namespace
 
 template <Kernel K>
@@ -567,22 +579,15 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
   // An end the tracer put on a boundary edge is on it by construction (testing it would be a
   // deep exact zero); a coincidence the exact kernel cannot prove leaves U to the search.
   auto along_boundary = [&](const UpperBoundPiece<K>& piece) {
-    const Vec3<K>& n = mesh.normal(piece.face);
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * piece.face + i;
       if (mesh.twin(h) >= 0) continue;
-      const V e = mesh.edge_vector(h);
       bool on = true;
       for (int end = 0; end < 2 && on; ++end) {
         if ((end == 0 ? piece.end_a : piece.end_b) == PieceEnd::mesh_boundary && (end == 0 ? piece.edge_a : piece.edge_b) == h)
           continue;
-        const V& x = end == 0 ? piece.a : piece.b;
-        // Measured from the edge's farther end: from a nearby end the offset's direction is
-        // rounding, and the double kernel's relative test would see an angle.
-        const V r0 = x - mesh.point(mesh.source(h)), r1 = x - mesh.point(mesh.target(h));
-        const V& r = r0.approx_norm() >= r1.approx_norm() ? r0 : r1;
         try {
-          on = K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero;
+          on = on_edge_line(mesh, h, end == 0 ? piece.a : piece.b);
         } catch (const UndecidableSign&) {
           on = false;
         }
@@ -630,9 +635,7 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * end_piece.face + i;
       if (mesh.twin(h) >= 0) continue;
-      const Vec3<K>& n = mesh.normal(end_piece.face);
-      const V e = mesh.edge_vector(h), r = from - mesh.point(mesh.source(h));
-      if (K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero) {
+      if (on_edge_line(mesh, h, from)) {
         auto& piece = at_start ? comp.front() : comp.back();
         (at_start ? piece.end_a : piece.end_b) = PieceEnd::mesh_boundary;
         (at_start ? piece.edge_a : piece.edge_b) = h;
@@ -643,16 +646,14 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
     // (S's perpendicular through that corner): a walk from there would start on the vertex.
     for (int v : mesh.face(end_piece.face)) {
       if (!mesh.is_boundary_vertex(v)) continue;
+      const int h = mesh.vertex_halfedge(v);  // a boundary vertex's outgoing boundary halfedge
       const V r = from - mesh.point(v);
-      for (int h = 0; h < 3 * mesh.num_faces(); ++h) {
-        if (mesh.twin(h) >= 0 || mesh.source(h) != v) continue;
-        const double scale = mesh.edge_vector(h).approx_norm();
-        if (K::sign(dot<K>(r, r), scale * scale) != Sign::zero) break;
-        auto& piece = at_start ? comp.front() : comp.back();
-        (at_start ? piece.end_a : piece.end_b) = PieceEnd::mesh_boundary;
-        (at_start ? piece.edge_a : piece.edge_b) = h;
-        return;
-      }
+      const double scale = mesh.edge_vector(h).approx_norm();
+      if (K::sign(dot<K>(r, r), scale * scale) != Sign::zero) continue;
+      auto& piece = at_start ? comp.front() : comp.back();
+      (at_start ? piece.end_a : piece.end_b) = PieceEnd::mesh_boundary;
+      (at_start ? piece.edge_a : piece.edge_b) = h;
+      return;
     }
     const V dir = at_start ? V(end_piece.a - end_piece.b) : V(end_piece.b - end_piece.a);
     const SurfacePoint<K> start = surface_point(mesh, end_piece.face, from, -1);

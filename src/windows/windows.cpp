@@ -133,7 +133,7 @@ struct WindowPropagation<K>::Impl {
     std::vector<int> path;  // edges crossed from the strip outwards
     const Window<K>* y = &w;
     while (y->origin == WindowOrigin::through_edge) {
-      path.push_back(edge_key(y->halfedge));
+      path.push_back(mesh.edge_key(y->halfedge));
       if (y->parent < 0) return false;
       y = &out.windows_[static_cast<size_t>(y->parent)];
     }
@@ -152,15 +152,11 @@ struct WindowPropagation<K>::Impl {
           return true;
         }
         if (X.kind != PointKind::edge) continue;  // the user's point inside a face
-        if (crossed >= path.size() || path[crossed] != edge_key(X.halfedge)) break;
+        if (crossed >= path.size() || path[crossed] != mesh.edge_key(X.halfedge)) break;
         ++crossed;
       }
     }
     return false;
-  }
-  int edge_key(int h) const {
-    const int t = mesh.twin(h);
-    return t >= 0 ? std::min(h, t) : h;
   }
   // The side of S's line a vertex of w's face lies on (g[2]'s sign).
   Sign line_side(const Window<K>& w, int vertex) const {
