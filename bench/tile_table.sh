@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The thesis' Table 5.1 columns (faces, seconds, strips, material usage) for the generated
 # meshes on a face-count ladder: `tile` with δ = 0.1 from the bounding-box centre along x
-# (the default source), then `check` on every tiling written. Optional exact-kernel rows use
+# (the default source), then `check` on every tiling written; severing is on (the hat needs
+# it: the column severed_curves counts the severed curves). Optional exact-kernel rows use
 # sources off the meshes' mirror planes (on a mirror plane every choice has its mirror
 # twin, an exact tie that is real), each beside the double kernel's row for the same source.
 # Results go to bench/results/tile_table-<date>.tsv with the machine, compiler and commit.
@@ -17,8 +18,8 @@ mkdir -p bench/results
 out="bench/results/tile_table-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-bench_header mesh faces kernel status seconds strips usage worst_width_ratio check windows butterfly_windows \
-  areas_carried areas_summed > "$out"
+bench_header mesh faces kernel status seconds strips usage worst_width_ratio check severed_curves windows \
+  butterfly_windows areas_carried areas_summed > "$out"
 run() {  # label faces kernel gen-args -- tile-args
   local label=$1 faces=$2 kernel=$3
   shift 3
@@ -36,7 +37,8 @@ t = json.load(open(sys.argv[1]))
 s = t["stats"]
 worst = re.search(r"worst d/δ = ([0-9.]+)", open(sys.argv[2]).read())
 print("\t".join(str(x) for x in [sys.argv[3], t["mesh"]["faces"], sys.argv[4], "tiled", "%.2f" % s["seconds"],
-      len(t["strips"]), "%.4f" % t["material_usage"], worst.group(1) if worst else "", sys.argv[5], s["windows"],
+      len(t["strips"]), "%.4f" % t["material_usage"], worst.group(1) if worst else "", sys.argv[5],
+      s.get("severed_curves", ""), s["windows"],
       s.get("butterfly_windows", ""), s.get("areas_carried", ""), s.get("areas_summed", "")]))
 PY
   else
@@ -59,6 +61,7 @@ for faces in 1000 2000 5000; do
     run "roof (domes 0.1), S off-axis" "$faces" $kernel roof --undulation 0.1 -- --point 1.7,2.23,0 --direction 1,0.05,0
     run "ship hull, S off-axis" "$faces" $kernel hull -- --point 1.7,0.23,-0.3 --direction 1,0.05,0
     run "fuselage, S off-axis" "$faces" $kernel fuselage -- --point 1.7,0.13,0.05 --direction 1,0.05,0.02
+    run "hat" "$faces" $kernel hat
   done
 done
 echo "wrote $out" >&2

@@ -140,6 +140,73 @@ TEST_CASE("the two kernels tile the jittered grid identically, every curve on a 
   for (size_t i = 0; i < X.strips.size(); ++i) CHECK(X.strips[i].area == Approx(D.strips[i].area).margin(1e-12));
 }
 
+TEST_CASE("a hemisphere oriented as in thesis Fig. 2.2 is tiled by severed great arcs through S's poles", "[tiling][severing]") {
+  // The generated hat (2K faces): the unit hemisphere z ≥ 0 bounded by the great circle z = 0.
+  // S from near the top along x (the default point, the bounding box's centre, snapped into a
+  // face: from the pole vertex itself S would run through a vertex on every ring) runs from
+  // about the rim point (−1, 0, 0) to about (1, 0, 0). On the sphere the
+  // only non-crossing great arcs are those through those two poles (thesis 2.4, Fig. 2.2), and
+  // on the mesh the discrete arcs miss the poles by about an edge, so no neighbour spans the
+  // hemisphere: every one is severed on its parent near a pole (thesis 3.5).
+  using K = DoubleKernel;
+  const RawMesh raw = generate("hat", 2000);
+  const auto mesh = make_mesh<K>(raw);
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple(0, 0, 0.5), triple(1, 0, 0), log);
+  TilingOptions no_severing;
+  no_severing.severing = false;
+  CHECK_THROWS_AS(tile(mesh, S, 0.1, log, no_severing), TilingError);
+  const Tiling<K> T = tile(mesh, S, 0.1, log);
+  // The edge length h bounds how far a polyhedral geodesic strays from the sphere's great
+  // circle over a half turn (the faces' chords lie inside the sphere by r(1 − cos(h/2)), and
+  // the arcs' directions wander by the vertices' angle deficits, about h² each): measured
+  // 0.06 at 2K faces (0.14 at 1K, where h is 0.12), below h = 0.08.
+  double h = 0;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i)
+      h = std::max(h, (mesh.point(mesh.face(f)[(i + 1) % 3]) - mesh.point(mesh.face(f)[i])).approx_norm());
+  REQUIRE(T.curves.size() > 20);  // π / δ ≈ 31 arcs at the top
+  long severed = 0;
+  std::vector<std::pair<double, int>> tilt;  // the great circle's angle about the x-axis, by side
+  for (const auto& c : T.curves) {
+    INFO("curve " << c.id << " (" << c.origin << ")");
+    if (!c.curve.joints.empty()) ++severed;
+    // Its own points: those not on its parent (a severed chain shares its parent's ends).
+    std::vector<std::array<double, 3>> own;
+    const auto* parent = c.parent >= 0 ? &T.curves[static_cast<size_t>(c.parent)].curve : nullptr;
+    for (const auto& p : c.curve.points) {
+      bool shared = false;
+      if (parent)
+        for (const auto& q : parent->points) shared = shared || (p.xyz - q.xyz).approx_norm() < 1e-12;
+      if (!shared) own.push_back(p.xyz.to_double());
+    }
+    REQUIRE(own.size() >= 2);
+    // The great circle through the poles nearest the curve: the plane through the x-axis at
+    // the mean angle of its points near the top, where the angle is well conditioned.
+    double sum = 0;
+    int n = 0;
+    for (const auto& p : own)
+      if (std::abs(p[0]) < 0.5) sum += std::atan2(p[2], p[1]), ++n;
+    REQUIRE(n > 0);
+    const double a = sum / n;
+    double worst = 0;
+    for (const auto& p : own) worst = std::max(worst, std::abs(-p[1] * std::sin(a) + p[2] * std::cos(a)));
+    CHECK(worst < h);
+    tilt.emplace_back(a, c.side);
+  }
+  CHECK(severed > static_cast<long>(T.curves.size()) / 2);
+  // Non-crossing: the arcs' angles atan2(z, y) about the x-axis lie on their side of S's
+  // (about π/2): side +1, on S's left seen from above (towards +y), below it; side −1 above.
+  const double a0 = tilt[0].first;
+  for (size_t i = 1; i < tilt.size(); ++i) {
+    INFO("curve " << i);
+    CHECK((tilt[i].first - a0) * -tilt[i].second > 0);
+  }
+  double area = 0;
+  for (const auto& s : T.strips) area += s.area;
+  CHECK(area == Approx(mesh.area()).epsilon(1e-6));
+}
+
 TEST_CASE("the width-profile picture marks a strip wider than δ, not one a rounding above it", "[tiling][output]") {
   // A tiling's widths are doubles: 4e-15 above δ is rounding (seen on the 2K hull), 20 %
   // above is a violation.

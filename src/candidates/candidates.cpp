@@ -18,6 +18,16 @@ Sign orient(const Mesh<K>& mesh, int f, const Vec3<K>& a, const Vec3<K>& b, cons
   return K::sign(orientation_value<K>(a, b, c, n), (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm());
 }
 
+// Whether segments pq and rs of face f cross at a point inside both (exact orientations).
+template <Kernel K>
+bool cross_properly(const Mesh<K>& mesh, int f, const Vec3<K>& p, const Vec3<K>& q, const Vec3<K>& r,
+                    const Vec3<K>& s) {
+  const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
+  if (o1 == Sign::zero || o2 == Sign::zero || o1 == o2) return false;
+  const Sign o3 = orient(mesh, f, r, s, p), o4 = orient(mesh, f, r, s, q);
+  return o3 != Sign::zero && o4 != Sign::zero && o3 != o4;
+}
+
 // Segment i of a polyline and the faces holding it.
 template <Kernel K>
 std::map<int, std::vector<int>> segments_by_face(const Mesh<K>& mesh, const Polyline<K>& p) {
@@ -105,15 +115,71 @@ bool polylines_cross_indexed(const Mesh<K>& mesh, const Polyline<K>& a, const Po
         if (meet(static_cast<long>(i), j)) continue;
         const Vec3<K>& r = b.points[static_cast<size_t>(j)].xyz;
         const Vec3<K>& s = b.points[static_cast<size_t>(j) + 1].xyz;
-        const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
-        if (o1 == Sign::zero || o2 == Sign::zero || o1 == o2) continue;
-        const Sign o3 = orient(mesh, f, r, s, p), o4 = orient(mesh, f, r, s, q);
-        if (o3 == Sign::zero || o4 == Sign::zero || o3 == o4) continue;
-        return true;
+        if (cross_properly(mesh, f, p, q, r, s)) return true;
       }
     }
   }
   return false;
+}
+
+// The point x of face f as a face point (barycentric coordinates from exact orientations).
+template <Kernel K>
+SurfacePoint<K> face_point(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
+  SurfacePoint<K> p;
+  p.kind = PointKind::face;
+  p.face = f;
+  p.xyz = x;
+  const auto& tri = mesh.face(f);
+  const typename K::FT inv = typename K::FT(1) / K::from_rational(mesh.normal_norm2(f));
+  for (int q = 0; q < 3; ++q)
+    p.bary[static_cast<size_t>(q)] =
+        orientation_value<K>(mesh.point(tri[(q + 1) % 3]), mesh.point(tri[(q + 2) % 3]), x, mesh.normal(f)) * inv;
+  return p;
+}
+
+// Severing (thesis 3.5): where candidate c first crosses S properly, going out from its point
+// `from` towards its end (step +1) or its start (step −1): c's segment, S's segment and the
+// crossing point, inside their common face.
+template <Kernel K>
+struct SourceCrossing {
+  size_t segment = 0;
+  long s_segment = -1;
+  SurfacePoint<K> point;
+};
+
+template <Kernel K>
+std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, const Polyline<K>& c, size_t from,
+                                                       int step, const Polyline<K>& S,
+                                                       const std::map<int, std::vector<int>>& by_face) {
+  using FT = typename K::FT;
+  const long n = static_cast<long>(c.points.size());
+  for (long i = step > 0 ? static_cast<long>(from) : static_cast<long>(from) - 1; i >= 0 && i + 1 < n; i += step) {
+    const Vec3<K>& p = c.points[static_cast<size_t>(i)].xyz;
+    const Vec3<K>& q = c.points[static_cast<size_t>(i) + 1].xyz;
+    std::optional<SourceCrossing<K>> first;
+    FT first_t{0};
+    for (int f : common_faces(mesh, c.points[static_cast<size_t>(i)], c.points[static_cast<size_t>(i) + 1])) {
+      const auto it = by_face.find(f);
+      if (it == by_face.end()) continue;
+      const Vec3<K>& nf = mesh.normal(f);
+      for (int j : it->second) {
+        const Vec3<K>& r = S.points[static_cast<size_t>(j)].xyz;
+        const Vec3<K>& s = S.points[static_cast<size_t>(j) + 1].xyz;
+        if (!cross_properly(mesh, f, p, q, r, s)) continue;
+        const FT v3 = orientation_value<K>(r, s, p, nf), v4 = orientation_value<K>(r, s, q, nf);
+        const FT t = v3 / (v3 - v4);  // along c's segment from p
+        // The first crossing going out: the smallest t walking p → q, the largest walking back.
+        if (first) {
+          const Sign later = K::sign(t - first_t, 1.0);
+          if ((step > 0 && later != Sign::negative) || (step < 0 && later != Sign::positive)) continue;
+        }
+        first = SourceCrossing<K>{static_cast<size_t>(i), j, face_point(mesh, f, p + t * (q - p))};
+        first_t = t;
+      }
+    }
+    if (first) return first;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -238,8 +304,26 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     ue0 = loop_position(U.polylines.front().front().point);
     ue1 = loop_position(U.polylines.back().back().point);
   }
-  auto spans = [&](const Polyline<K>& c) {
+  // A severed candidate's end on S (`on_source`) is not on the boundary: only its other end
+  // is placed, beyond U's end on its own side.
+  auto spans = [&](const Polyline<K>& c, const std::array<long, 2>& on_source) {
     if (!s0 || !s1 || !ue0 || !ue1) return true;  // not decidable here: the checker decides
+    if (on_source[0] >= 0 || on_source[1] >= 0) {
+      const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
+      const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
+      const double span = forward(from, to) + 1e-9;
+      const bool u_order = forward(from, *ue0) < forward(from, *ue1);
+      for (int e = 0; e < 2; ++e) {
+        if (on_source[static_cast<size_t>(e)] >= 0) continue;
+        const auto n = loop_position(e == 0 ? c.points.front() : c.points.back());
+        if (!n || forward(from, *n) > span) return false;
+        const double at = forward(from, *n), u = forward(from, e == 0 ? *ue0 : *ue1);
+        // Beyond U's end: towards S's end on that side (U's first end comes first from `from`).
+        const bool towards_from = (e == 0) == u_order;
+        if (towards_from ? at > u + 1e-9 : at < u - 1e-9) return false;
+      }
+      return true;
+    }
     const auto n0 = loop_position(c.points.front()), n1 = loop_position(c.points.back());
     if (!n0 || !n1) return false;
     const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
@@ -476,7 +560,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     long s_index = -1;                       // on S, or −1
   };
   auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index,
-                            const SharedEnd& end = {}) {
+                            SharedEnd end = {}) {
     // Under the double kernel, a curve grazing a vertex closer than its tolerance has edge
     // points that round to one location (the checker reports them as repeated points): such
     // a curve is a vertex passage the double kernel cannot decide, and is not taken. (The
@@ -489,21 +573,56 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           return -1.0;
         }
     }
-    if (!spans(c.curve)) {
+    std::vector<std::array<long, 2>> on_s;  // (index in the candidate, a point of S's segment there)
+    if (end.s_index >= 0) on_s.push_back({static_cast<long>(end.index), end.s_index});
+    if (options.sever) {
+      if (touch >= c.curve.points.size()) return -1.0;
+      const auto ahead = first_source_crossing(mesh, c.curve, touch, +1, S, s_by_face);
+      const auto behind = first_source_crossing(mesh, c.curve, touch, -1, S, s_by_face);
+      if (!ahead && !behind) return -1.0;  // not severed: the search without severing saw it
+      ++stats.cut_at_source;
+      const size_t lo = behind ? behind->segment + 1 : 0;
+      const size_t hi = ahead ? ahead->segment : c.curve.points.size() - 1;  // kept: lo..hi
+      Polyline<K> kept;
+      if (behind) kept.points.push_back(behind->point);
+      for (size_t i = lo; i <= hi; ++i) kept.points.push_back(c.curve.points[i]);
+      if (ahead) kept.points.push_back(ahead->point);
+      const size_t shift = behind ? 1 : 0;
+      touch = touch - lo + shift;
+      on_s.clear();
+      if (end.index != static_cast<size_t>(-1)) {
+        if (end.index < lo || end.index > hi) {
+          end = SharedEnd{};
+        } else {
+          end.index = end.index - lo + shift;
+          if (end.s_index >= 0) on_s.push_back({static_cast<long>(end.index), end.s_index});
+        }
+      }
+      if (behind) {
+        c.on_source[0] = behind->s_segment;
+        on_s.push_back({0, behind->s_segment});
+      }
+      if (ahead) {
+        c.on_source[1] = ahead->s_segment;
+        on_s.push_back({static_cast<long>(kept.points.size()) - 1, ahead->s_segment});
+      }
+      c.curve = std::move(kept);
+    }
+    if (!spans(c.curve, c.on_source)) {
       ++stats.not_spanning;
       return -1.0;
     }
+    const size_t last = c.curve.points.size() - 1;
     for (size_t i = 0; i < c.curve.points.size(); ++i)
-      if (i != touch && i != end.index && !in_region(c.curve.points[i])) {
+      if (i != touch && i != end.index && !(i == 0 && c.on_source[0] >= 0) && !(i == last && c.on_source[1] >= 0) &&
+          !in_region(c.curve.points[i])) {
         ++stats.outside_region;
         double worst = 0;  // a diagnostic for the failure message: how near the best miss came
         for (size_t j = 0; j < c.curve.points.size(); ++j) worst = std::max(worst, excess(c.curve.points[j]));
         if (stats.least_excess < 0 || worst < stats.least_excess) stats.least_excess = worst;
         return -1.0;
       }
-    if (polylines_cross_indexed(mesh, c.curve, S, s_by_face, false,
-                        end.s_index >= 0 ? std::vector<std::array<long, 2>>{{static_cast<long>(end.index), end.s_index}}
-                                         : std::vector<std::array<long, 2>>{})) {
+    if (polylines_cross_indexed(mesh, c.curve, S, s_by_face, false, on_s)) {
       ++stats.crossing_source;
       return -1.0;
     }
@@ -523,7 +642,21 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
     }
     ++stats.valid;
-    c.area = measure_area(c, touch);
+    if (c.on_source[0] >= 0 || c.on_source[1] >= 0) {
+      // Between the severed piece and the part of S it cuts off: S from the segment holding
+      // the piece's end nearer S's start to the one holding its end nearer S's end (the piece
+      // runs along U: with S for side +1, against it for side −1).
+      const long first_end = side > 0 ? c.on_source[0] : c.on_source[1];
+      const long last_end = side > 0 ? c.on_source[1] : c.on_source[0];
+      Polyline<K> cut_off;
+      const size_t from = first_end >= 0 ? static_cast<size_t>(first_end) : 0;
+      const size_t to = last_end >= 0 ? static_cast<size_t>(last_end) + 1 : S.points.size() - 1;
+      cut_off.points.assign(S.points.begin() + static_cast<long>(from), S.points.begin() + static_cast<long>(to) + 1);
+      ++stats.areas_summed;
+      c.area = area_between(mesh, cut_off, c.curve, side);
+    } else {
+      c.area = measure_area(c, touch);
+    }
     const double area = c.area;
     if (!best || c.area > best->area * (1 + kAreaTie)) best = std::move(c);
     return area;

@@ -22,6 +22,11 @@
 // earlier candidate in the search order (apexes: corners in U's order, then U's ends, then
 // S's ends; for each, bitangents, then its samples; straight runs of U last).
 //
+// Severing (thesis 3.5), when asked for: a candidate crossing S is cut at its first crossing
+// with S on each side of where it touches U; the piece kept must still touch U, lie in R,
+// cross neither U nor itself, and end on S or on the boundary beyond U's end on that side.
+// Its area (between it and the part of S it cuts off) is summed face by face.
+//
 // Open (issue 5): areas carried for the bitangents too and across adjacent windows and
 // butterflies (each window's first candidate is still summed), and the butterfly's
 // quasi-geodesics through any number of vertices.
@@ -52,6 +57,10 @@ struct CandidateOptions {
   int refinement_steps = 12;
   // Also sum every carried area face by face and record the difference (tests).
   bool verify_carried_areas = false;
+  // Severing (thesis 3.5; ALGORITHM.md §5): also admit geodesic segments with one or both
+  // ends on S. A candidate that crosses S is cut where it first crosses S on each side of its
+  // touching point; the tiling asks for these only when a search without them found nothing.
+  bool sever = false;
 };
 
 struct CandidateStats {
@@ -62,6 +71,7 @@ struct CandidateStats {
   long not_spanning = 0;    // its ends do not bracket U along the boundary
   double least_excess = -1;  // over candidates leaving R: the smallest max (d − δ)/δ, in double (−1: none)
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
+  long cut_at_source = 0;      // severing: candidates cut where they cross S
   long butterfly_windows = 0;  // point-source windows propagated for bitangents
   long areas_summed = 0;        // enclosed areas summed face by face (area_between)
   long areas_carried = 0;       // ... and carried within a butterfly window (thesis Fig. 3.5)
@@ -73,6 +83,10 @@ struct Candidate {
   Polyline<K> curve;   // from boundary to boundary, oriented along U (R on its right)
   double area = 0;     // enclosed between S and this curve, on the side
   std::string origin;  // "corner k, direction j" / "straight piece k"
+  // Severed (CandidateOptions::sever): the segment of S holding the curve's first and last
+  // point, when that end lies on S (a face point where the two cross) instead of on the
+  // mesh boundary; −1 for an end on the boundary.
+  std::array<long, 2> on_source{-1, -1};
 };
 
 // Whether two mesh polylines cross properly inside a common face (exact orientations).

@@ -354,6 +354,7 @@ struct TileArgs {
   std::string output = "tiling.json";
   int directions = 16;
   bool triangulate = false;
+  bool no_severing = false;
 };
 
 template <ss::Kernel K>
@@ -368,6 +369,7 @@ int run_tile(const TileArgs& args) {
   const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
   ss::TilingOptions options;
   options.candidates.directions_per_corner = args.directions;
+  options.severing = !args.no_severing;
   bool progress_shown = false;
   const bool progress_tty = isatty(2) != 0;
   double last_logged = -1;
@@ -430,7 +432,7 @@ int run_tile(const TileArgs& args) {
                           {"point", triple_json(point)},
                           {"direction", triple_json(direction)},
                           {"kernel", std::string(K::name)},
-                          {"severing", false},
+                          {"severing", options.severing},
                           {"snapped_point", ss::point_json(mesh, walk.curve.points[walk.user_index])},
                           {"snap_distance", walk.snap_distance}}},
                         {"curves", curves},
@@ -446,7 +448,8 @@ int run_tile(const TileArgs& args) {
                           {"candidates_valid", tiling.stats.candidates_valid},
                           {"butterfly_windows", tiling.stats.butterfly_windows},
                           {"areas_summed", tiling.stats.areas_summed},
-                          {"areas_carried", tiling.stats.areas_carried}}},
+                          {"areas_carried", tiling.stats.areas_carried},
+                          {"severed_curves", tiling.stats.severed_curves}}},
                         {"degeneracies", degeneracies}};
   add_run_stats<K>(doc["stats"], log, by_kind);
 
@@ -533,6 +536,8 @@ int main(int argc, char** argv) {
   tile->add_option("--directions", ta.directions, "Directions tried per convex corner, between the cone's edges")
       ->capture_default_str();
   tile->add_flag("--triangulate", ta.triangulate, "Split polygons into triangle fans instead of refusing them");
+  tile->add_flag("--no-severing", ta.no_severing,
+                 "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
 
   // bound
   auto* bound = app.add_subcommand("bound", "Windows from the source geodesic and its upper bound U on one side "

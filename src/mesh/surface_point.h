@@ -29,6 +29,10 @@ struct SurfacePoint {
 template <Kernel K>
 struct Polyline {
   std::vector<SurfacePoint<K>> points;
+  // A severed source (thesis 3.5; ALGORITHM.md §5) is a chain of geodesic segments: the
+  // indices of the points where two of them join (face points, where the chain bends).
+  // Empty for a geodesic. Kept in increasing order.
+  std::vector<size_t> joints;
 
   // Euclidean length of the polyline (each segment lies in one face, so this is its length
   // on the mesh), in double.

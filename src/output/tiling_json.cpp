@@ -55,10 +55,22 @@ nlohmann::json point_json(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
 template <Kernel K>
 nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
                           const Polyline<K>& polyline) {
+  // A severed curve's chain is written as its geodesic segments, split at the joints (each
+  // joint ends one segment and starts the next).
+  nlohmann::json segments = nlohmann::json::array();
   nlohmann::json points = nlohmann::json::array();
-  for (const auto& p : polyline.points) points.push_back(point_json(mesh, p));
-  return {{"id", id}, {"parent", parent}, {"side", side},
-          {"segments", nlohmann::json::array({points})}, {"length", polyline.length()}};
+  size_t next_joint = 0;
+  for (size_t i = 0; i < polyline.points.size(); ++i) {
+    points.push_back(point_json(mesh, polyline.points[i]));
+    if (next_joint < polyline.joints.size() && polyline.joints[next_joint] == i) {
+      ++next_joint;
+      segments.push_back(std::move(points));
+      points = nlohmann::json::array();
+      points.push_back(point_json(mesh, polyline.points[i]));
+    }
+  }
+  segments.push_back(std::move(points));
+  return {{"id", id}, {"parent", parent}, {"side", side}, {"segments", segments}, {"length", polyline.length()}};
 }
 
 template <Kernel K>

@@ -3,6 +3,7 @@
 #include "mesh/incidence.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -74,6 +75,29 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
   return out;
 }
 
+// The next source after a severed neighbour N (oriented along S, its ends on S's segments
+// cut[0] and cut[1], −1 for an end on the boundary): S up to N's first end, N, then S on
+// from N's last end. N's ends become joints, and S's own joints on the parts kept stay.
+template <Kernel K>
+Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std::array<long, 2>& cut) {
+  Polyline<K> chain;
+  if (cut[0] >= 0) {
+    chain.points.assign(S.points.begin(), S.points.begin() + cut[0] + 1);
+    for (size_t j : S.joints)
+      if (j <= static_cast<size_t>(cut[0])) chain.joints.push_back(j);
+    chain.joints.push_back(chain.points.size());
+  }
+  chain.points.insert(chain.points.end(), N.points.begin(), N.points.end());
+  if (cut[1] >= 0) {
+    chain.joints.push_back(chain.points.size() - 1);
+    const size_t base = chain.points.size(), from = static_cast<size_t>(cut[1]) + 1;
+    chain.points.insert(chain.points.end(), S.points.begin() + static_cast<long>(from), S.points.end());
+    for (size_t j : S.joints)
+      if (j >= from) chain.joints.push_back(base + (j - from));
+  }
+  return chain;
+}
+
 }  // namespace
 
 template <Kernel K>
@@ -125,8 +149,19 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       }
       T.stats.convex_corners += static_cast<long>(U.convex_corners.size());
       CandidateStats cs;
-      const auto best =
+      auto best =
           at_stage("candidate search", [&] { return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates); });
+      CandidateStats severed;  // the second search, with severing
+      if (!best && options.severing) {
+        CandidateOptions severing = options.candidates;
+        severing.sever = true;
+        best = at_stage("severed candidate search",
+                        [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing); });
+        T.stats.candidates_traced += severed.traced;
+        T.stats.candidates_valid += severed.valid;
+        T.stats.areas_summed += severed.areas_summed;
+        T.stats.butterfly_windows += severed.butterfly_windows;
+      }
       T.stats.candidates_traced += cs.traced;
       T.stats.candidates_valid += cs.valid;
       T.stats.areas_summed += cs.areas_summed;
@@ -142,16 +177,31 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                           ", " + std::to_string(cs.crossing_source) +
                           " cross S, " + std::to_string(cs.crossing_bound) + " cross U, " +
                           std::to_string(cs.crossing_self) + " cross themselves, " + std::to_string(cs.rejected_walk) +
-                          " could not be traced): severing (thesis 3.5) would be needed and is not implemented yet");
+                          " could not be traced)" +
+                          (options.severing
+                               ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
+                                     " traced again, " + std::to_string(severed.cut_at_source) +
+                                     " crossed S inside a face and were cut there, none into a valid piece (a "
+                                     "candidate crossing S at a vertex of S is not cut)"
+                               : std::string(": severing (thesis 3.5) would be needed and is off")));
       }
       TilingCurve<K> next;
       next.id = static_cast<int>(T.curves.size());
       next.parent = cur;
       next.side = side;
       next.curve = best->curve;
-      if (side < 0) std::reverse(next.curve.points.begin(), next.curve.points.end());  // along S
-      next.length = next.curve.length();
+      std::array<long, 2> cut = best->on_source;  // segments of `inner` holding N's ends, along U
+      if (side < 0) {  // along S
+        std::reverse(next.curve.points.begin(), next.curve.points.end());
+        std::swap(cut[0], cut[1]);
+      }
       next.origin = best->origin;
+      if (cut[0] >= 0 || cut[1] >= 0) {
+        next.curve = severed_chain(inner, next.curve, cut);
+        next.origin += ", severed on curve " + std::to_string(cur);
+        ++T.stats.severed_curves;
+      }
+      next.length = next.curve.length();
       strip.outer = next.id;
       strip.area = best->area;
       strip.usage = strip.area / (delta_d * strip.inner_length);

@@ -12,8 +12,17 @@
 // its foot on the inner curve (linear windows; vertex windows' samples are placed at their
 // pseudo-source's foot).
 //
-// Failure: no valid candidate (severing, thesis 3.5, comes later) stops with TilingError
-// naming the side, the curve and U's convex corners.
+// Severing (thesis 3.5; ALGORITHM.md §5), on unless switched off: when no valid candidate
+// exists, the search is repeated admitting geodesic segments with one or both ends on the
+// source. The chosen segment N, with the parts of the source it does not cut off, is the
+// next source: a chain from boundary to boundary (Polyline::joints marks where N meets the
+// source), written as that curve's several segments (FORMAT.md). Its upper bound is the
+// union of its segments' (windows.h: the strips of the segments meeting at a joint overlap).
+// A strip's inner curve is the whole chain, so the parts shared with the previous curve
+// count again in the material used, as a panel laid along them would.
+//
+// Failure: no valid candidate even so stops with TilingError naming the side, the curve and
+// U's convex corners.
 #pragma once
 
 #include "candidates/candidates.h"
@@ -41,7 +50,7 @@ struct TilingCurve {
   int id = 0;
   int parent = -1;  // −1: the initial source
   int side = 0;     // 0 for S, else ±1
-  Polyline<K> curve;  // oriented along S
+  Polyline<K> curve;  // oriented along S; a severed curve is a chain (Polyline::joints)
   double length = 0;
   std::string origin;  // how it was chosen (candidates.h)
 };
@@ -66,6 +75,7 @@ struct TilingStats {
   long areas_summed = 0;   // candidate areas summed face by face
   long areas_carried = 0;  // ... and carried within butterfly windows (thesis Fig. 3.5)
   long butterfly_windows = 0;
+  long severed_curves = 0;
   double seconds = 0;
 };
 
@@ -80,6 +90,7 @@ struct Tiling {
 struct TilingOptions {
   CandidateOptions candidates;
   int max_strips_per_side = 10000;
+  bool severing = true;  // thesis 3.5
   // Called after each strip with (strips so far, an estimate of the total): for a progress line.
   std::function<void(int, int)> progress;
 };

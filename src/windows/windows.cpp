@@ -882,6 +882,22 @@ struct WindowPropagation<K>::Impl {
       const std::int64_t after = perpendicular_ray(j, side > 0 ? j : j - 1);
       emit_fan(v, FT(0), out_first ? r_out : r_in, out_first ? r_in : r_out, -1, vertex_key(j), j, before, after);
     }
+    // Joints of a severed source (thesis 3.5): the chain turns towards the chosen side there
+    // (its segments join at angles convex towards the strip it bounds), so the strips of the
+    // two segments overlap beyond the joint as beyond a spherical vertex of S, with no
+    // pseudo-source: the joint's own disc of radius δ lies inside their union.
+    for (const size_t j : S.joints) {
+      if (j == 0 || static_cast<int>(j) >= n || seg_face[j - 1] < 0 || seg_face[j] < 0) continue;
+      const V d_in = P[j].xyz - P[j - 1].xyz, d_out = P[j + 1].xyz - P[j].xyz;
+      const int f = seg_face[j];
+      const V& nf = mesh.normal(f);
+      const Sign turn = sg(dot<K>(cross<K>(d_in, d_out), nf),
+                           [&] { return d_in.approx_norm() * d_out.approx_norm() * nf.approx_norm(); });
+      if (turn != (side > 0 ? Sign::positive : Sign::negative))
+        throw std::logic_error("window propagation: joint " + std::to_string(j) + " of a severed source (face " +
+                               std::to_string(f) + ") does not turn towards side " + std::to_string(side));
+      note_vertex(vertex_key(static_cast<int>(j)), VertexKind::spherical);
+    }
     drain();
   }
 };

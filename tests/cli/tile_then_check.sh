@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
 # independent checker (plane and jittered grid under both kernels, cylinder, ship hull,
-# fuselage, roof); a run over a second prints a progress line; a mesh on which no valid neighbour exists without severing (the hemisphere, whose
-# discrete great arcs through S's poles miss them by about an edge) must fail with exit 1, a
+# fuselage, roof, and the hemisphere, which needs severing); a run over a second prints a
+# progress line; with severing off, the hemisphere (whose discrete great arcs through S's
+# poles miss them by about an edge, so no neighbour spans it) must fail with exit 1, a
 # message naming the side and the curve, and no tiling file.
 #   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
 . "$(dirname "$0")/common.bash"
@@ -32,11 +33,16 @@ tile_check roof roof.off double --point 2.1,3.05,0 --direction 1,0.1,0 --width 0
 tile_check hull hull.off double --width 0.1
 # The 2K hull takes seconds: its log has the progress line (strip k of about n, elapsed).
 grep -Eq "strip [0-9]+ of about [0-9]+, [0-9]+ s elapsed" out.txt || fail "tile hull: no progress line: $(head -3 out.txt)"
+# The hemisphere tiles with severing: its curves are severed on one another near the poles.
+tile_check hat hat.off double --width 0.1
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["parameters"]["severing"] and d["stats"]["severed_curves"] > 0 and any(len(c["segments"]) > 1 for c in d["curves"]) else 1)' hat-double.json ||
+  fail "tile hat: no severed curve recorded"
 # No valid candidate without severing: exit 1, the side and curve named, no file.
-"$bin" tile hat.off --width 0.1 -o hat.json > out.txt 2> err.txt
+"$bin" tile hat.off --width 0.1 --no-severing -o hat.json > out.txt 2> err.txt
 code=$?
 [ $code -eq 1 ] || fail "tile hat: exit $code, expected 1"
-grep -Eq "no valid candidate neighbour on side -?1 of curve [0-9]+ " err.txt || fail "tile hat: message: $(cat err.txt)"
+grep -Eq "no valid candidate neighbour on side -?1 of curve [0-9]+ .*severing \(thesis 3.5\) would be needed and is off" err.txt ||
+  fail "tile hat: message: $(cat err.txt)"
 [ -e hat.json ] && fail "tile hat: wrote hat.json"
 
 [ $failures -eq 0 ] && echo "all tile checks passed"
