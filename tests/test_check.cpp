@@ -619,6 +619,59 @@ TEST_CASE("check: severed ends on another curve pass only with severing", "[chec
   }
 }
 
+TEST_CASE("check: outward of a severed chain's joint, the bound is the envelope's corner", "[check][severing]") {
+  // A flat 10 × 10 grid of 0.05 cells, δ = 0.1 = 2 cells (coordinates below in cells). S runs
+  // along y = 3.6, curve 5 below it along y = 1.8. Curve 1 is severed on S: S's part up to the joint J = (6, 1.8), then a
+  // segment turning by α (tan(α/2) = 0.2) up to the right edge. Its region within δ ends, above
+  // J, at the corner C = (6 − 2·0.2, 3.6 + 2) where the two segments' lines at distance δ
+  // meet, δ / cos(α/2) = 1.0198 δ from J. Curve 2 touches that corner along the bisector
+  // (slope 0.2), so J is 1.0198 δ from it: over δ, but on the bound. Curves 3 and 4 go on
+  // parallel to curve 2, 0.9 δ apart, the last one within δ of the top edge. (A severed
+  // curve's sides count the whole mesh boundary: J lies 1.8 δ from it, so only curve 2 can
+  // hold it.)
+  const Grid g = flat_grid(10, 10, 50);
+  const double width = 0.1, y0 = 3.6, tan_half = 0.2;
+  const double tan_alpha = 2 * tan_half / (1 - tan_half * tan_half);
+  const double step = 1.8 * std::sqrt(1 + tan_half * tan_half);  // 0.9 δ apart, vertically
+  auto family = [&](double lift) {
+    auto line = [&](double b) {  // y = b + 0.2 x, from x = 0 to the right or the top edge
+      const double x1 = std::min(10.0, (10 - b) / tan_half);
+      return trace(g, 0, b, x1, b + tan_half * x1);
+    };
+    const double b2 = y0 + 2 - tan_half * (6 - 2 * tan_half) + lift;
+    std::vector<CurveSpec> curves = {
+        {0, -1, 0, {trace(g, 0, y0, 10, y0)}},
+        {1, 0, +1, {trace(g, 0, y0, 6, y0), trace(g, 6, y0, 10, y0 + 4 * tan_alpha)}},
+        {2, 1, +1, {line(b2)}},
+        {3, 2, +1, {line(b2 + step)}},
+        {4, 3, +1, {line(b2 + 2 * step)}},
+        {5, 0, -1, {trace(g, 0, 1.8, 10, 1.8)}}};
+    // Areas are not what this test is about: the usage check is not asserted.
+    std::vector<StripSpec> strips = {{0, 5, 0}, {5, -1, 0}, {0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 4, 0}, {4, -1, 0}};
+    return tiling_json(g, width, curves, strips, true);
+  };
+  const CheckReport on_bound = check_tiling(g.mesh, g.topology, family(0));
+  CHECK(on_bound.structure.passed);
+  CHECK(on_bound.crossings.passed);
+  CHECK(on_bound.geodesic.passed);
+  CHECK(on_bound.width.passed);
+  CHECK(on_bound.width_figures.samples_at_joints > 0);
+  // J itself is 1.0198 δ from curve 2; counted against its bound that is δ, to the tolerance.
+  CHECK(on_bound.width_figures.worst_ratio < 1 + on_bound.width_figures.tolerance / width);
+  // Curve 2 lifted by 0.04 cells: J is then 1.039 δ from it, beyond its bound (and curve 2
+  // leaves the region within δ of curve 1 near C, which the inward test reports as well).
+  const CheckReport lifted = check_tiling(g.mesh, g.topology, family(0.04));
+  CHECK_FALSE(lifted.width.passed);
+  bool at_joint = false;
+  for (const std::string& f : lifted.width.failures) {
+    INFO(f);
+    // Curve 1's outward failure lies where the bound is raised: its second segment's start
+    // (J) or its first segment's last 0.4 cells (0.02 in mesh units).
+    at_joint = at_joint || f.find("curve 1 outward") != std::string::npos;
+  }
+  CHECK(at_joint);
+}
+
 TEST_CASE("check: the cone condition at a spherical vertex", "[check]") {
   // A 2 × 2 grid of 0.5 cells whose centre vertex (1, 1) is lifted: Θ < 2π there.
   Grid g;

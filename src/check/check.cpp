@@ -443,7 +443,8 @@ nlohmann::json to_json(const CheckReport& r) {
                                 {"samples", w.samples},
                                 {"trees", w.trees},
                                 {"queries", w.queries},
-                                {"sides_with_whole_boundary", w.sides_with_whole_boundary}};
+                                {"sides_with_whole_boundary", w.sides_with_whole_boundary},
+                                {"samples_at_joints", w.samples_at_joints}};
   const auto& u = r.usage_figures;
   checks["usage"] = check_json(r.usage);
   checks["usage"]["figures"] = {{"mesh_area", u.mesh_area},

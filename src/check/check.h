@@ -104,6 +104,8 @@ struct CheckReport {
     double nudge = 0;            // largest displacement used to move samples into faces
     double tolerance = 0;        // |reported worst d − true sup d| ≤ tolerance, see .cpp
     long samples = 0, trees = 0, queries = 0;
+    long samples_at_joints = 0;  // severed curves: samples held outward to a joint's bound
+                                 // (check_width.cpp), their d/δ reported against it
     long sides_with_whole_boundary = 0;  // sides whose boundary part could not be
                                          // delimited (severed curves): whole boundary used
   } width_figures;
