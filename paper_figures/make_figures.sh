@@ -32,4 +32,13 @@ python3 paper_figures/render.py "$out/hull2k.off" "$out/hull_tiling.json" -o "$o
 run $bin gen fuselage --faces 2000 -o "$out/fuselage2k.off"
 run $bin tile "$out/fuselage2k.off" --width 0.1 -o "$out/fuselage_tiling.json"
 python3 paper_figures/render.py "$out/fuselage2k.off" "$out/fuselage_tiling.json" -o "$out/fuselage_tiling_curves.svg"
+# The hemisphere (thesis Fig. 2.2): great arcs through S's poles, severed on one another near
+# the poles (thesis 3.5), seen from above; and the roof with domes 0.2, severed (Fig. 5.1(b)).
+run $bin gen hat --faces 2000 -o "$out/hat2k.off"
+run $bin tile "$out/hat2k.off" --width 0.1 -o "$out/hat_tiling.json"
+python3 paper_figures/render.py "$out/hat2k.off" "$out/hat_tiling.json" -o "$out/hat_tiling_curves.svg" --view top
+run $bin gen roof --faces 2000 --undulation 0.2 -o "$out/roof2k_domes02.off"
+run $bin tile "$out/roof2k_domes02.off" --width 0.1 -o "$out/roof_severed_tiling.json"
+python3 paper_figures/render.py "$out/roof2k_domes02.off" "$out/roof_severed_tiling.json" \
+  -o "$out/roof_severed_tiling_curves.svg"
 echo "wrote $(ls "$out"/*.svg | tr '\n' ' ')"

@@ -619,6 +619,44 @@ TEST_CASE("check: severed ends on another curve pass only with severing", "[chec
   }
 }
 
+TEST_CASE("check: a curve passing a vertex closer than η is not a repeated point; a repeated one is", "[check]") {
+  // On the unit grid (0.1 cells, η = 1e-9 of the diagonal ≈ 1.4e-9) the source runs from
+  // (4.5 + ε, 0) to (5.5 + ε, 10) in cells, ε = 1e-10 cells: it passes vertex (5, 5) at about
+  // 1e-11, crossing its vertical edge, its diagonal and its horizontal edge at three points of
+  // three different edges within η of one another, as an exact curve may. They are three
+  // points; the same edge point written twice is one.
+  FlatCase c;
+  const double eps = 1e-10;
+  c.fam.bottom = {1.5, 3.5, 4.5 + eps, 7.5, 9.5};
+  c.fam.top = {1.5, 3.5, 5.5 + eps, 7.5, 9.5};
+  c.fam.extra = {};
+  std::vector<json> lines;
+  json t = family_tiling(c.g, c.width, c.fam, &lines);
+  long near = 0;  // consecutive points of the source within η of each other
+  for (size_t i = 1; i < lines[2].size(); ++i) {
+    const auto a = lines[2][i - 1]["xyz"].get<std::array<double, 3>>(), b = lines[2][i]["xyz"].get<std::array<double, 3>>();
+    if (std::hypot(a[0] - b[0], a[1] - b[1]) < 1e-9) ++near;
+  }
+  REQUIRE(near == 2);
+  CheckOptions options;
+  options.run_width = false;
+  const CheckReport grazing = check_tiling(c.g.mesh, c.g.topology, t, options);
+  CHECK(grazing.structure.passed);
+  CHECK(grazing.geodesic.passed);
+  // (The crossing check resolves contacts to η in the faces' planes: this curve, 1e-11 from
+  // the vertex, meets it there and is reported touching itself. The structure check decides
+  // by the file's own elements.)
+  // The same edge point twice in a row.
+  json& source = t["curves"][2]["segments"][0];
+  size_t k = 1;
+  while (!source[k].contains("edge")) ++k;
+  source.insert(source.begin() + static_cast<long>(k), source[k]);
+  const CheckReport repeated = check_tiling(c.g.mesh, c.g.topology, t, options);
+  CHECK_FALSE(repeated.structure.passed);
+  REQUIRE(repeated.structure.failures.size() == 1);
+  CHECK(repeated.structure.failures[0].find("repeats the previous point") != std::string::npos);
+}
+
 TEST_CASE("check: outward of a severed chain's joint, the bound is the envelope's corner", "[check][severing]") {
   // A flat 10 × 10 grid of 0.05 cells, δ = 0.1 = 2 cells (coordinates below in cells). S runs
   // along y = 3.6, curve 5 below it along y = 1.8. Curve 1 is severed on S: S's part up to the joint J = (6, 1.8), then a

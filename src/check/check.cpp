@@ -82,6 +82,20 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
       }
     return false;
   };
+  // One location as the crossing check counts them (check_crossings.cpp): the same vertex,
+  // or points of one edge or one face within η. Points on different mesh elements are
+  // different points however near (an exact curve may pass a vertex closer than η, crossing
+  // its edges at distinct parameters that the file resolves).
+  auto same_location = [&](const TPoint& a, const TPoint& b) {
+    if (a.kind != b.kind) return false;
+    switch (a.kind) {
+      case TPoint::Kind::vertex: return a.v == b.v;
+      case TPoint::Kind::edge:
+        return std::minmax(a.a, a.b) == std::minmax(b.a, b.b) && distance(a.pos, b.pos) <= mesh.eta;
+      case TPoint::Kind::face: return a.f == b.f && distance(a.pos, b.pos) <= mesh.eta;
+    }
+    return false;
+  };
   auto boundary_distance = [&](V3 p) {
     double best = std::numeric_limits<double>::infinity();
     for (int h : mesh.loop)
@@ -130,7 +144,7 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
           if (common_faces(pts[i - 1], p).empty())
             log.add(fmt("structure: %s: points %zu (%s) and %zu (%s) share no face", kp.c_str(), i - 1,
                         point_name(pts[i - 1]).c_str(), i, point_name(p).c_str()));
-          else if (distance(pts[i - 1].pos, p.pos) <= mesh.eta)
+          else if (same_location(pts[i - 1], p))
             log.add(fmt("structure: %s: repeats the previous point", where.c_str()));
         }
         const bool end = i == 0 || i + 1 == pts.size();
