@@ -353,6 +353,7 @@ struct TileArgs {
   std::string kernel = "double";
   std::string output = "tiling.json";
   int directions = 16;
+  int max_bends = 1;
   bool triangulate = false;
   bool no_severing = false;
 };
@@ -369,6 +370,7 @@ int run_tile(const TileArgs& args) {
   const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
   ss::TilingOptions options;
   options.candidates.directions_per_corner = args.directions;
+  options.candidates.max_bends = args.max_bends;
   options.severing = !args.no_severing;
   bool progress_shown = false;
   const bool progress_tty = isatty(2) != 0;
@@ -536,6 +538,11 @@ int main(int argc, char** argv) {
   tile->add_option("--directions", ta.directions, "Directions tried per convex corner, between the cone's edges")
       ->capture_default_str();
   tile->add_flag("--triangulate", ta.triangulate, "Split polygons into triangle fans instead of refusing them");
+  tile->add_option("--max-bends", ta.max_bends,
+                   "Vertices a butterfly's quasi-geodesics may bend at on the way to another apex (the "
+                   "windows multiply at each: 2 takes ten times as long as 1 on the 1K hull)")
+      ->check(CLI::Range(0, 3))
+      ->capture_default_str();
   tile->add_flag("--no-severing", ta.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
 

@@ -2,7 +2,7 @@
 # `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
 # independent checker (plane and jittered grid under both kernels, cylinder, ship hull,
 # fuselage, roof, and the hemisphere, which needs severing); a run over a second prints a
-# progress line; with severing off, the hemisphere (whose discrete great arcs through S's
+# progress line; quasi-geodesics bending at more vertices never shrink the first strip; with severing off, the hemisphere (whose discrete great arcs through S's
 # poles miss them by about an edge, so no neighbour spans it) must fail with exit 1, a
 # message naming the side and the curve, and no tiling file.
 #   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
@@ -33,6 +33,13 @@ tile_check roof roof.off double --point 2.1,3.05,0 --direction 1,0.1,0 --width 0
 tile_check hull hull.off double --width 0.1
 # The 2K hull takes seconds: its log has the progress line (strip k of about n, elapsed).
 grep -Eq "strip [0-9]+ of about [0-9]+, [0-9]+ s elapsed" out.txt || fail "tile hull: no progress line: $(head -3 out.txt)"
+# Quasi-geodesics bending at more vertices: a superset of the butterfly's candidates, so the
+# first strip's area cannot shrink (the greedy choices after it may differ).
+"$bin" gen roof --faces 1000 --undulation 0.1 -o roof1k.off > /dev/null || exit 1
+tile_check roof-bends0 roof1k.off double --width 0.1 --max-bends 0
+tile_check roof-bends2 roof1k.off double --width 0.1 --max-bends 2
+python3 -c 'import json,sys; a=[json.load(open(f))["strips"][0]["area"] for f in sys.argv[1:]]; sys.exit(0 if a[1] >= a[0] * (1 - 1e-12) else 1)' \
+  roof-bends0-double.json roof-bends2-double.json || fail "tile roof: more bends gave a smaller first strip"
 # The hemisphere tiles with severing: its curves are severed on one another near the poles.
 tile_check hat hat.off double --width 0.1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["parameters"]["severing"] and d["stats"]["severed_curves"] > 0 and any(len(c["segments"]) > 1 for c in d["curves"]) else 1)' hat-double.json ||
