@@ -46,7 +46,7 @@ PY
   fi
   echo "$label $faces $kernel: $(tail -1 "$out" | cut -f4-8)" >&2
 }
-for faces in 1000 2000 5000 20000; do
+for faces in 1000 2000 5000 10000 20000; do
   [ "$faces" -gt "$max_double" ] && continue
   run "roof (domes 0.1)" "$faces" double roof --undulation 0.1
   run "roof (domes 0.03)" "$faces" double roof --undulation 0.03
@@ -64,4 +64,26 @@ for faces in 1000 2000 5000; do
     run "hat" "$faces" $kernel hat
   done
 done
+# The thesis' O(n^1.5) claim (3.4, Fig. 5.7), measured: per mesh, the least-squares exponent
+# b of seconds ∝ faces^b over the double kernel's tiled rungs (three or more), appended to
+# the results as comment lines.
+python3 - "$out" <<'PY' | tee -a "$out" >&2
+import math, sys
+rows = {}
+for line in open(sys.argv[1]):
+    f = line.rstrip("\n").split("\t")
+    if line.startswith("#") or len(f) < 5 or f[3] != "tiled" or f[2] != "double":
+        continue
+    rows.setdefault(f[0], []).append((int(f[1]), float(f[4])))
+for label, pts in rows.items():
+    pts = [(n, t) for n, t in pts if t > 0]
+    if len(pts) < 3:
+        continue
+    xs = [math.log(n) for n, _ in pts]
+    ys = [math.log(t) for _, t in pts]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    print("# fit: %s, double: seconds ~ faces^%.2f over %d..%d faces (%d rungs)"
+          % (label, b, min(n for n, _ in pts), max(n for n, _ in pts), len(pts)))
+PY
 echo "wrote $out" >&2

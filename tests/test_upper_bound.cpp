@@ -99,6 +99,52 @@ TEMPLATE_TEST_CASE("on a plane U is the offset line at exactly δ, ending on the
   }
 }
 
+TEMPLATE_TEST_CASE("a severed chain's U is one curve, with a convex corner where its segments' offset lines meet",
+                   "[upper_bound][severing]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // The unit square (spacing 0.05). A severed source (thesis 3.5): along y = 0.305 from the
+  // left edge to the joint J = (0.535, 0.305) inside a face, then along (4, 3) to the right
+  // edge. It turns left by α with tan(α/2) = 1/3, so on side +1 the two segments' lines at
+  // δ = 0.01 meet at C = J + δ·(−1/3, 1) = (0.535 − 1/300, 0.315), rational and in J's own
+  // face, where the two segments' strips overlap: U runs along y = 0.315 to C, turns there (a
+  // convex corner, R's angle π + α) and runs on parallel to the second segment.
+  const auto mesh = make_mesh<K>(flat_grid(20, 20, "0.05"));
+  DegeneracyLog log;
+  const auto along = trace_source_geodesic(mesh, triple("0.535", "0.305", "0"), triple("1", "0", "0"), log);
+  const auto turned = trace_source_geodesic(mesh, triple("0.535", "0.305", "0"), triple("4", "3", "0"), log);
+  REQUIRE(along.curve.points[along.user_index].kind == PointKind::face);
+  Polyline<K> chain;
+  chain.points.assign(along.curve.points.begin(), along.curve.points.begin() + static_cast<long>(along.user_index) + 1);
+  chain.joints.push_back(chain.points.size() - 1);
+  chain.points.insert(chain.points.end(), turned.curve.points.begin() + static_cast<long>(turned.user_index) + 1,
+                      turned.curve.points.end());
+  const typename K::FT delta = num<K>("0.01");
+  WindowStats stats;
+  const auto W = propagate_from_source(mesh, chain, +1, delta, log, stats);
+  const UpperBound<K> U = trace_upper_bound(mesh, W, chain, +1, delta, log);
+  REQUIRE(U.status == UpperBoundStatus::found);
+  CHECK(U.polylines.size() == 1);
+  CHECK(U.stats.gaps == 0);
+  const typename K::FT cx = num<K>("0.535") - typename K::FT(1) / typename K::FT(300), cy = num<K>("0.315");
+  long at_c = 0;
+  for (const auto& c : U.convex_corners) {
+    if constexpr (K::is_exact) {
+      if (K::sign(c.point.xyz.x - cx, 1.0) == Sign::zero && K::sign(c.point.xyz.y - cy, 1.0) == Sign::zero) ++at_c;
+    } else {
+      if (std::abs(c.point.xyz.x - cx) < 1e-12 && std::abs(c.point.xyz.y - cy) < 1e-12) ++at_c;
+    }
+  }
+  CHECK(at_c == 1);
+  CHECK(U.convex_corners.size() == 1);
+  // Every point of U at distance δ from the chain's lines: before C from y = 0.305, after it
+  // from the line through J along (4, 3) (distance |3(x − 0.535) − 4(y − 0.305)| / 5).
+  for (const auto& p : U.polylines.front()) {
+    const double x = K::to_double(p.point.xyz.x), y = K::to_double(p.point.xyz.y);
+    const double d = x <= K::to_double(cx) ? y - 0.305 : std::abs(3 * (x - 0.535) - 4 * (y - 0.305)) / 5;
+    CHECK(d == Approx(0.01).margin(1e-12));
+  }
+}
+
 TEMPLATE_TEST_CASE("where the boundary runs outward from S's ends, U is completed along the offset line",
                    "[upper_bound]", DoubleKernel, ExactKernel) {
   using K = TestType;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <queue>
 
 namespace straightstrip {
@@ -307,7 +308,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // A severed candidate's end on S (`on_source`) is not on the boundary: only its other end
   // is placed, beyond U's end on its own side.
   auto spans = [&](const Polyline<K>& c, const std::array<long, 2>& on_source) {
-    if (!s0 || !s1 || !ue0 || !ue1) return true;  // not decidable here: the checker decides
+    if (!s0 || !s1) return true;  // not decidable here: the checker decides
+    // U's ends off the boundary: U closes on itself (round a pocket that a severed chain
+    // nearly encloses), so only a piece with both ends on S can bound the next strip.
+    if (!ue0 || !ue1) return on_source[0] >= 0 && on_source[1] >= 0;
     if (on_source[0] >= 0 || on_source[1] >= 0) {
       const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
       const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
@@ -559,6 +563,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     int component = -1, u_index = -1;        // on U, or −1
     long s_index = -1;                       // on S, or −1
   };
+  // The region between S and a valid N lies in R, whose area on one side is δ·length(S) on a
+  // developable surface, plus end caps of at most πδ²/2 each, and differs from that by a
+  // factor 1 + O(κδ) on a curved one. A face-by-face sum above twice that bound has escaped
+  // the region between the curves (the flood fill in double leaks where N runs within
+  // rounding of S, e.g. out of S's end along S): that candidate is refused, not trusted.
+  const double region_area_bound = 2 * (K::to_double(delta) * S.length() + std::numbers::pi * K::to_double(delta) * K::to_double(delta));
   auto validate_curve = [&](Candidate<K> c, size_t touch, int skip_component, int skip_index,
                             SharedEnd end = {}) {
     // Under the double kernel, a curve grazing a vertex closer than its tolerance has edge
@@ -656,6 +666,11 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       c.area = area_between(mesh, cut_off, c.curve, side);
     } else {
       c.area = measure_area(c, touch);
+    }
+    if (!(c.area <= region_area_bound)) {
+      --stats.valid;
+      ++stats.area_escaped;
+      return -1.0;
     }
     const double area = c.area;
     if (!best || c.area > best->area * (1 + kAreaTie)) best = std::move(c);

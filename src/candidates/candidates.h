@@ -72,6 +72,7 @@ struct CandidateStats {
   double least_excess = -1;  // over candidates leaving R: the smallest max (d − δ)/δ, in double (−1: none)
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
   long cut_at_source = 0;      // severing: candidates cut where they cross S
+  long area_escaped = 0;       // refused: the face-by-face area escaped R (see candidates.cpp)
   long butterfly_windows = 0;  // point-source windows propagated for bitangents
   long areas_summed = 0;        // enclosed areas summed face by face (area_between)
   long areas_carried = 0;       // ... and carried within a butterfly window (thesis Fig. 3.5)

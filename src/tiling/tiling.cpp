@@ -10,6 +10,9 @@
 
 namespace straightstrip {
 namespace {
+// Relative: how far the strips' face-by-face areas may add up away from the mesh's area.
+constexpr double kStripAreaTolerance = 1e-6;
+
 std::string short_number(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", x);
@@ -213,6 +216,15 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       if (options.progress) options.progress(static_cast<int>(T.strips.size()), estimate);
     }
   }
+  // The strips partition the mesh: their areas, each summed face by face in double, must add
+  // up to its area (to the sums' rounding, 1e-15 relative per face over some thousands of
+  // faces, far below this). A strip whose region was measured wrongly would have steered the
+  // greedy choice: the tiling is refused rather than written.
+  double area_total = 0;
+  for (const TilingStrip& s : T.strips) area_total += s.area;
+  if (std::abs(area_total - mesh.area()) > kStripAreaTolerance * mesh.area())
+    throw TilingError("the strips' areas sum to " + std::to_string(area_total) + ", not the mesh's area " +
+                      std::to_string(mesh.area()) + ": a strip's region was measured wrongly (a tracing fault)");
   double inner_total = 0;
   for (const TilingStrip& s : T.strips) inner_total += s.inner_length;
   T.material_usage = mesh.area() / (delta_d * inner_total);

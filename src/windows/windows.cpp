@@ -63,6 +63,7 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
+  const std::vector<size_t>* source_joints = nullptr;  // a severed source's joints (Polyline::joints)
   std::vector<int> source_vertices;  // the mesh vertices S passes through, sorted
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
@@ -286,7 +287,10 @@ struct WindowPropagation<K>::Impl {
   // for both segments unless S bends at a non-flat vertex there.
   std::int64_t perpendicular_ray(int j, int segment) {
     const SurfacePoint<K>& X = (*source)[static_cast<size_t>(j)];
-    const bool bends = X.kind == PointKind::vertex && non_flat_interior(X.vertex);
+    // At a non-flat vertex or a joint the perpendiculars of the two segments are two lines.
+    const bool bends = (X.kind == PointKind::vertex && non_flat_interior(X.vertex)) ||
+                       (source_joints && std::binary_search(source_joints->begin(), source_joints->end(),
+                                                            static_cast<size_t>(j)));
     return ray_id({2, j, bends ? segment : -1, 0});
   }
   // A ray from vertex x, beside it on side `lr` (0 left of x, 1 right), given where the
@@ -825,6 +829,7 @@ struct WindowPropagation<K>::Impl {
   void run(const Polyline<K>& S) {
     emitted.assign(mesh.num_vertices(), {});
     source = &S.points;
+    source_joints = &S.joints;
     for (const auto& X : S.points)
       if (X.kind == PointKind::vertex) source_vertices.push_back(X.vertex);
     std::sort(source_vertices.begin(), source_vertices.end());

@@ -44,6 +44,17 @@ python3 -c 'import json,sys; a=[json.load(open(f))["strips"][0]["area"] for f in
 tile_check hat hat.off double --width 0.1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["parameters"]["severing"] and d["stats"]["severed_curves"] > 0 and any(len(c["segments"]) > 1 for c in d["curves"]) else 1)' hat-double.json ||
   fail "tile hat: no severed curve recorded"
+# The taller hat (a half ellipsoid twice as tall): severed chains wrap round it until U closes
+# on itself round a pocket. Whatever tile does there, it never writes a tiling that check
+# rejects: it passes, or it fails with exit 1 and writes nothing.
+"$bin" gen taller_hat --faces 1000 -o taller.off > /dev/null || exit 1
+if "$bin" tile taller.off --width 0.1 -o taller.json > out.txt 2> err.txt; then
+  "$bin" check taller.off taller.json > check.txt 2>&1 || { cat check.txt; fail "check taller hat"; }
+else
+  code=$?
+  [ $code -eq 1 ] || fail "tile taller hat: exit $code, expected 0 or 1"
+  [ -e taller.json ] && fail "tile taller hat: failed but wrote taller.json"
+fi
 # No valid candidate without severing: exit 1, the side and curve named, no file.
 "$bin" tile hat.off --width 0.1 --no-severing -o hat.json > out.txt 2> err.txt
 code=$?
