@@ -15,8 +15,8 @@
 //    shorter than their straight path to x (Window::dominated; this is the pruning of
 //    windows that are provably not shortest that ALGORITHM.md §3 allows for U alone);
 //  - each curve piece is clipped only by the windows of its face that can overlap its own
-//    window (Window::overlap_splits; across segments of S, a spherical vertex of S between
-//    them), never by its neighbours, so no two structurally equal quantities are ever
+//    window (Window::overlap_splits; across segments of S, a spherical vertex of S or a joint
+//    of a severed S between them), never by its neighbours, so no two structurally equal quantities are ever
 //    compared (under the exact kernel such a comparison is an exact-zero test that a deep
 //    expression can make unaffordable).
 // Straight pieces are exact. Arcs are clipped exactly (their end points are exact
