@@ -7,6 +7,7 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
+#include "tiling/tiling.h"
 #include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
@@ -73,7 +74,8 @@ struct SearchCase {
 TEST_CASE("the butterfly search never loses to a brute-force sweep of directions", "[candidates]") {
   // The first neighbour on each side of the default source (the bounding-box centre, along x).
   const std::vector<SearchCase> cases = {
-      {"hull", 1000, {}, 0.1}, {"fuselage", 1000, {}, 0.1}, {"roof", 1000, {{"undulation", 0.1}}, 0.1}};
+      {"hull", 1000, {}, 0.1}, {"fuselage", 1000, {}, 0.1}, {"roof", 1000, {{"undulation", 0.1}}, 0.1},
+      {"hat", 1000, {}, 0.1}};
   for (const SearchCase& sc : cases) {
     const auto mesh = make_mesh<K>(generate(sc.shape, sc.faces, 1, sc.parameters));
     DegeneracyLog log;
@@ -115,6 +117,38 @@ TEST_CASE("the butterfly search never loses to a brute-force sweep of directions
       CHECK(sweep_stats.traced > 1000);
     }
   }
+}
+
+TEST_CASE("with severing too, the butterfly search never loses to a brute-force sweep", "[candidates][severing]") {
+  // The 1K hat from its default source: no neighbour of the first curve on side +1 spans the
+  // hemisphere (its discrete arcs miss S's poles), so the tiling severs there. At that step
+  // the search with severing is compared with the same sweep as above, with severing.
+  const auto mesh = make_mesh<K>(generate("hat", 1000));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple(0, 0, 0.5), triple(1, 0, 0), log);
+  // The first curve on side +1, as the tiling chose it (along S).
+  const Tiling<K> T = tile(mesh, S, 0.1, log);
+  REQUIRE(T.curves.size() > 2);
+  REQUIRE(T.curves[1].side == +1);
+  REQUIRE(T.curves[1].curve.joints.empty());
+  REQUIRE(!T.curves[2].curve.joints.empty());  // the next one is severed
+  const auto b = bound_side(mesh, T.curves[1].curve, +1, 0.1, log);
+  REQUIRE(b);
+  CandidateStats plain_stats, search_stats, sweep_stats;
+  CHECK_FALSE(best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, plain_stats));
+  CandidateOptions severing;
+  severing.sever = true;
+  const auto chosen = best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, search_stats, severing);
+  CandidateOptions sweep = severing;
+  sweep.directions_per_corner = 1000;
+  sweep.refinement_steps = 0;
+  sweep.bitangents = false;
+  sweep.vertices_per_corner = 0;
+  const auto swept = best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, sweep_stats, sweep);
+  REQUIRE(chosen);
+  CHECK((chosen->on_source[0] >= 0 || chosen->on_source[1] >= 0));
+  CHECK(sweep_stats.cut_at_source > 100);
+  if (swept) CHECK(swept->area <= chosen->area * (1 + 1e-9));  // the face-by-face sum's rounding
 }
 
 TEST_CASE("areas carried within butterfly windows equal the face-by-face reference", "[candidates]") {
