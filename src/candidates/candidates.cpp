@@ -1160,16 +1160,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
       const auto& piece = comp[longest];
       if (best_len > 0) {
-        SurfacePoint<K> mid;
-        mid.kind = PointKind::face;
-        mid.face = piece.face;
-        mid.xyz = FT(1) / FT(2) * (piece.a + piece.b);
-        const auto& tri = mesh.face(piece.face);
-        const FT inv = FT(1) / K::from_rational(mesh.normal_norm2(piece.face));
-        for (int q = 0; q < 3; ++q)
-          mid.bary[static_cast<size_t>(q)] =
-              orientation_value<K>(mesh.point(tri[(q + 1) % 3]), mesh.point(tri[(q + 2) % 3]), mid.xyz,
-                                   mesh.normal(piece.face)) * inv;
+        const SurfacePoint<K> mid = face_point(mesh, piece.face, V(FT(1) / FT(2) * (piece.a + piece.b)));
         consider(mid, piece.face, V(piece.b - piece.a), "straight run " + std::to_string(k) + "." + std::to_string(i),
                  -1, -1);
       }
