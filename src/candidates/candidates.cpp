@@ -307,45 +307,50 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   }
   // A severed candidate's end on S (`on_source`) is not on the boundary: only its other end
   // is placed, beyond U's end on its own side.
+  // The boundary arc between S's ends that holds U's ends, from `from`, and U's ends on it
+  // (one frame per search: it depends on S and U only). Positions are loop index + edge
+  // parameter in double: 1e-9 of an edge is rounding, as where a neighbour shares S's end.
+  struct SpanFrame {
+    double from = 0, span = 0, u0 = 0, u1 = 0;  // u0, u1: U's first and last end, from `from`
+    bool u_order = false;                       // U's first end comes first from `from`
+  };
+  std::optional<SpanFrame> frame;
+  if (s0 && s1 && ue0 && ue1) {
+    const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
+    SpanFrame F;
+    F.from = arc_a ? *s0 : *s1;
+    F.span = forward(F.from, arc_a ? *s1 : *s0) + 1e-9;
+    F.u0 = forward(F.from, *ue0);
+    F.u1 = forward(F.from, *ue1);
+    F.u_order = F.u0 < F.u1;
+    frame = F;
+  }
+  // Each end on the boundary lies on that arc, beyond U's end on its side: the boundary
+  // between an end of U and the neighbour's end there lies beyond U, farther than δ from S,
+  // so it must not fall inside the strip. An unsevered neighbour's ends also come in U's
+  // order; a severed one's end on S (`on_source`) is not placed.
   auto spans = [&](const Polyline<K>& c, const std::array<long, 2>& on_source) {
     if (!s0 || !s1) return true;  // not decidable here: the checker decides
     // U's ends off the boundary: U closes on itself (round a pocket that a severed chain
     // nearly encloses), so only a piece with both ends on S can bound the next strip.
-    if (!ue0 || !ue1) return on_source[0] >= 0 && on_source[1] >= 0;
-    if (on_source[0] >= 0 || on_source[1] >= 0) {
-      const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
-      const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
-      const double span = forward(from, to) + 1e-9;
-      const bool u_order = forward(from, *ue0) < forward(from, *ue1);
-      for (int e = 0; e < 2; ++e) {
-        if (on_source[static_cast<size_t>(e)] >= 0) continue;
-        const auto n = loop_position(e == 0 ? c.points.front() : c.points.back());
-        if (!n || forward(from, *n) > span) return false;
-        const double at = forward(from, *n), u = forward(from, e == 0 ? *ue0 : *ue1);
-        // Beyond U's end: towards S's end on that side (U's first end comes first from `from`).
-        const bool towards_from = (e == 0) == u_order;
-        if (towards_from ? at > u + 1e-9 : at < u - 1e-9) return false;
-      }
-      return true;
+    if (!frame) return on_source[0] >= 0 && on_source[1] >= 0;
+    const SpanFrame& F = *frame;
+    std::array<double, 2> at{0, 0};
+    for (int e = 0; e < 2; ++e) {
+      if (on_source[static_cast<size_t>(e)] >= 0) continue;
+      const auto n = loop_position(e == 0 ? c.points.front() : c.points.back());
+      if (!n) return false;
+      at[static_cast<size_t>(e)] = forward(F.from, *n);
+      if (at[static_cast<size_t>(e)] > F.span) return false;
     }
-    const auto n0 = loop_position(c.points.front()), n1 = loop_position(c.points.back());
-    if (!n0 || !n1) return false;
-    const bool arc_a = forward(*s0, *ue0) <= forward(*s0, *s1) && forward(*s0, *ue1) <= forward(*s0, *s1);
-    const double from = arc_a ? *s0 : *s1, to = arc_a ? *s1 : *s0;
-    // (Positions are loop index + edge parameter in double: 1e-9 of an edge is rounding, as
-    // where a neighbour shares S's end.)
-    const double span = forward(from, to) + 1e-9;
-    if (forward(from, *n0) > span || forward(from, *n1) > span) return false;
-    const bool u_order = forward(from, *ue0) < forward(from, *ue1);
-
-    if ((forward(from, *n0) < forward(from, *n1)) != u_order) return false;
-    // And it brackets U: the boundary between an end of U and the neighbour's end on that
-    // side lies beyond U, farther than δ from S, so it must not fall inside the strip.
-    const double first_u = std::min(forward(from, *ue0), forward(from, *ue1));
-    const double last_u = std::max(forward(from, *ue0), forward(from, *ue1));
-    const double first_n = std::min(forward(from, *n0), forward(from, *n1));
-    const double last_n = std::max(forward(from, *n0), forward(from, *n1));
-    return first_n <= first_u + 1e-9 && last_n >= last_u - 1e-9;
+    if (on_source[0] < 0 && on_source[1] < 0 && (at[0] < at[1]) != F.u_order) return false;
+    for (int e = 0; e < 2; ++e) {
+      if (on_source[static_cast<size_t>(e)] >= 0) continue;
+      const double u = e == 0 ? F.u0 : F.u1;
+      const bool towards_from = (e == 0) == F.u_order;  // beyond U's end means towards `from`
+      if (towards_from ? at[static_cast<size_t>(e)] > u + 1e-9 : at[static_cast<size_t>(e)] < u - 1e-9) return false;
+    }
+    return true;
   };
   // Not shown to lie outside R: some window of S holds y within δ, or none holds y at all.
   // (Uncovered points near the boundary lie beyond S's end perpendiculars, where U is

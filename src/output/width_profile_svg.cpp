@@ -23,6 +23,8 @@ constexpr double kGapPx = 14;       // gap below each row
 // below this is that rounding (the tilings here show up to 4e-15), not a violation, and is
 // not drawn as one.
 constexpr double kRounding = 1e-9;
+// Whether a width (or a ratio to δ, with width 1) is beyond δ by more than that rounding.
+bool beyond(double w, double width) { return w > width * (1 + kRounding); }
 constexpr const char* kBlue = "#1f5fbf";
 constexpr const char* kRed = "#d62020";
 
@@ -56,7 +58,7 @@ struct Run {
 std::vector<Run> split_runs(const std::vector<Sample>& samples, double width) {
   std::vector<Run> runs;
   for (const Sample& p : samples) {
-    const bool bad = p[1] > width * (1 + kRounding);
+    const bool bad = beyond(p[1], width);
     if (runs.empty()) {
       runs.push_back({bad, {p}});
     } else if (runs.back().violation == bad) {
@@ -78,7 +80,7 @@ std::string row_label(std::size_t index, const StripProfile& strip, double max_r
   label += ", length " + num(strip.inner_length, "%.4g") + ", usage " + num(strip.usage);
   if (has_samples) {
     label += ", max w/δ " + num(max_ratio, "%.3f");
-    if (max_ratio > 1 + kRounding) label += "  (VIOLATION)";
+    if (beyond(max_ratio, 1)) label += "  (VIOLATION)";
   } else {
     label += strip.outer < 0 ? ", bounded by the mesh boundary (no profile)" : ", no samples";
   }
@@ -156,7 +158,7 @@ void write_width_profiles_svg(const std::string& path, const std::vector<StripPr
 
     y += kLabelPx;
     body << "<text x='" << kMargin << "' y='" << y - 5 << "' font-size='12'"
-         << (has_samples && max_w > width * (1 + kRounding) ? " fill='" + std::string(kRed) + "'" : std::string()) << ">"
+         << (has_samples && beyond(max_w, width) ? " fill='" + std::string(kRed) + "'" : std::string()) << ">"
          << escape(row_label(i, strip, max_w / width, has_samples)) << "</text>\n";
     y += over_px > 0 ? over_px + 6 : 0.0;  // a little air between label and overshoot
     const double top = y, bottom = y + row_px;
@@ -184,7 +186,7 @@ void write_width_profiles_svg(const std::string& path, const std::vector<StripPr
     }
     // Each violating sample also gets a red dot: a small overshoot is thinner than a pixel.
     for (const Sample& p : samples)
-      if (p[1] > width * (1 + kRounding)) {
+      if (beyond(p[1], width)) {
         const std::string xy = px(p);
         const std::size_t comma = xy.find(',');
         body << "<circle cx='" << xy.substr(0, comma) << "' cy='" << xy.substr(comma + 1) << "' r='2.6' fill='"

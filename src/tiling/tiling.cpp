@@ -151,25 +151,25 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         break;
       }
       T.stats.convex_corners += static_cast<long>(U.convex_corners.size());
+      auto tally = [&](const CandidateStats& c) {
+        T.stats.candidates_traced += c.traced;
+        T.stats.candidates_valid += c.valid;
+        T.stats.areas_summed += c.areas_summed;
+        T.stats.areas_carried += c.areas_carried;
+        T.stats.butterfly_windows += c.butterfly_windows;
+      };
       CandidateStats cs;
       auto best =
           at_stage("candidate search", [&] { return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates); });
+      tally(cs);
       CandidateStats severed;  // the second search, with severing
       if (!best && options.severing) {
         CandidateOptions severing = options.candidates;
         severing.sever = true;
         best = at_stage("severed candidate search",
                         [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing); });
-        T.stats.candidates_traced += severed.traced;
-        T.stats.candidates_valid += severed.valid;
-        T.stats.areas_summed += severed.areas_summed;
-        T.stats.butterfly_windows += severed.butterfly_windows;
+        tally(severed);
       }
-      T.stats.candidates_traced += cs.traced;
-      T.stats.candidates_valid += cs.valid;
-      T.stats.areas_summed += cs.areas_summed;
-      T.stats.areas_carried += cs.areas_carried;
-      T.stats.butterfly_windows += cs.butterfly_windows;
       if (!best) {
         throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
                           std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +

@@ -80,11 +80,7 @@ class Tracer {
     const auto& P = S_.points;
     std::vector<int> run(P.size() + 1, 0);
     for (size_t m = 1; m < P.size(); ++m) {
-      const bool bends = m + 1 < P.size() &&
-                         ((P[m].kind == PointKind::vertex && !mesh_.is_boundary_vertex(P[m].vertex) &&
-                           mesh_.kind(P[m].vertex) != VertexKind::flat) ||
-                          std::binary_search(S_.joints.begin(), S_.joints.end(), m));
-      run[m] = run[m - 1] + (bends ? 1 : 0);
+      run[m] = run[m - 1] + (source_bends_at(mesh_, S_, m) ? 1 : 0);
     }
     const auto& keys = wp_.non_flat_keys();
     std::map<std::tuple<int, int, long>, int> ids;

@@ -63,7 +63,7 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
-  const std::vector<size_t>* source_joints = nullptr;  // a severed source's joints (Polyline::joints)
+  const Polyline<K>* source_curve = nullptr;  // S itself (its joints, for source_bends_at)
   std::vector<int> source_vertices;  // the mesh vertices S passes through, sorted
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
@@ -284,13 +284,9 @@ struct WindowPropagation<K>::Impl {
   std::int64_t fresh_ray() { return ray_id({9, static_cast<long>(ray_ids.size()), 0, 0}); }
   bool non_flat_interior(int v) const { return !mesh.is_boundary_vertex(v) && mesh.kind(v) != VertexKind::flat; }
   // The perpendicular to S at its point j, as a boundary of segment `segment`'s strip: one line
-  // for both segments unless S bends at a non-flat vertex there.
+  // for both segments unless S bends there (a non-flat vertex, or a joint of a severed S).
   std::int64_t perpendicular_ray(int j, int segment) {
-    const SurfacePoint<K>& X = (*source)[static_cast<size_t>(j)];
-    // At a non-flat vertex or a joint the perpendiculars of the two segments are two lines.
-    const bool bends = (X.kind == PointKind::vertex && non_flat_interior(X.vertex)) ||
-                       (source_joints && std::binary_search(source_joints->begin(), source_joints->end(),
-                                                            static_cast<size_t>(j)));
+    const bool bends = source_bends_at(mesh, *source_curve, static_cast<size_t>(j));
     return ray_id({2, j, bends ? segment : -1, 0});
   }
   // A ray from vertex x, beside it on side `lr` (0 left of x, 1 right), given where the
@@ -829,7 +825,7 @@ struct WindowPropagation<K>::Impl {
   void run(const Polyline<K>& S) {
     emitted.assign(mesh.num_vertices(), {});
     source = &S.points;
-    source_joints = &S.joints;
+    source_curve = &S;
     for (const auto& X : S.points)
       if (X.kind == PointKind::vertex) source_vertices.push_back(X.vertex);
     std::sort(source_vertices.begin(), source_vertices.end());

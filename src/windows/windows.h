@@ -75,6 +75,7 @@
 #include "mesh/mesh.h"
 #include "mesh/surface_point.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -220,6 +221,18 @@ class WindowPropagation {
   std::vector<std::vector<std::int32_t>> spherical_keys_;
   std::vector<std::vector<std::int32_t>> non_flat_keys_;
 };
+
+// Whether source S turns at its interior point j, so that its two segments there lie on two
+// lines: at a non-flat interior vertex, or at a joint of a severed S (Polyline::joints).
+// Straight runs of S (the stretches between such points) share one source line.
+template <Kernel K>
+bool source_bends_at(const Mesh<K>& mesh, const Polyline<K>& S, size_t j) {
+  if (j == 0 || j + 1 >= S.points.size()) return false;
+  const SurfacePoint<K>& X = S.points[j];
+  if (X.kind == PointKind::vertex && !mesh.is_boundary_vertex(X.vertex) && mesh.kind(X.vertex) != VertexKind::flat)
+    return true;
+  return std::binary_search(S.joints.begin(), S.joints.end(), j);
+}
 
 template <Kernel K>
 WindowPropagation<K> propagate_from_source(const Mesh<K>& mesh, const Polyline<K>& source, int side,
