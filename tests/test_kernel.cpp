@@ -74,6 +74,33 @@ TEST_CASE("a sign the double interval cannot decide is decided by MPFR, not CORE
   CHECK(K::to_double(x) == Approx(expected).epsilon(1e-9));
 }
 
+TEST_CASE("an enclosure MPFR narrowed decides later signs in double, and output is the nearest double",
+          "[kernel]") {
+  // (1, 0) turned by 45° (cos = sin = √2/2) 200 times, a whole number of turns: exactly (1, 0)
+  // again. Each turn widens the double intervals by up to √2 (the wrapping effect), so after
+  // 200 they say nothing, and the first sign needs MPFR.
+  const FT half_r2 = K::sqrt_of_rational(mpq_class(2)) / FT(2);
+  FT x = FT(1), y = FT(0);
+  for (int i = 0; i < 200; ++i) {
+    const FT nx = half_r2 * x - half_r2 * y, ny = half_r2 * x + half_r2 * y;
+    x = nx;
+    y = ny;
+  }
+  const long refined = FT::refined_signs();
+  CHECK(K::sign(x - K::from_rational(mpq_class(1, 2)), 0) == Sign::positive);
+  CHECK(FT::refined_signs() == refined + 1);
+  // x's enclosure is now an ulp or two wide, so a value made from it is decided in double.
+  CHECK(K::sign(FT(3) * x - FT(2), 0) == Sign::positive);
+  CHECK(FT::refined_signs() == refined + 1);
+  // The nearest double, whatever was asked of the node before: exactly 1, and exactly 0 (not
+  // a tiny or negative zero) for y.
+  CHECK(K::to_double(x) == 1.0);
+  CHECK(K::to_double(y) == 0.0);
+  CHECK_FALSE(std::signbit(K::to_double(y)));
+  const FT x45 = half_r2 * x - half_r2 * y;  // one more turn: √2/2, its nearest double std::sqrt(0.5)
+  CHECK(K::to_double(x45) == std::sqrt(0.5));
+}
+
 TEST_CASE("an exact zero behind nested radicals is decided by CORE", "[kernel]") {
   const FT r2 = K::sqrt_of_rational(mpq_class(2));
   const FT r3 = K::sqrt_of_rational(mpq_class(3));

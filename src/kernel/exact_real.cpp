@@ -21,6 +21,7 @@ namespace exact_detail {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr long kFirstBits = 128;   // the first MPFR precision tried
 constexpr long kLastBits = 4096;   // beyond this a straddling interval is left to CORE
+constexpr long kFieldBits = 512;   // past this the multi-quadratic field is tried (step 3½)
 // A value the multi-quadratic field proves non-zero is refined up to this precision (a
 // value smaller than 2^-(this) is not met in meshes; CORE is asked after it).
 constexpr long kLastFieldBits = 1 << 20;
@@ -63,7 +64,9 @@ struct Node {
   Op op;
   std::shared_ptr<const Node> a, b;
   mpq_class q;  // rational: the value; radical: the integer radicand
-  double lo = -kInf, hi = kInf;
+  // The double enclosure: set when the node is made, narrowed whenever MPFR encloses the
+  // node more tightly (mutable for that; both enclose the value, so their intersection does).
+  mutable double lo = -kInf, hi = kInf;
   mutable BigInterval big;
   mutable std::unique_ptr<CORE::Expr> core;
 
@@ -279,10 +282,24 @@ void post_order(const Node& root, Done done, Visit visit) {
   }
 }
 
+// Narrows n's double enclosure to its MPFR one. Why: a double interval carried through a
+// chain of rotations widens geometrically (the wrapping effect), so nodes made from wide
+// children need MPFR for every sign. Once MPFR has enclosed a node, nodes made from it later
+// start from an enclosure an ulp wide, and most of their signs are decided in double.
+void narrow_double_interval(const Node& n) {
+  if (mpfr_nan_p(n.big.lo) || mpfr_nan_p(n.big.hi)) return;
+  n.lo = std::max(n.lo, mpfr_get_d(n.big.lo, MPFR_RNDD));
+  n.hi = std::min(n.hi, mpfr_get_d(n.big.hi, MPFR_RNDU));
+}
+
 // The node's value enclosed at `bits` bits of precision (memoised per node).
 const BigInterval& evaluate(const Node& root, long bits) {
   post_order(
-      root, [bits](const Node& n) { return n.big.bits >= bits; }, [bits](const Node& n) { compute_at(n, bits); });
+      root, [bits](const Node& n) { return n.big.bits >= bits; },
+      [bits](const Node& n) {
+        compute_at(n, bits);
+        narrow_double_interval(n);
+      });
   return root.big;
 }
 
@@ -587,11 +604,17 @@ int ExactReal::sign() const {
   if (node_->lo > 0) return 1;
   if (node_->hi < 0) return -1;
   ++exact_detail::g_refined_signs;
-  for (long bits = exact_detail::kFirstBits; bits <= exact_detail::kLastBits; bits *= 2) {
-    const auto& i = exact_detail::evaluate(*node_, bits);
-    if (mpfr_sgn(i.lo) > 0) return 1;
-    if (mpfr_sgn(i.hi) < 0) return -1;
-  }
+  auto refine = [this](long from, long to) {
+    for (long bits = from; bits <= to; bits *= 2) {
+      const auto& i = exact_detail::evaluate(*node_, bits);
+      if (mpfr_sgn(i.lo) > 0) return 1;
+      if (mpfr_sgn(i.hi) < 0) return -1;
+    }
+    return 0;  // still straddling zero
+  };
+  if (const int s = refine(exact_detail::kFirstBits, exact_detail::kFieldBits)) return s;
+  // Still within 2^-kFieldBits of zero: almost surely zero, which the field decides at the
+  // cost of one expansion where the remaining MPFR steps would cost the most.
   {
     exact_detail::MultiQuadratic field;
     if (const auto num = field.numerator(*node_)) {
@@ -599,12 +622,10 @@ int ExactReal::sign() const {
         ++exact_detail::g_field_zeros;
         return 0;
       }
-      // Proved non-zero: enough precision separates it from zero, so refine until it does.
-      for (long bits = 2 * exact_detail::kLastBits; bits <= exact_detail::kLastFieldBits; bits *= 2) {
-        const auto& i = exact_detail::evaluate(*node_, bits);
-        if (mpfr_sgn(i.lo) > 0) return 1;
-        if (mpfr_sgn(i.hi) < 0) return -1;
-      }
+      // Proved non-zero: enough precision separates it from zero.
+      if (const int s = refine(2 * exact_detail::kFieldBits, exact_detail::kLastFieldBits)) return s;
+    } else if (const int s = refine(2 * exact_detail::kFieldBits, exact_detail::kLastBits)) {
+      return s;
     }
   }
   ++exact_detail::g_core_signs;
@@ -636,19 +657,16 @@ double ExactReal::approx() const {
 
 double ExactReal::to_double() const {
   if (!node_) return nearest(q_);
-  const double lo = node_->lo, hi = node_->hi;
-  // Four ulps wide at most: the midpoint is then within two ulps of the value.
-  if (std::isfinite(lo) && std::isfinite(hi) &&
-      hi <= std::nextafter(std::nextafter(std::nextafter(std::nextafter(lo, hi), hi), hi), hi)) {
-    return 0.5 * (lo + hi);
-  }
+  if (node_->lo == node_->hi) return node_->lo;
+  // The double nearest to the value, whatever this node's history: its double enclosure
+  // narrows as signs are asked of it, and output must not depend on which were.
   for (long bits = exact_detail::kFirstBits;; bits *= 2) {
     const auto& i = exact_detail::evaluate(*node_, bits);
     const double l = mpfr_get_d(i.lo, MPFR_RNDN), h = mpfr_get_d(i.hi, MPFR_RNDN);
-    if (std::isfinite(l) && std::isfinite(h) && (l == h || std::nextafter(l, h) == h)) return l;
-    // Output only: at this precision the enclosure is narrower than anything a double can
-    // tell apart unless the value is astronomically close to zero; its midpoint will do.
-    if (bits >= exact_detail::kLastBits) return 0.5 * (l + h);
+    if (l == h) return l + 0.0;  // + 0.0: a zero is +0, not −0
+    // Output only: an enclosure this narrow that still straddles a rounding boundary means the
+    // value is (within 2^-4096) half-way between two doubles; the lower is as good.
+    if (bits >= exact_detail::kLastBits) return l + 0.0;
   }
 }
 

@@ -4,11 +4,13 @@
 //
 // How a sign is decided, cheapest first:
 //  1. a rational: GMP, exactly;
-//  2. the node's double interval (outward rounded, computed when the node is made);
-//  3. MPFR intervals of the whole DAG at 128, 256, ... 4096 bits;
+//  2. the node's double interval (outward rounded, computed when the node is made, and
+//     narrowed to the MPFR enclosure whenever step 3 encloses the node);
+//  3. MPFR intervals of the whole DAG at 128, 256 and 512 bits;
 //  3½. what those leave is almost surely zero: a DAG without nested square roots is
 //     expanded in the multi-quadratic field of its radicals, where zero is decided in
-//     polynomial time (exact_real.cpp says why that is exact);
+//     polynomial time (exact_real.cpp says why that is exact); other DAGs go on to MPFR at
+//     1024 ... 4096 bits;
 //  4. CORE::Expr, whose root bounds decide exact zeros.
 // Why not CGAL's Lazy_exact_nt<CORE::Expr> alone. Along a walk every value is carried
 // through a chain of rotations; interval arithmetic then widens geometrically (the wrapping
@@ -40,7 +42,7 @@ class ExactReal {
   bool is_rational() const { return node_ == nullptr; }
   const mpq_class& rational() const { return q_; }  // only when is_rational()
   int sign() const;                                 // exact
-  double to_double() const;  // for output: within an ulp or two of the value
+  double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
   ExactReal sqrt() const;    // of a non-negative value
 
