@@ -63,7 +63,9 @@ struct BigInterval {
 struct Node {
   Op op;
   std::shared_ptr<const Node> a, b;
-  mpq_class q;  // rational: the value; radical: the integer radicand
+  // rational: the value; radical: the integer radicand; empty for operations (an mpq_class
+  // allocates when made, and most nodes are operations).
+  std::optional<mpq_class> q;
   // The double enclosure: set when the node is made, narrowed whenever MPFR encloses the
   // node more tightly (mutable for that; both enclose the value, so their intersection does).
   mutable double lo = -kInf, hi = kInf;
@@ -130,9 +132,9 @@ void compute_double_interval(Node& n) {
   const Node* a = n.a.get();
   const Node* b = n.b.get();
   switch (n.op) {
-    case Op::rational: rational_interval(n, n.q); break;
+    case Op::rational: rational_interval(n, *n.q); break;
     case Op::radical: {
-      const double d = n.q.get_d();  // truncated: q ∈ [d, up(d)], or d = ∞ past DBL_MAX
+      const double d = n.q->get_d();  // truncated: q ∈ [d, up(d)], or d = ∞ past DBL_MAX
       if (!std::isfinite(d)) {
         // A radicand beyond DBL_MAX (long exact rationals make them): √q > √DBL_MAX. An
         // interval [DBL_MAX, ∞) here once excluded the value and decided signs wrongly.
@@ -195,12 +197,12 @@ void compute_at(const Node& n, long bits) {
   mpfr_ptr hi = n.big.hi;
   switch (n.op) {
     case Op::rational:
-      mpfr_set_q(lo, n.q.get_mpq_t(), MPFR_RNDD);
-      mpfr_set_q(hi, n.q.get_mpq_t(), MPFR_RNDU);
+      mpfr_set_q(lo, n.q->get_mpq_t(), MPFR_RNDD);
+      mpfr_set_q(hi, n.q->get_mpq_t(), MPFR_RNDU);
       break;
     case Op::radical:
-      mpfr_set_q(lo, n.q.get_mpq_t(), MPFR_RNDD);
-      mpfr_set_q(hi, n.q.get_mpq_t(), MPFR_RNDU);
+      mpfr_set_q(lo, n.q->get_mpq_t(), MPFR_RNDD);
+      mpfr_set_q(hi, n.q->get_mpq_t(), MPFR_RNDU);
       mpfr_sqrt(lo, lo, MPFR_RNDD);
       mpfr_sqrt(hi, hi, MPFR_RNDU);
       break;
@@ -307,8 +309,8 @@ void make_core(const Node& n) {
   {
     CORE::Expr e;
     switch (n.op) {
-      case Op::rational: e = CORE::Expr(CORE::BigRat(n.q.get_mpq_t())); break;
-      case Op::radical: e = CORE::sqrt(CORE::Expr(CORE::BigRat(n.q.get_mpq_t()))); break;
+      case Op::rational: e = CORE::Expr(CORE::BigRat(n.q->get_mpq_t())); break;
+      case Op::radical: e = CORE::sqrt(CORE::Expr(CORE::BigRat(n.q->get_mpq_t()))); break;
       case Op::add: e = *n.a->core + *n.b->core; break;
       case Op::sub: e = *n.a->core - *n.b->core; break;
       case Op::mul: e = *n.a->core * *n.b->core; break;
@@ -331,8 +333,8 @@ double core_precision_estimate(const Node& root) {
     stack.pop_back();
     if (n->op == Op::radical || n->op == Op::sqrt) ++radicals;
     if (n->op == Op::radical || n->op == Op::rational) {
-      const double bits = static_cast<double>(mpz_sizeinbase(n->q.get_num_mpz_t(), 2) +
-                                              mpz_sizeinbase(n->q.get_den_mpz_t(), 2));
+      const double bits = static_cast<double>(mpz_sizeinbase(n->q->get_num_mpz_t(), 2) +
+                                              mpz_sizeinbase(n->q->get_den_mpz_t(), 2));
       leaf_bits += bits;
     }
     if (std::ldexp(leaf_bits, radicals) > kMaxCorePrecisionEstimate) return kInf;
@@ -510,8 +512,8 @@ struct MultiQuadratic {
       stack.pop_back();
       if (n->op == Op::sqrt) return std::nullopt;  // a nested radical: outside this field
       if (n->op == Op::radical) {
-        if (n->q.get_den() != 1 || sgn(n->q) <= 0) return std::nullopt;
-        radicands.push_back(n->q.get_num());
+        if (n->q->get_den() != 1 || sgn(*n->q) <= 0) return std::nullopt;
+        radicands.push_back(n->q->get_num());
       }
       for (const Node* c : {n->a.get(), n->b.get()})
         if (c && seen.insert(c).second) stack.push_back(c);
@@ -524,8 +526,8 @@ struct MultiQuadratic {
           Form f;
           auto child = [&](const std::shared_ptr<const Node>& c) -> const Form& { return forms.at(c.get()); };
           switch (n.op) {
-            case Op::rational: f = Form{constant(n.q), constant(1)}; break;
-            case Op::radical: f = Form{radical(n.q.get_num()), constant(1)}; break;
+            case Op::rational: f = Form{constant(*n.q), constant(1)}; break;
+            case Op::radical: f = Form{radical(n.q->get_num()), constant(1)}; break;
             case Op::neg: {
               const Form& a = child(n.a);
               f = Form{add({}, a.num, -1), a.den};
@@ -582,11 +584,16 @@ std::shared_ptr<const Node> make(Op op, std::shared_ptr<const Node> a, std::shar
 using exact_detail::Node;
 using exact_detail::Op;
 
+const mpq_class& ExactReal::q() const {
+  static const mpq_class zero;
+  return q_ ? *q_ : zero;
+}
+
 std::shared_ptr<const Node> ExactReal::as_node() const {
   if (node_) return node_;
   auto n = std::make_shared<Node>();
   n->op = Op::rational;
-  n->q = q_;
+  n->q = q();
   exact_detail::compute_double_interval(*n);
   return n;
 }
@@ -600,7 +607,7 @@ ExactReal ExactReal::radical(const mpz_class& radicand) {
 }
 
 int ExactReal::sign() const {
-  if (!node_) return sgn(q_);
+  if (!node_) return sgn(q());
   if (node_->lo > 0) return 1;
   if (node_->hi < 0) return -1;
   ++exact_detail::g_refined_signs;
@@ -650,13 +657,13 @@ double ExactReal::nearest(const mpq_class& q) {
 }
 
 double ExactReal::approx() const {
-  if (!node_) return q_.get_d();
+  if (!node_) return q().get_d();
   if (std::isfinite(node_->lo) && std::isfinite(node_->hi)) return 0.5 * (node_->lo + node_->hi);
   return to_double();
 }
 
 double ExactReal::to_double() const {
-  if (!node_) return nearest(q_);
+  if (!node_) return nearest(q());
   if (node_->lo == node_->hi) return node_->lo;
   // The double nearest to the value, whatever this node's history: its double enclosure
   // narrows as signs are asked of it, and output must not depend on which were.
@@ -672,37 +679,37 @@ double ExactReal::to_double() const {
 
 ExactReal ExactReal::sqrt() const {
   if (node_ && node_->hi < 0) throw std::domain_error("square root of a negative number");
-  if (!node_ && sgn(q_) < 0) throw std::domain_error("square root of a negative number");
+  if (!node_ && sgn(q()) < 0) throw std::domain_error("square root of a negative number");
   return ExactReal(exact_detail::make(Op::sqrt, as_node(), nullptr));
 }
 
 ExactReal operator+(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ + b.q_));
-  if (!a.node_ && sgn(a.q_) == 0) return b;
-  if (!b.node_ && sgn(b.q_) == 0) return a;
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() + b.q()));
+  if (!a.node_ && sgn(a.q()) == 0) return b;
+  if (!b.node_ && sgn(b.q()) == 0) return a;
   return ExactReal(exact_detail::make(Op::add, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ - b.q_));
-  if (!b.node_ && sgn(b.q_) == 0) return a;
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() - b.q()));
+  if (!b.node_ && sgn(b.q()) == 0) return a;
   return ExactReal(exact_detail::make(Op::sub, a.as_node(), b.as_node()));
 }
 ExactReal operator*(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ * b.q_));
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() * b.q()));
   // 0 · anything is 0, and keeping it rational keeps later sums rational.
-  if ((!a.node_ && sgn(a.q_) == 0) || (!b.node_ && sgn(b.q_) == 0)) return ExactReal(0);
-  if (!a.node_ && a.q_ == 1) return b;
-  if (!b.node_ && b.q_ == 1) return a;
+  if ((!a.node_ && sgn(a.q()) == 0) || (!b.node_ && sgn(b.q()) == 0)) return ExactReal(0);
+  if (!a.node_ && a.q() == 1) return b;
+  if (!b.node_ && b.q() == 1) return a;
   return ExactReal(exact_detail::make(Op::mul, a.as_node(), b.as_node()));
 }
 ExactReal operator/(const ExactReal& a, const ExactReal& b) {
   if (b.sign() == 0) throw std::domain_error("division by zero");
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q_ / b.q_));
-  if (!a.node_ && sgn(a.q_) == 0) return ExactReal(0);
+  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() / b.q()));
+  if (!a.node_ && sgn(a.q()) == 0) return ExactReal(0);
   return ExactReal(exact_detail::make(Op::div, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a) {
-  if (!a.node_) return ExactReal(mpq_class(-a.q_));
+  if (!a.node_) return ExactReal(mpq_class(-a.q()));
   return ExactReal(exact_detail::make(Op::neg, a.node_, nullptr));
 }
 

@@ -26,6 +26,8 @@
 #include <gmpxx.h>
 
 #include <memory>
+#include <optional>
+#include <utility>
 
 namespace straightstrip {
 
@@ -38,9 +40,10 @@ class ExactReal {
   ExactReal() = default;
   ExactReal(int i) : q_(i) {}  // NOLINT: implicit, like a numeric literal
   explicit ExactReal(const mpq_class& q) : q_(q) {}
+  explicit ExactReal(mpq_class&& q) : q_(std::move(q)) {}
 
   bool is_rational() const { return node_ == nullptr; }
-  const mpq_class& rational() const { return q_; }  // only when is_rational()
+  const mpq_class& rational() const { return q(); }  // only when is_rational()
   int sign() const;                                 // exact
   double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
@@ -69,7 +72,10 @@ class ExactReal {
   explicit ExactReal(std::shared_ptr<const exact_detail::Node> n) : node_(std::move(n)) {}
   std::shared_ptr<const exact_detail::Node> as_node() const;
 
-  mpq_class q_;                                   // the value, when node_ is null
+  // The value when node_ is null, empty meaning 0; empty too when node_ is set (an mpq_class
+  // allocates when made, and most numbers of a long computation are DAG nodes).
+  std::optional<mpq_class> q_;
+  const mpq_class& q() const;
   std::shared_ptr<const exact_detail::Node> node_;
 };
 
