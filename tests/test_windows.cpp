@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <set>
 
 using namespace straightstrip;
 using namespace straightstrip::test;
@@ -282,6 +283,24 @@ TEMPLATE_TEST_CASE("a spherical and a saddle vertex reached by windows each emit
         for (const auto& w : wp.windows())
           if (w.kind == WindowKind::vertex && w.pseudo_source == 0) ++from_apex;
         CHECK(from_apex >= 1);
+        if (kind == VertexKind::saddle) {
+          // Beyond a saddle the pseudo-source's fan fills the gap between the windows passing
+          // it, and a window's ray that starts at the apex is one line with the fan's outer
+          // ray, in every face of the apex's star it crosses: one ray id (else the upper
+          // bound compares that line with itself, an exact tie).
+          std::set<std::int64_t> fan_rays;
+          for (const auto& w : wp.windows())
+            if (w.kind == WindowKind::vertex && w.pseudo_source == 0) fan_rays.insert({w.ray_id[0], w.ray_id[1]});
+          int starting = 0;
+          for (const auto& w : wp.windows())
+            for (int r = 0; r < 2; ++r)
+              if (w.kind == WindowKind::linear && w.ray_start[static_cast<size_t>(r)] == 0) {
+                ++starting;
+                INFO("window " << w.id << " (face " << w.face << "), ray " << r);
+                CHECK(fan_rays.count(w.ray_id[static_cast<size_t>(r)]) == 1);
+              }
+          CHECK(starting >= 2);
+        }
       }
       CHECK(here <= 1);
       at_apex += here;

@@ -230,6 +230,13 @@ class Tracer {
   struct Interval {
     Bound lo, hi;
   };
+  // For error messages: where a bound lies and which line made it (2·ray id, 2·level id + k).
+  static std::string bound_text(const Bound& b) {
+    std::string t = "s≈" + std::to_string(K::approx(b.s)) + " line " + std::to_string(b.line);
+    if (b.line2 >= 0) t += "/" + std::to_string(b.line2);
+    t += " cut " + std::to_string(static_cast<int>(b.cut.end)) + ":" + std::to_string(b.cut.edge);
+    return t;
+  }
 
   void linear_pieces(const Window<K>& w, const std::vector<const Window<K>*>& others,
                      std::vector<UpperBoundPiece<K>>& out) {
@@ -319,7 +326,14 @@ class Tracer {
       if (olo && ohi && compare_bounds(*ohi, *olo, scale_of(ohi->s, olo->s)) != Sign::positive) continue;
       std::vector<Interval> next;
       for (const Interval& k : kept) {
-        auto cmp = [&](const Bound& a, const Bound& b) { return compare_bounds(a, b, scale_of(a.s, b.s)); };
+        auto cmp = [&](const Bound& a, const Bound& b) {
+          try {
+            return compare_bounds(a, b, scale_of(a.s, b.s));
+          } catch (const UndecidableSign& e) {
+            throw UndecidableSign(std::string(e.what()) + " (comparing the bounds " + bound_text(a) + " and " +
+                                  bound_text(b) + ")");
+          }
+        };
         const bool misses = (olo && cmp(*olo, k.hi) != Sign::negative) || (ohi && cmp(*ohi, k.lo) != Sign::positive) ||
                             (olo && ohi && cmp(*ohi, *olo) != Sign::positive);
         if (misses) {

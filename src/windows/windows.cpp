@@ -321,11 +321,19 @@ struct WindowPropagation<K>::Impl {
     c.bends = w.bends;
     // The child's ray 0 starts at the interval's hi end (seen from the twin, parameters run
     // backwards), ray 1 at its lo end.
-    auto id_for = [&](int from, const FT& t, int lr) -> std::int64_t {
-      int x = -1;
-      if (sg(t, [] { return 1.0; }) == Sign::zero) x = mesh.source(e);
-      else if (sg(t - FT(1), [] { return 1.0; }) == Sign::zero) x = mesh.target(e);
+    auto end_vertex = [&](const FT& t) {
+      if (sg(t, [] { return 1.0; }) == Sign::zero) return mesh.source(e);
+      if (sg(t - FT(1), [] { return 1.0; }) == Sign::zero) return mesh.target(e);
+      return -1;
+    };
+    // `ray`: w's ray on the same side as the end (0 at hi, 1 at lo).
+    auto id_for = [&](int from, int x, int lr, int ray) -> std::int64_t {
       if (x >= 0 && non_flat_interior(x)) {
+        // A ray that starts at x (beyond x, crossing the edges of x's star) goes on as one
+        // line, whether the clip names the ray or the edge's end (the same point): with a new
+        // id per face of the star, one geodesic had several, and a window and the fan sector
+        // beside it compared that line with itself (an exact tie).
+        if (w.ray_start[static_cast<size_t>(ray)] == x) return w.ray_id[static_cast<size_t>(ray)];
         // Exactly at a non-flat vertex: the two sides go on as different lines.
         return from == 0 || from == 1 ? vertex_ray(x, 1, w.ray_id[from], lr) : vertex_ray(x, 0, w.id, lr);
       }
@@ -334,8 +342,10 @@ struct WindowPropagation<K>::Impl {
       if (x >= 0) return vertex_ray(x, 0, w.id, 2);
       return fresh_ray();
     };
-    c.ray_id[0] = id_for(piece.hi_from, hi, 1);
-    c.ray_id[1] = id_for(piece.lo_from, lo, 0);
+    const int x_hi = end_vertex(hi), x_lo = end_vertex(lo);
+    c.ray_id[0] = id_for(piece.hi_from, x_hi, 1, 0);
+    c.ray_id[1] = id_for(piece.lo_from, x_lo, 0, 1);
+    c.ray_start = {x_hi, x_lo};
     c.dominated = w.dominated;
     c.parent = w.id;
     c.kind = w.kind;
@@ -552,6 +562,7 @@ struct WindowPropagation<K>::Impl {
       w.source_event = event;
       w.segment = parent >= 0 ? out.windows_[parent].segment : source_vertex_index;
       w.order = child_key(order, rank++);
+      w.ray_start = {c, c};
       w.ray_id[0] = edge_ray;
       w.ray_id[1] = i == 0 ? right_ray : fresh_ray();
       edge_ray = w.ray_id[1];

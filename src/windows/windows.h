@@ -122,6 +122,8 @@ struct Window {
   // Corners of `face` (bit k: face(face)[k]) lying exactly on ray 0 and ray 1, as decided
   // during propagation: two of them mean the ray runs along that edge.
   std::array<std::uint8_t, 2> ray_vertices{0, 0};
+  // The mesh vertex each boundary ray starts at (its base point is exactly that vertex), or −1.
+  std::array<int, 2> ray_start{-1, -1};
   // Point-source mode: the interior vertices its geodesics pass through (bend at) since the
   // point.
   std::int32_t bends = 0;
