@@ -55,7 +55,7 @@ struct Chart {
 template <Kernel K>
 Chart chart_of(const Mesh<K>& mesh, int f) {
   const auto& t = mesh.face(f);
-  const auto a = mesh.point(t[0]).to_double(), b = mesh.point(t[1]).to_double(), c = mesh.point(t[2]).to_double();
+  const auto a = mesh.point_xyz(t[0]), b = mesh.point_xyz(t[1]), c = mesh.point_xyz(t[2]);
   std::array<double, 3> ex{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   const double l = std::sqrt(ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2]);
   for (double& v : ex) v /= l;
@@ -138,20 +138,136 @@ SurfacePoint<K> face_point(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
   return p;
 }
 
-// Severing (thesis 3.5): where candidate c first crosses S properly, going out from its point
-// `from` towards its end (step +1) or its start (step −1): c's segment, S's segment and the
-// crossing point, inside their common face.
+// Severing (thesis 3.5): where candidate c first crosses S, going out from its point `from`
+// towards its end (step +1) or its start (step −1): c's segment (its far end is the cut),
+// S's segment holding the cut (`s_segment`, as Candidate::on_source and the tiling's chain
+// read it), the S point whose segments the cut touches (`s_point`, for the crossing tests),
+// and the crossing point. S crosses c inside a face, or where S runs along an edge that c
+// crosses, or at a vertex of S that c passes through from one side of S to the other.
 template <Kernel K>
 struct SourceCrossing {
   size_t segment = 0;
   long s_segment = -1;
+  long s_point = -1;
   SurfacePoint<K> point;
 };
+
+// Where S passes through vertices and runs along edges (its segments between two points of
+// one edge), for the crossings of severing that are not inside a face.
+struct SourcePassages {
+  std::map<int, long> vertex_point;                  // interior vertex of S -> its index in S
+  std::map<std::pair<int, int>, long> edge_segment;  // edge (lower, higher vertex) -> S's segment
+};
+
+template <Kernel K>
+std::optional<std::pair<int, int>> edge_of(const Mesh<K>& mesh, const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
+  auto ends = [&](const SurfacePoint<K>& x) -> std::pair<int, int> {
+    if (x.kind == PointKind::edge) return std::minmax(mesh.source(x.halfedge), mesh.target(x.halfedge));
+    return {-1, -1};
+  };
+  auto holds = [&](const std::pair<int, int>& e, const SurfacePoint<K>& x) {
+    if (x.kind == PointKind::vertex) return x.vertex == e.first || x.vertex == e.second;
+    return x.kind == PointKind::edge && ends(x) == e;
+  };
+  if (p.kind == PointKind::edge) return holds(ends(p), q) ? std::optional(ends(p)) : std::nullopt;
+  if (q.kind == PointKind::edge) return holds(ends(q), p) ? std::optional(ends(q)) : std::nullopt;
+  // Two vertices: a segment lies in one face, so two of its corners are joined by an edge.
+  if (p.kind == PointKind::vertex && q.kind == PointKind::vertex) return std::minmax(p.vertex, q.vertex);
+  return std::nullopt;
+}
+
+template <Kernel K>
+SourcePassages source_passages(const Mesh<K>& mesh, const Polyline<K>& S) {
+  SourcePassages out;
+  const long n = static_cast<long>(S.points.size());
+  for (long j = 1; j + 1 < n; ++j)
+    if (S.points[static_cast<size_t>(j)].kind == PointKind::vertex) out.vertex_point[S.points[static_cast<size_t>(j)].vertex] = j;
+  for (long j = 0; j + 1 < n; ++j)
+    if (const auto e = edge_of(mesh, S.points[static_cast<size_t>(j)], S.points[static_cast<size_t>(j) + 1])) out.edge_segment[*e] = j;
+  return out;
+}
+
+// Whether a curve through interior vertex v, from neighbour point a to neighbour point b,
+// crosses the curve through v from s0 to s1 (rather than touching it or running along it):
+// a and b lie strictly on opposite sides, the sides being the two arcs of the cyclic order of
+// directions round v between s1 and s0. The order is the star's faces counter-clockwise, and
+// within one face the orientation of two directions; a direction along an edge belongs to the
+// face that edge starts (counter-clockwise).
+template <Kernel K>
+bool crosses_at_vertex(const Mesh<K>& mesh, int v, const SurfacePoint<K>& a, const SurfacePoint<K>& b,
+                       const SurfacePoint<K>& s0, const SurfacePoint<K>& s1) {
+  if (mesh.is_boundary_vertex(v)) return false;
+  std::vector<int> star;  // outgoing halfedges of v, counter-clockwise
+  for (int h = mesh.vertex_halfedge(v);;) {
+    star.push_back(h);
+    h = mesh.topology().ccw_around_source(h);
+    if (h < 0 || h == star.front()) break;
+  }
+  const int n = static_cast<int>(star.size());
+  struct Place {
+    int face_rank = -1;
+    bool on_start_edge = false;  // along the star edge starting face_rank
+    Vec3<K> dir;
+  };
+  auto place = [&](const SurfacePoint<K>& x) {
+    Place P;
+    P.dir = x.xyz - mesh.point(v);
+    int w = -1;
+    if (x.kind == PointKind::vertex) w = x.vertex;
+    if (x.kind == PointKind::edge && (mesh.source(x.halfedge) == v || mesh.target(x.halfedge) == v))
+      w = mesh.source(x.halfedge) == v ? mesh.target(x.halfedge) : mesh.source(x.halfedge);
+    for (int r = 0; r < n; ++r) {
+      if (w >= 0 ? mesh.target(star[static_cast<size_t>(r)]) == w : false) {
+        P.face_rank = r;
+        P.on_start_edge = true;
+        return P;
+      }
+    }
+    const std::vector<int> faces = incident_faces(mesh, x);
+    for (int r = 0; r < n && P.face_rank < 0; ++r)
+      if (std::find(faces.begin(), faces.end(), Mesh<K>::face_of(star[static_cast<size_t>(r)])) != faces.end()) P.face_rank = r;
+    return P;
+  };
+  const Place A = place(a), B = place(b), S0 = place(s0), S1 = place(s1);
+  if (A.face_rank < 0 || B.face_rank < 0 || S0.face_rank < 0 || S1.face_rank < 0) return false;
+  // The sign of the turn from direction x to direction y in face r (positive: y is
+  // counter-clockwise of x); zero for one ray.
+  auto turn = [&](const Place& x, const Place& y) {
+    if (x.on_start_edge && y.on_start_edge) return Sign::zero;
+    if (x.on_start_edge) return Sign::positive;
+    if (y.on_start_edge) return Sign::negative;
+    const Vec3<K>& nf = mesh.normal(Mesh<K>::face_of(star[static_cast<size_t>(x.face_rank)]));
+    return K::sign(dot<K>(cross<K>(x.dir, y.dir), nf), x.dir.approx_norm() * y.dir.approx_norm() * nf.approx_norm());
+  };
+  // Position counter-clockwise from s1: the face rank from s1's, a direction in s1's face
+  // clockwise of s1 coming last; −1 for s1's own ray.
+  auto rank_from_s1 = [&](const Place& x) {
+    int r = ((x.face_rank - S1.face_rank) % n + n) % n;
+    if (r == 0) {
+      const Sign t = turn(S1, x);
+      if (t == Sign::zero) return -1;
+      if (t == Sign::negative) r = n;
+    }
+    return r;
+  };
+  // Strictly counter-clockwise of s1 and clockwise of s0: on S's left at v. nullopt: on S.
+  auto left = [&](const Place& x) -> std::optional<bool> {
+    const int rx = rank_from_s1(x), r0 = rank_from_s1(S0);
+    if (rx < 0) return std::nullopt;
+    if (rx != r0) return rx < r0;
+    const Sign t = turn(x, S0);
+    if (t == Sign::zero) return std::nullopt;
+    return t == Sign::positive;
+  };
+  const auto la = left(A), lb = left(B);
+  return la && lb && *la != *lb;
+}
 
 template <Kernel K>
 std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, const Polyline<K>& c, size_t from,
                                                        int step, const Polyline<K>& S,
-                                                       const std::map<int, std::vector<int>>& by_face) {
+                                                       const std::map<int, std::vector<int>>& by_face,
+                                                       const SourcePassages& passages, int side) {
   using FT = typename K::FT;
   const long n = static_cast<long>(c.points.size());
   for (long i = step > 0 ? static_cast<long>(from) : static_cast<long>(from) - 1; i >= 0 && i + 1 < n; i += step) {
@@ -174,11 +290,44 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
           const Sign later = K::sign(t - first_t, 1.0);
           if ((step > 0 && later != Sign::negative) || (step < 0 && later != Sign::positive)) continue;
         }
-        first = SourceCrossing<K>{static_cast<size_t>(i), j, face_point(mesh, f, p + t * (q - p))};
+        first = SourceCrossing<K>{static_cast<size_t>(i), j, j, face_point(mesh, f, p + t * (q - p))};
         first_t = t;
       }
     }
     if (first) return first;
+    // The segment's far end, if c passes there from one side of S to the other.
+    const long k = step > 0 ? i + 1 : i;
+    if (k == 0 || k + 1 >= n) continue;
+    const SurfacePoint<K>& x = c.points[static_cast<size_t>(k)];
+    const SurfacePoint<K>& before = c.points[static_cast<size_t>(k) - 1];
+    const SurfacePoint<K>& after = c.points[static_cast<size_t>(k) + 1];
+    if (x.kind == PointKind::edge) {
+      // c crosses the edge here (a straightest walk passes an edge point from one face to
+      // the other); S runs along it if one of S's segments joins two points of the edge.
+      const auto e = std::minmax(mesh.source(x.halfedge), mesh.target(x.halfedge));
+      const auto it = passages.edge_segment.find(e);
+      if (it == passages.edge_segment.end()) continue;
+      const long j = it->second;
+      const Vec3<K>& r = S.points[static_cast<size_t>(j)].xyz;
+      const Vec3<K>& s = S.points[static_cast<size_t>(j) + 1].xyz;
+      const Vec3<K> xr = x.xyz - r, sx = s - x.xyz;
+      if (K::sign(dot<K>(xr, sx), xr.approx_norm() * sx.approx_norm()) != Sign::positive) continue;
+      if (common_faces(mesh, before, x) == common_faces(mesh, x, after)) continue;
+      return SourceCrossing<K>{static_cast<size_t>(i), j, j, x};
+    }
+    if (x.kind == PointKind::vertex) {
+      const auto it = passages.vertex_point.find(x.vertex);
+      if (it == passages.vertex_point.end()) continue;
+      const long j = it->second;
+      if (!crosses_at_vertex(mesh, x.vertex, before, after, S.points[static_cast<size_t>(j) - 1],
+                             S.points[static_cast<size_t>(j) + 1]))
+        continue;
+      // The vertex is S's point j: it ends S's segment j − 1 and starts segment j. The tiling's
+      // chain keeps S up to the segment holding the cut nearer S's start, and from the one after
+      // the segment holding the cut nearer S's end; c runs with S on side +1, against it on −1.
+      const bool nearer_start = (step < 0) == (side > 0);
+      return SourceCrossing<K>{static_cast<size_t>(i), nearer_start ? j - 1 : j, j, x};
+    }
   }
   return std::nullopt;
 }
@@ -212,7 +361,7 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
   auto piece = [&](int f, const Chart& ch) {
     const auto& t = mesh.face(f);
     std::vector<P2> poly;
-    for (int v : t) poly.push_back(ch.map(mesh.point(v).to_double()));
+    for (int v : t) poly.push_back(ch.map(mesh.point_xyz(v)));
     for (const Cut& c : cuts[static_cast<size_t>(f)]) {
       const P2 a = ch.map(c.a), b = ch.map(c.b);
       if (std::hypot(b.x - a.x, b.y - a.y) < 1e-15) continue;
@@ -239,7 +388,7 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
       const int g = mesh.twin(h);
       if (g < 0 || seen[static_cast<size_t>(Mesh<K>::face_of(g))]) continue;
       // Does some stretch of the edge lie in the piece? (Clip the edge by the cuts.)
-      const P2 ea = ch.map(mesh.point(mesh.source(h)).to_double()), eb = ch.map(mesh.point(mesh.target(h)).to_double());
+      const P2 ea = ch.map(mesh.point_xyz(mesh.source(h))), eb = ch.map(mesh.point_xyz(mesh.target(h)));
       double lo = 0, hi = 1;
       for (const Cut& c : cuts[static_cast<size_t>(f)]) {
         const P2 p = ch.map(c.a), q = ch.map(c.b);
@@ -423,7 +572,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const auto yd = y.xyz.to_double();
     const double dd = K::to_double(delta);
     for (int e : boundary_edges) {
-      const auto a = mesh.point(mesh.source(e)).to_double(), b = mesh.point(mesh.target(e)).to_double();
+      const auto a = mesh.point_xyz(mesh.source(e)), b = mesh.point_xyz(mesh.target(e));
       const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ay[3] = {yd[0] - a[0], yd[1] - a[1], yd[2] - a[2]};
       const double l2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
       const double t = l2 > 0 ? std::clamp((ab[0] * ay[0] + ab[1] * ay[1] + ab[2] * ay[2]) / l2, 0.0, 1.0) : 0.0;
@@ -456,6 +605,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     components.push_back(std::move(p));
   }
   const std::map<int, std::vector<int>> s_by_face = segments_by_face(mesh, S);
+  const SourcePassages s_passages = source_passages(mesh, S);
   std::optional<Candidate<K>> best;
   // Areas carried within butterfly windows (thesis 3.3, Fig. 3.5). Two candidates through one
   // apex whose halves run in the same window of its butterfly (the same edges crossed, from
@@ -592,8 +742,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (end.s_index >= 0) on_s.push_back({static_cast<long>(end.index), end.s_index});
     if (options.sever) {
       if (touch >= c.curve.points.size()) return -1.0;
-      const auto ahead = first_source_crossing(mesh, c.curve, touch, +1, S, s_by_face);
-      const auto behind = first_source_crossing(mesh, c.curve, touch, -1, S, s_by_face);
+      const auto ahead = first_source_crossing(mesh, c.curve, touch, +1, S, s_by_face, s_passages, side);
+      const auto behind = first_source_crossing(mesh, c.curve, touch, -1, S, s_by_face, s_passages, side);
       if (!ahead && !behind) return -1.0;  // not severed: the search without severing saw it
       ++stats.cut_at_source;
       const size_t lo = behind ? behind->segment + 1 : 0;
@@ -615,11 +765,11 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
       if (behind) {
         c.on_source[0] = behind->s_segment;
-        on_s.push_back({0, behind->s_segment});
+        on_s.push_back({0, behind->s_point});
       }
       if (ahead) {
         c.on_source[1] = ahead->s_segment;
-        on_s.push_back({static_cast<long>(kept.points.size()) - 1, ahead->s_segment});
+        on_s.push_back({static_cast<long>(kept.points.size()) - 1, ahead->s_point});
       }
       c.curve = std::move(kept);
     }
@@ -664,8 +814,17 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       const long first_end = side > 0 ? c.on_source[0] : c.on_source[1];
       const long last_end = side > 0 ? c.on_source[1] : c.on_source[0];
       Polyline<K> cut_off;
-      const size_t from = first_end >= 0 ? static_cast<size_t>(first_end) : 0;
-      const size_t to = last_end >= 0 ? static_cast<size_t>(last_end) + 1 : S.points.size() - 1;
+      size_t from = first_end >= 0 ? static_cast<size_t>(first_end) : 0;
+      size_t to = last_end >= 0 ? static_cast<size_t>(last_end) + 1 : S.points.size() - 1;
+      // A piece cut at a vertex of S ends at S's point, not inside a segment: the cut-off part
+      // of S starts or stops there (the segment beyond lies outside the region).
+      const SurfacePoint<K>& start_end = side > 0 ? c.curve.points.front() : c.curve.points.back();
+      const SurfacePoint<K>& finish_end = side > 0 ? c.curve.points.back() : c.curve.points.front();
+      auto at_vertex = [](const SurfacePoint<K>& x, const SurfacePoint<K>& y) {
+        return x.kind == PointKind::vertex && y.kind == PointKind::vertex && x.vertex == y.vertex;
+      };
+      if (first_end >= 0 && at_vertex(start_end, S.points[from + 1])) ++from;
+      if (last_end >= 0 && at_vertex(finish_end, S.points[to - 1]) && to - 1 > from) --to;
       cut_off.points.assign(S.points.begin() + static_cast<long>(from), S.points.begin() + static_cast<long>(to) + 1);
       ++stats.areas_summed;
       c.area = area_between(mesh, cut_off, c.curve, side);

@@ -80,6 +80,12 @@ class Mesh {
   // --- geometry ---
   const Point& point(int v) const { return points_[v]; }
   const std::array<Rational, 3>& rational_point(int v) const { return rational_points_[v]; }
+  // The nearest doubles to vertex v's input coordinates, for drawing and double-only
+  // estimates (an exact kernel's to_double would round the rationals again on every call).
+  std::array<double, 3> point_xyz(int v) const {
+    const auto& p = raw_.points[v];
+    return {p[0].nearest, p[1].nearest, p[2].nearest};
+  }
   const Point& normal(int f) const { return normals_[f]; }              // (p1−p0)×(p2−p0)
   const Rational& normal_norm2(int f) const { return normal_norm2_[f]; }  // |n_f|² = 4·area²
   const Rational& length2(int h) const { return length2_[h]; }          // |target − source|²

@@ -30,7 +30,8 @@ template <Kernel K>
 struct Polyline {
   std::vector<SurfacePoint<K>> points;
   // A severed source (thesis 3.5; ALGORITHM.md §5) is a chain of geodesic segments: the
-  // indices of the points where two of them join (face points, where the chain bends).
+  // indices of the points where two of them join (where the chain bends: inside a face, on
+  // an edge the parent ran along, or at one of the parent's vertices).
   // Empty for a geodesic. Kept in increasing order.
   std::vector<size_t> joints;
 

@@ -184,8 +184,7 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                           (options.severing
                                ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
                                      " traced again, " + std::to_string(severed.cut_at_source) +
-                                     " crossed S inside a face and were cut there, none into a valid piece (a "
-                                     "candidate crossing S at a vertex of S is not cut)"
+                                     " crossed S and were cut there, none into a valid piece"
                                : std::string(": severing (thesis 3.5) would be needed and is off")));
       }
       TilingCurve<K> next;

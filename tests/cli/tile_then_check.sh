@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
 # independent checker (plane and jittered grid under both kernels, cylinder, ship hull,
-# fuselage, roof, and the hemisphere, which needs severing); a run over a second prints a
+# fuselage, roof, and the hemisphere, which needs severing, also from its pole vertex); a run over a second prints a
 # progress line; quasi-geodesics bending at more vertices never shrink the first strip; with severing off, the hemisphere (whose discrete great arcs through S's
 # poles miss them by about an edge, so no neighbour spans it) must fail with exit 1, a
 # message naming the side and the curve, and no tiling file.
@@ -44,6 +44,13 @@ python3 -c 'import json,sys; a=[json.load(open(f))["strips"][0]["area"] for f in
 tile_check hat hat.off double --width 0.1
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["parameters"]["severing"] and d["stats"]["severed_curves"] > 0 and any(len(c["segments"]) > 1 for c in d["curves"]) else 1)' hat-double.json ||
   fail "tile hat: no severed curve recorded"
+# From the hemisphere's pole vertex along x, S runs along edges through a vertex on every ring,
+# so neighbours cross S where it runs along an edge or at one of its vertices, never inside a
+# face: severing cuts them there (a joint at a mesh vertex or on an edge).
+"$bin" gen hat --faces 200 -o hat200.off > /dev/null || exit 1
+tile_check hat-pole hat200.off double --width 0.1 --point 0,0,1 --direction 1,0,0
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if any("bary" not in s[-1] for c in d["curves"] for s in c["segments"][:-1]) else 1)' hat-pole-double.json ||
+  fail "tile hat from its pole: no severed curve joined at a vertex or an edge of its parent"
 # The taller hat (a half ellipsoid twice as tall): severed chains wrap round it until U closes
 # on itself round a pocket. Whatever tile does there, it never writes a tiling that check
 # rejects: it passes, or it fails with exit 1 and writes nothing.
