@@ -85,8 +85,9 @@ struct Candidate {
   double area = 0;     // enclosed between S and this curve, on the side
   std::string origin;  // "corner k, direction j" / "straight piece k"
   // Severed (CandidateOptions::sever): the segment of S holding the curve's first and last
-  // point, when that end lies on S (a face point where the two cross) instead of on the
-  // mesh boundary; −1 for an end on the boundary.
+  // point, when that end lies on S (where the two cross: inside a face, on an edge S runs
+  // along, or at a vertex of S, which counts as held by the segment the tiling's chain keeps)
+  // instead of on the mesh boundary; −1 for an end on the boundary.
   std::array<long, 2> on_source{-1, -1};
 };
 

@@ -171,20 +171,24 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         tally(severed);
       }
       if (!best) {
+        // Why each candidate was refused, so that a failure says what to look at.
+        auto refusals = [](const CandidateStats& c) {
+          return std::to_string(c.not_spanning) + " end beyond U's ends, " + std::to_string(c.outside_region) +
+                 " leave R" +
+                 (c.least_excess >= 0 ? " (the nearest by " + short_number(c.least_excess) + " δ)" : std::string()) +
+                 ", " + std::to_string(c.crossing_source) + " cross S, " + std::to_string(c.crossing_bound) +
+                 " cross U, " + std::to_string(c.crossing_self) + " cross themselves, " +
+                 std::to_string(c.rejected_walk) + " could not be traced";
+        };
         throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
                           std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +
-                          " convex corners; " + std::to_string(cs.traced) + " candidates traced: " +
-                          std::to_string(cs.not_spanning) + " end beyond U's ends, " +
-                          std::to_string(cs.outside_region) + " leave R" +
-                          (cs.least_excess >= 0 ? " (the nearest by " + short_number(cs.least_excess) + " δ)" : std::string()) +
-                          ", " + std::to_string(cs.crossing_source) +
-                          " cross S, " + std::to_string(cs.crossing_bound) + " cross U, " +
-                          std::to_string(cs.crossing_self) + " cross themselves, " + std::to_string(cs.rejected_walk) +
-                          " could not be traced)" +
+                          " convex corners; " + std::to_string(cs.traced) + " candidates traced: " + refusals(cs) +
+                          ")" +
                           (options.severing
                                ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
                                      " traced again, " + std::to_string(severed.cut_at_source) +
-                                     " crossed S and were cut there, none into a valid piece"
+                                     " crossed S and were cut there, none into a valid piece (" + refusals(severed) +
+                                     ")"
                                : std::string(": severing (thesis 3.5) would be needed and is off")));
       }
       TilingCurve<K> next;
