@@ -37,6 +37,10 @@ python3 paper_figures/render.py "$out/fuselage2k.off" "$out/fuselage_tiling.json
 run $bin gen hat --faces 2000 -o "$out/hat2k.off"
 run $bin tile "$out/hat2k.off" --width 0.1 -o "$out/hat_tiling.json"
 python3 paper_figures/render.py "$out/hat2k.off" "$out/hat_tiling.json" -o "$out/hat_tiling_curves.svg" --view top
+# From the pole vertex along x, S runs along edges through a vertex on every ring: the arcs
+# are severed where they cross S along an edge or at one of its vertices.
+run $bin tile "$out/hat2k.off" --width 0.1 --point 0,0,1 --direction 1,0,0 -o "$out/hat_pole_tiling.json"
+python3 paper_figures/render.py "$out/hat2k.off" "$out/hat_pole_tiling.json" -o "$out/hat_pole_tiling_curves.svg" --view top
 run $bin gen roof --faces 2000 --undulation 0.2 -o "$out/roof2k_domes02.off"
 run $bin tile "$out/roof2k_domes02.off" --width 0.1 -o "$out/roof_severed_tiling.json"
 python3 paper_figures/render.py "$out/roof2k_domes02.off" "$out/roof_severed_tiling.json" \
