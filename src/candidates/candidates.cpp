@@ -844,10 +844,31 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // its boundary edge, at it (the direction was made to reach it through the window holding
   // it: exactly under the exact kernel, to rounding under the double kernel), so that end is
   // replaced by the target itself and counted as shared, not compared with itself.
+  // A corner of U as the target (`through`): the curve passes through it, a point of U; it
+  // is put into the curve there and counted as shared with U likewise, so that nothing asks
+  // whether the curve meets U at it (an exact zero, and under the exact kernel one whose
+  // proof runs through the whole chain of unfoldings: such candidates were refused).
   struct EndTarget {
     SurfacePoint<K> point;
     int component = -1, u_index = -1;  // on U
     long s_index = -1;                 // on S
+    bool through = false;
+  };
+  // Puts the pass-through target into the curve: on the segment in its face whose ends lie on
+  // either side of it along the segment (the curve's line holds it by construction). Returns
+  // its index, or nullopt when no one segment does (it is then left out, as before).
+  auto pass_through = [&](Polyline<K>& curve, const EndTarget& T) -> std::optional<size_t> {
+    std::optional<size_t> at;
+    for (size_t i = 0; i + 1 < curve.points.size(); ++i) {
+      const auto faces = common_faces(mesh, curve.points[i], curve.points[i + 1]);
+      if (std::find(faces.begin(), faces.end(), T.point.face) == faces.end()) continue;
+      const V a = T.point.xyz - curve.points[i].xyz, b = curve.points[i + 1].xyz - T.point.xyz;
+      if (K::sign(dot<K>(a, b), a.approx_norm() * b.approx_norm()) != Sign::positive) continue;
+      if (at) return std::nullopt;
+      at = i + 1;
+    }
+    if (at) curve.points.insert(curve.points.begin() + static_cast<long>(*at), T.point);
+    return at;
   };
   // Replaces the walk's last point by the target's when both lie on one boundary edge.
   auto snap_to = [&](Polyline<K>& walked, const EndTarget& T) {
@@ -866,11 +887,17 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     Candidate<K> c;
     c.origin = origin;
     SharedEnd end;
-    const bool snapped = target && snap_to(target_ahead ? ahead : behind, *target);
+    const bool snapped = target && !target->through && snap_to(target_ahead ? ahead : behind, *target);
     for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
     for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
     if (snapped) end = {target_ahead ? c.curve.points.size() - 1 : 0, target->component, target->u_index, target->s_index};
-    const size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+    size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+    if (target && target->through) {
+      if (const auto via = pass_through(c.curve, *target)) {
+        if (*via <= touch) ++touch;
+        end = {*via, target->component, target->u_index, -1};
+      }
+    }
     return validate_curve(std::move(c), touch, skip_component, skip_index, end);
   };
   auto consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
@@ -1005,7 +1032,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         ++stats.rejected_walk;
         return;
       }
-    const bool snapped = target && snap_to(walked, *target);
+    const bool snapped = target && !target->through && snap_to(walked, *target);
     Candidate<K> c;
     c.origin = origin;
     size_t touch = apex_index;
@@ -1017,6 +1044,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       c.curve.points.assign(walked.points.rbegin(), walked.points.rend());
       touch = c.curve.points.size() - 1 - apex_index;
       if (snapped) end = {0, target->component, target->u_index, target->s_index};
+    }
+    if (target && target->through) {
+      if (const auto via = pass_through(c.curve, *target)) {
+        if (*via <= touch) ++touch;
+        end = {*via, target->component, target->u_index, -1};
+      }
     }
     try {
       validate_curve(std::move(c), A.component >= 0 ? touch : static_cast<size_t>(-1), A.component, A.index, end);
@@ -1185,6 +1218,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       if (!apexes[m].corner) {
         end = EndTarget{T, apexes[m].component, apexes[m].index, -1};
         if (apexes[m].component < 0) end->s_index = apexes[m].to_n > 0 ? 0 : static_cast<long>(S.points.size()) - 1;
+      } else {
+        end = EndTarget{T, apexes[m].component, apexes[m].index, -1, true};
       }
       for (int f : incident_faces(mesh, T)) {
         for (int id : B->windows_in_face(f)) {
