@@ -217,7 +217,7 @@ bool crosses_at_vertex(const Mesh<K>& mesh, int v, const SurfacePoint<K>& a, con
     if (x.kind == PointKind::edge && (mesh.source(x.halfedge) == v || mesh.target(x.halfedge) == v))
       w = mesh.source(x.halfedge) == v ? mesh.target(x.halfedge) : mesh.source(x.halfedge);
     for (int r = 0; r < n; ++r) {
-      if (w >= 0 ? mesh.target(star[static_cast<size_t>(r)]) == w : false) {
+      if (w >= 0 && mesh.target(star[static_cast<size_t>(r)]) == w) {
         P.face_rank = r;
         P.on_start_edge = true;
         return P;
@@ -870,6 +870,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (at) curve.points.insert(curve.points.begin() + static_cast<long>(*at), T.point);
     return at;
   };
+  // ... and counts it as the curve's point shared with U (`touch`, the apex's index, moves
+  // past it).
+  auto share_through = [&](Polyline<K>& curve, const EndTarget& T, size_t& touch, SharedEnd& end) {
+    if (const auto via = pass_through(curve, T)) {
+      if (*via <= touch) ++touch;
+      end = {*via, T.component, T.u_index, -1};
+    }
+  };
   // Replaces the walk's last point by the target's when both lie on one boundary edge.
   auto snap_to = [&](Polyline<K>& walked, const EndTarget& T) {
     SurfacePoint<K>& last = walked.points.back();
@@ -892,12 +900,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
     if (snapped) end = {target_ahead ? c.curve.points.size() - 1 : 0, target->component, target->u_index, target->s_index};
     size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
-    if (target && target->through) {
-      if (const auto via = pass_through(c.curve, *target)) {
-        if (*via <= touch) ++touch;
-        end = {*via, target->component, target->u_index, -1};
-      }
-    }
+    if (target && target->through) share_through(c.curve, *target, touch, end);
     return validate_curve(std::move(c), touch, skip_component, skip_index, end);
   };
   auto consider_once = [&](const SurfacePoint<K>& at, int face, const V& d, const std::string& origin0,
@@ -1045,12 +1048,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       touch = c.curve.points.size() - 1 - apex_index;
       if (snapped) end = {0, target->component, target->u_index, target->s_index};
     }
-    if (target && target->through) {
-      if (const auto via = pass_through(c.curve, *target)) {
-        if (*via <= touch) ++touch;
-        end = {*via, target->component, target->u_index, -1};
-      }
-    }
+    if (target && target->through) share_through(c.curve, *target, touch, end);
     try {
       validate_curve(std::move(c), A.component >= 0 ? touch : static_cast<size_t>(-1), A.component, A.index, end);
     } catch (const UndecidableSign&) {
