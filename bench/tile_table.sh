@@ -53,6 +53,8 @@ for faces in 1000 2000 5000 10000 20000; do
   run "ship hull" "$faces" double hull
   run "fuselage" "$faces" double fuselage
   run "hat" "$faces" double hat
+  # From the pole vertex S runs along edges: severing cuts where neighbours cross it there.
+  run "hat from its pole vertex" "$faces" double hat -- --point 0,0,1 --direction 1,0,0
 done
 for faces in 1000 2000 5000; do
   [ "$faces" -gt "$max_exact" ] && continue
