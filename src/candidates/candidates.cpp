@@ -152,29 +152,13 @@ struct SourceCrossing {
   SurfacePoint<K> point;
 };
 
-// Where S passes through vertices and runs along edges (its segments between two points of
-// one edge), for the crossings of severing that are not inside a face.
+// Where S passes through vertices and runs along edges (a segment whose two points share two
+// faces lies along the edge between them), for the crossings of severing that are not inside
+// a face.
 struct SourcePassages {
-  std::map<int, long> vertex_point;                  // interior vertex of S -> its index in S
-  std::map<std::pair<int, int>, long> edge_segment;  // edge (lower, higher vertex) -> S's segment
+  std::map<int, long> vertex_point;  // interior vertex of S -> its index in S
+  std::map<int, long> edge_segment;  // Mesh::edge_key of an edge S runs along -> S's segment
 };
-
-template <Kernel K>
-std::optional<std::pair<int, int>> edge_of(const Mesh<K>& mesh, const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
-  auto ends = [&](const SurfacePoint<K>& x) -> std::pair<int, int> {
-    if (x.kind == PointKind::edge) return std::minmax(mesh.source(x.halfedge), mesh.target(x.halfedge));
-    return {-1, -1};
-  };
-  auto holds = [&](const std::pair<int, int>& e, const SurfacePoint<K>& x) {
-    if (x.kind == PointKind::vertex) return x.vertex == e.first || x.vertex == e.second;
-    return x.kind == PointKind::edge && ends(x) == e;
-  };
-  if (p.kind == PointKind::edge) return holds(ends(p), q) ? std::optional(ends(p)) : std::nullopt;
-  if (q.kind == PointKind::edge) return holds(ends(q), p) ? std::optional(ends(q)) : std::nullopt;
-  // Two vertices: a segment lies in one face, so two of its corners are joined by an edge.
-  if (p.kind == PointKind::vertex && q.kind == PointKind::vertex) return std::minmax(p.vertex, q.vertex);
-  return std::nullopt;
-}
 
 template <Kernel K>
 SourcePassages source_passages(const Mesh<K>& mesh, const Polyline<K>& S) {
@@ -182,8 +166,14 @@ SourcePassages source_passages(const Mesh<K>& mesh, const Polyline<K>& S) {
   const long n = static_cast<long>(S.points.size());
   for (long j = 1; j + 1 < n; ++j)
     if (S.points[static_cast<size_t>(j)].kind == PointKind::vertex) out.vertex_point[S.points[static_cast<size_t>(j)].vertex] = j;
-  for (long j = 0; j + 1 < n; ++j)
-    if (const auto e = edge_of(mesh, S.points[static_cast<size_t>(j)], S.points[static_cast<size_t>(j) + 1])) out.edge_segment[*e] = j;
+  for (long j = 0; j + 1 < n; ++j) {
+    const auto faces = common_faces(mesh, S.points[static_cast<size_t>(j)], S.points[static_cast<size_t>(j) + 1]);
+    if (faces.size() != 2) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * faces[0] + i, t = mesh.twin(h);
+      if (t >= 0 && Mesh<K>::face_of(t) == faces[1]) out.edge_segment[mesh.edge_key(h)] = j;
+    }
+  }
   return out;
 }
 
@@ -304,8 +294,7 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
     if (x.kind == PointKind::edge) {
       // c crosses the edge here (a straightest walk passes an edge point from one face to
       // the other); S runs along it if one of S's segments joins two points of the edge.
-      const auto e = std::minmax(mesh.source(x.halfedge), mesh.target(x.halfedge));
-      const auto it = passages.edge_segment.find(e);
+      const auto it = passages.edge_segment.find(mesh.edge_key(x.halfedge));
       if (it == passages.edge_segment.end()) continue;
       const long j = it->second;
       const Vec3<K>& r = S.points[static_cast<size_t>(j)].xyz;

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # `straightstrip tile` then `straightstrip check`: every tiling produced must pass the
 # independent checker (plane and jittered grid under both kernels, cylinder, ship hull,
-# fuselage, roof, and the hemisphere, which needs severing, also from its pole vertex); a run over a second prints a
-# progress line; quasi-geodesics bending at more vertices never shrink the first strip; with severing off, the hemisphere (whose discrete great arcs through S's
-# poles miss them by about an edge, so no neighbour spans it) must fail with exit 1, a
-# message naming the side and the curve, and no tiling file.
+# fuselage, roof, and the hemisphere, which needs severing, also from its pole vertex); a
+# run over a second prints a progress line; quasi-geodesics bending at more vertices never
+# shrink the first strip; with severing off, the hemisphere (whose discrete great arcs
+# through S's poles miss them by about an edge, so no neighbour spans it) must fail with
+# exit 1, a message naming the side and the curve, and no tiling file.
 #   tile_then_check.sh STRAIGHTSTRIP_BINARY TEST_DATA_DIR
 . "$(dirname "$0")/common.bash"
 tile_check() {  # name mesh kernel args...
