@@ -179,3 +179,19 @@ TEST_CASE("a radical of a radicand beyond the double range keeps an enclosing in
   CHECK(K::sign(r - K::from_rational(mpq_class(root + 1)), 0) == Sign::negative);
   CHECK(K::sign(K::from_rational(mpq_class(1, 10)) - r, 0) == Sign::negative);
 }
+
+TEST_CASE("K::same sees one value by construction and never decides a sign", "[kernel]") {
+  const FT r2 = K::sqrt_of_rational(mpq_class(2)), r3 = K::sqrt_of_rational(mpq_class(3));
+  const FT x = r2 * r3 + FT(1);
+  const FT copy = x;
+  CHECK(K::same(x, copy));                                    // one expression, copied
+  CHECK(K::same(FT(mpq_class(1, 3)), FT(2) / FT(6)));  // equal rationals
+  CHECK_FALSE(K::same(FT(mpq_class(1, 3)), FT(mpq_class(1, 4))));
+  // Equal, but two expressions: `same` says nothing, and the sign is left to decide it.
+  const FT other = K::sqrt_of_rational(mpq_class(6)) + FT(1);
+  CHECK_FALSE(K::same(x, other));
+  CHECK(K::sign(x - other, 0) == Sign::zero);
+  CHECK_FALSE(K::same(x, FT(1)));
+  CHECK(DoubleKernel::same(0.5, 0.5));
+  CHECK_FALSE(DoubleKernel::same(0.5, std::nextafter(0.5, 1.0)));
+}

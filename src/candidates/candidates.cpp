@@ -13,16 +13,45 @@
 namespace straightstrip {
 namespace {
 
+// Whether points a, b, c of face f lie on one line of f by construction: two are one vertex,
+// or all three lie on one edge of f (a vertex of the edge, or a point on it). Such triples
+// are common where curves pass the mesh's vertices and run along or cross the edges another
+// curve runs along; their orientation is an exact zero the exact kernel would otherwise
+// decide only in its square-root field, at many times the cost of a nonzero sign.
 template <Kernel K>
-Sign orient(const Mesh<K>& mesh, int f, const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c) {
+bool collinear_by_construction(const Mesh<K>& mesh, int f, const SurfacePoint<K>& a, const SurfacePoint<K>& b,
+                               const SurfacePoint<K>& c) {
+  auto same = [](const SurfacePoint<K>& x, const SurfacePoint<K>& y) {
+    if (x.kind == PointKind::vertex && y.kind == PointKind::vertex) return x.vertex == y.vertex;
+    return same_point(x.xyz, y.xyz);
+  };
+  if (same(a, b) || same(b, c) || same(a, c)) return true;
+  const auto& t = mesh.face(f);
+  for (int e = 0; e < 3; ++e) {
+    const int u = t[e], w = t[(e + 1) % 3];
+    auto on_edge = [&](const SurfacePoint<K>& x) {
+      if (x.kind == PointKind::vertex) return x.vertex == u || x.vertex == w;
+      if (x.kind != PointKind::edge) return false;
+      const int s = mesh.source(x.halfedge), d = mesh.target(x.halfedge);
+      return (s == u && d == w) || (s == w && d == u);
+    };
+    if (on_edge(a) && on_edge(b) && on_edge(c)) return true;
+  }
+  return false;
+}
+
+template <Kernel K>
+Sign orient(const Mesh<K>& mesh, int f, const SurfacePoint<K>& A, const SurfacePoint<K>& B, const SurfacePoint<K>& C) {
+  if (collinear_by_construction(mesh, f, A, B, C)) return Sign::zero;
+  const Vec3<K>&a = A.xyz, &b = B.xyz, &c = C.xyz;
   const Vec3<K>& n = mesh.normal(f);
   return K::sign(orientation_value<K>(a, b, c, n), (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm());
 }
 
 // Whether segments pq and rs of face f cross at a point inside both (exact orientations).
 template <Kernel K>
-bool cross_properly(const Mesh<K>& mesh, int f, const Vec3<K>& p, const Vec3<K>& q, const Vec3<K>& r,
-                    const Vec3<K>& s) {
+bool cross_properly(const Mesh<K>& mesh, int f, const SurfacePoint<K>& p, const SurfacePoint<K>& q,
+                    const SurfacePoint<K>& r, const SurfacePoint<K>& s) {
   const Sign o1 = orient(mesh, f, p, q, r), o2 = orient(mesh, f, p, q, s);
   if (o1 == Sign::zero || o2 == Sign::zero || o1 == o2) return false;
   const Sign o3 = orient(mesh, f, r, s, p), o4 = orient(mesh, f, r, s, q);
@@ -109,13 +138,13 @@ bool polylines_cross_indexed(const Mesh<K>& mesh, const Polyline<K>& a, const Po
     for (int f : common_faces(mesh, a.points[i], a.points[i + 1])) {
       const auto it = by_face.find(f);
       if (it == by_face.end()) continue;
-      const Vec3<K>& p = a.points[i].xyz;
-      const Vec3<K>& q = a.points[i + 1].xyz;
+      const SurfacePoint<K>& p = a.points[i];
+      const SurfacePoint<K>& q = a.points[i + 1];
       for (int j : it->second) {
         if (same && std::abs(static_cast<long>(j) - static_cast<long>(i)) <= 1) continue;
         if (meet(static_cast<long>(i), j)) continue;
-        const Vec3<K>& r = b.points[static_cast<size_t>(j)].xyz;
-        const Vec3<K>& s = b.points[static_cast<size_t>(j) + 1].xyz;
+        const SurfacePoint<K>& r = b.points[static_cast<size_t>(j)];
+        const SurfacePoint<K>& s = b.points[static_cast<size_t>(j) + 1];
         if (cross_properly(mesh, f, p, q, r, s)) return true;
       }
     }
@@ -272,7 +301,9 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
       for (int j : it->second) {
         const Vec3<K>& r = S.points[static_cast<size_t>(j)].xyz;
         const Vec3<K>& s = S.points[static_cast<size_t>(j) + 1].xyz;
-        if (!cross_properly(mesh, f, p, q, r, s)) continue;
+        if (!cross_properly(mesh, f, c.points[static_cast<size_t>(i)], c.points[static_cast<size_t>(i) + 1],
+                            S.points[static_cast<size_t>(j)], S.points[static_cast<size_t>(j) + 1]))
+          continue;
         const FT v3 = orientation_value<K>(r, s, p, nf), v4 = orientation_value<K>(r, s, q, nf);
         const FT t = v3 / (v3 - v4);  // along c's segment from p
         // The first crossing going out: the smallest t walking p → q, the largest walking back.

@@ -38,6 +38,7 @@ struct DoubleKernel {
     if (std::fabs(a) <= kRelativeZero * std::fabs(scale)) return Sign::zero;
     return a < 0 ? Sign::negative : Sign::positive;
   }
+  static bool same(FT a, FT b) { return a == b; }
   static FT sqrt(FT a) { return a <= 0 ? 0.0 : std::sqrt(a); }
   static FT sqrt_of_rational(Rational q) { return sqrt(q); }
 };

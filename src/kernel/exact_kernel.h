@@ -42,6 +42,7 @@ struct ExactKernel {
     return static_cast<Sign>(a.sign());
   }
   // Rational arguments get the canonical shared radical (or a rational root).
+  static bool same(const FT& a, const FT& b) { return a.same_as(b); }
   static FT sqrt(const FT& a) { return a.is_rational() ? sqrt_of_rational(a.rational()) : a.sqrt(); }
   static FT sqrt_of_rational(const mpq_class& q);
 

@@ -45,6 +45,9 @@ class ExactReal {
   bool is_rational() const { return node_ == nullptr; }
   const mpq_class& rational() const { return q(); }  // only when is_rational()
   int sign() const;                                 // exact
+  // Whether this and o are one value without deciding a sign: the same expression node, or
+  // both rational and equal. False says nothing (two expressions may still be equal).
+  bool same_as(const ExactReal& o) const { return node_ ? node_ == o.node_ : !o.node_ && q() == o.q(); }
   double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
   ExactReal sqrt() const;    // of a non-negative value

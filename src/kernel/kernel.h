@@ -21,6 +21,10 @@
 //   K::to_double(FT)               for output (a few ulps from the value)
 //   K::approx(FT)                  for tolerance scales only (cheap, possibly coarse)
 //   K::sign(FT, scale)             sign of a value whose terms have magnitude <= scale
+//   K::same(FT, FT)                true only when the two are one value by construction (one
+//                                  copied expression, equal rationals or equal doubles);
+//                                  false says nothing. Never a sign decision: it lets an
+//                                  algorithm see a zero it made without paying to prove it
 //   K::sqrt(FT)                    square root of a non-negative FT
 //   K::sqrt_of_rational(Rational)  square root of a non-negative Rational; the exact
 //                                  kernel returns a rational when there is one and shares
@@ -69,6 +73,7 @@ concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
   { K::to_double(a) } -> std::same_as<double>;
   { K::approx(a) } -> std::same_as<double>;
   { K::sign(a, scale) } -> std::same_as<Sign>;
+  { K::same(a, b) } -> std::same_as<bool>;
   { K::sqrt(a) } -> std::same_as<typename K::FT>;
   { K::sqrt_of_rational(q) } -> std::same_as<typename K::FT>;
   { a + b } -> std::convertible_to<typename K::FT>;

@@ -33,6 +33,12 @@ struct Vec3 {
   }
 };
 
+// Whether a and b are one point by construction (K::same on every coordinate).
+template <Kernel K>
+bool same_point(const Vec3<K>& a, const Vec3<K>& b) {
+  return K::same(a.x, b.x) && K::same(a.y, b.y) && K::same(a.z, b.z);
+}
+
 template <Kernel K>
 typename K::FT dot(const Vec3<K>& a, const Vec3<K>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;

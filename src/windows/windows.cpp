@@ -113,10 +113,13 @@ struct WindowPropagation<K>::Impl {
     return w.dir[i].approx_norm() * (x - w.base[i]).approx_norm() * mesh.normal(w.face).approx_norm();
   }
   // Signs of the constraints at x.
+  // A ray's own base point is on the ray by construction (an exact zero the exact kernel
+  // would otherwise prove in its square-root field): that sign is taken, not computed.
   int constraint_signs(const Window<K>& w, const V& x, Sign s[3]) const {
     FT g[3];
     const int n = constraints(w, x, g);
-    for (int i = 0; i < n; ++i) s[i] = sg(g[i], [&] { return constraint_scale(w, i, x); });
+    for (int i = 0; i < n; ++i)
+      s[i] = i < 2 && same_point(x, w.base[i]) ? Sign::zero : sg(g[i], [&] { return constraint_scale(w, i, x); });
     return n;
   }
   // A strip of S and a mesh vertex that is an end of its own segment (S passes through the
