@@ -60,6 +60,50 @@ TEMPLATE_TEST_CASE("a plane is tiled by parallel lines exactly δ apart", "[tili
   CHECK(area == Approx(1.0).epsilon(1e-9));
 }
 
+TEMPLATE_TEST_CASE("a plane with S along a grid row, δ a multiple of the spacing, is tiled along grid rows",
+                   "[tiling][degeneracy]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // The unit square (spacing 0.1) with S on the row y = 0.5: every curve runs along a grid
+  // row, through vertices and along edges, and U's pieces meet at vertices. δ = 0.1 k puts
+  // the curves on the rows y = 0.5 ± 0.1 k j, the last ones within δ of the boundary. The
+  // number of strips is the curves' plus one, and the usage area 1 / (δ Σ inner lengths),
+  // with S counted twice: 1 / (δ (n_strips)). Before U's meeting points and the straight
+  // run's start were written in their true shape (a vertex, an edge point), a point on an
+  // edge labelled as inside one face let the face-by-face area leak across that edge: the
+  // tiling failed ("the strips' areas sum to 1.54") or found no valid neighbour.
+  const auto mesh = make_mesh<K>(flat_grid(10, 10, "0.1"));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
+  for (const auto& [width, curves] : {std::pair<const char*, size_t>{"0.1", 9}, {"0.2", 5}, {"0.3", 3}}) {
+    INFO("δ = " << width);
+    const double d = std::stod(width);
+    const Tiling<K> T = tile(mesh, S, K::from_input(exact(width)), log);
+    REQUIRE(T.curves.size() == curves);
+    REQUIRE(T.strips.size() == curves + 1);
+    for (const auto& c : T.curves) {
+      const typename K::FT y0 = c.curve.points.front().xyz.y;
+      const double k = (K::to_double(y0) - 0.5) / d;
+      CHECK(std::abs(k - std::round(k)) < 1e-9);
+      for (const auto& p : c.curve.points) {
+        CHECK(p.kind != PointKind::face);  // on the grid's edges: vertices and edge points
+        if constexpr (K::is_exact) {
+          CHECK(K::sign(p.xyz.y - y0, 1.0) == Sign::zero);
+        } else {
+          CHECK(p.xyz.y == Approx(y0).margin(1e-12));
+        }
+      }
+      CHECK(c.length == Approx(1.0).margin(1e-12));
+    }
+    CHECK(T.material_usage == Approx(1.0 / (d * static_cast<double>(T.strips.size()))).epsilon(1e-12));
+    double area = 0;
+    for (const auto& s : T.strips) {
+      area += s.area;
+      if (s.outer >= 0) CHECK(s.area == Approx(d).epsilon(1e-9));
+    }
+    CHECK(area == Approx(1.0).epsilon(1e-9));
+  }
+}
+
 TEST_CASE("a cylinder prism cut along its axis is tiled by generators δ apart", "[tiling]") {
   using K = DoubleKernel;
   // 32 columns over a quarter turn of radius 1; S along the axis between two generators.

@@ -152,20 +152,6 @@ bool polylines_cross_indexed(const Mesh<K>& mesh, const Polyline<K>& a, const Po
   return false;
 }
 
-// The point x of face f as a face point (barycentric coordinates from exact orientations).
-template <Kernel K>
-SurfacePoint<K> face_point(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
-  SurfacePoint<K> p;
-  p.kind = PointKind::face;
-  p.face = f;
-  p.xyz = x;
-  const auto& tri = mesh.face(f);
-  const typename K::FT inv = typename K::FT(1) / K::from_rational(mesh.normal_norm2(f));
-  for (int q = 0; q < 3; ++q)
-    p.bary[static_cast<size_t>(q)] =
-        orientation_value<K>(mesh.point(tri[(q + 1) % 3]), mesh.point(tri[(q + 2) % 3]), x, mesh.normal(f)) * inv;
-  return p;
-}
 
 // Severing (thesis 3.5): where candidate c first crosses S, going out from its point `from`
 // towards its end (step +1) or its start (step −1): c's segment (its far end is the cut),
@@ -311,7 +297,7 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
           const Sign later = K::sign(t - first_t, 1.0);
           if ((step > 0 && later != Sign::negative) || (step < 0 && later != Sign::positive)) continue;
         }
-        first = SourceCrossing<K>{static_cast<size_t>(i), j, j, face_point(mesh, f, p + t * (q - p))};
+        first = SourceCrossing<K>{static_cast<size_t>(i), j, j, point_of_face(mesh, f, p + t * (q - p))};
         first_t = t;
       }
     }
@@ -1377,7 +1363,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
       const auto& piece = comp[longest];
       if (best_len > 0) {
-        const SurfacePoint<K> mid = face_point(mesh, piece.face, V(FT(1) / FT(2) * (piece.a + piece.b)));
+        const SurfacePoint<K> mid = locate_in_face(mesh, piece.face, V(FT(1) / FT(2) * (piece.a + piece.b)));
         consider(mid, piece.face, V(piece.b - piece.a), "straight run " + std::to_string(k) + "." + std::to_string(i),
                  -1, -1);
       }

@@ -40,4 +40,57 @@ std::vector<int> common_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p, con
   return common;
 }
 
+// x, a point of face f, as a point inside f with its barycentric coordinates over f's corners
+// (exact orientations), whatever its true shape.
+template <Kernel K>
+SurfacePoint<K> point_of_face(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
+  SurfacePoint<K> p;
+  p.kind = PointKind::face;
+  p.face = f;
+  p.xyz = x;
+  const auto& tri = mesh.face(f);
+  const typename K::FT inv = typename K::FT(1) / K::from_rational(mesh.normal_norm2(f));
+  for (int q = 0; q < 3; ++q)
+    p.bary[static_cast<size_t>(q)] =
+        orientation_value<K>(mesh.point(tri[(q + 1) % 3]), mesh.point(tri[(q + 2) % 3]), x, mesh.normal(f)) * inv;
+  return p;
+}
+
+// x, a point of face f, in its FORMAT.md shape: a vertex of f or a point of one of its edges
+// when its barycentric coordinates say so, else a point inside f. Consecutive points of a
+// curve share every face they both touch only when each has its true shape: a point on an
+// edge labelled as inside one face shares nothing with the face across the edge, and a
+// face-by-face area then leaks through it. A zero the kernel cannot afford to prove
+// (UndecidableSign) leaves the point inside f.
+template <Kernel K>
+SurfacePoint<K> locate_in_face(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
+  SurfacePoint<K> p = point_of_face(mesh, f, x);
+  const auto& tri = mesh.face(f);
+  try {
+    int zeros = 0, zero_corner = -1, other_corner = -1;
+    for (int q = 0; q < 3; ++q) {
+      if (K::sign(p.bary[static_cast<size_t>(q)], 1.0) == Sign::zero) {
+        ++zeros;
+        zero_corner = q;
+      } else {
+        other_corner = q;
+      }
+    }
+    if (zeros == 2) {
+      p.kind = PointKind::vertex;
+      p.vertex = tri[static_cast<size_t>(other_corner)];
+      p.xyz = mesh.point(p.vertex);
+    } else if (zeros == 1) {
+      // Corner q's coordinate is zero on the opposite edge, from corner q+1 to corner q+2,
+      // where x = (1 − t)·corner(q+1) + t·corner(q+2) with t corner q+2's coordinate.
+      p.kind = PointKind::edge;
+      p.halfedge = mesh.halfedge_between(f, tri[static_cast<size_t>((zero_corner + 1) % 3)],
+                                         tri[static_cast<size_t>((zero_corner + 2) % 3)]);
+      p.t = p.bary[static_cast<size_t>((zero_corner + 2) % 3)];
+    }
+  } catch (const UndecidableSign&) {
+  }
+  return p;
+}
+
 }  // namespace straightstrip

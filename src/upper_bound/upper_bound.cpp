@@ -1,5 +1,6 @@
 #include "upper_bound/upper_bound.h"
 
+#include "mesh/incidence.h"
 #include "walk/walk.h"
 
 #include <algorithm>
@@ -528,7 +529,9 @@ class Tracer {
   int other_ = -1;
 };
 
-// x of face f as a FORMAT.md point: on edge h when the piece ended there, else in the face.
+// x of face f as a FORMAT.md point: on edge h when the piece ended there, else where it lies
+// in the face (pieces of U meet inside a face, but that can be at a vertex or on an edge: U
+// along a grid row at δ commensurate with the spacing).
 template <Kernel K>
 SurfacePoint<K> surface_point(const Mesh<K>& mesh, int f, const Vec3<K>& x, int h) {
   using FT = typename K::FT;
@@ -550,16 +553,7 @@ SurfacePoint<K> surface_point(const Mesh<K>& mesh, int f, const Vec3<K>& x, int 
     p.t = t;
     return p;
   }
-  p.kind = PointKind::face;
-  const Vec3<K>& n = mesh.normal(f);
-  const FT inv = FT(1) / K::from_rational(mesh.normal_norm2(f));
-  const auto& tri = mesh.face(f);
-  for (int i = 0; i < 3; ++i) {
-    const Vec3<K>& b = mesh.point(tri[(i + 1) % 3]);
-    const Vec3<K>& c = mesh.point(tri[(i + 2) % 3]);
-    p.bary[static_cast<size_t>(i)] = orientation_value<K>(b, c, x, n) * inv;
-  }
-  return p;
+  return locate_in_face(mesh, f, x);
 }
 
 // Whether x lies on the line of boundary halfedge h (of x's face). Measured from the edge's
