@@ -178,7 +178,10 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                  (c.least_excess >= 0 ? " (the nearest by " + short_number(c.least_excess) + " δ)" : std::string()) +
                  ", " + std::to_string(c.crossing_source) + " cross S, " + std::to_string(c.crossing_bound) +
                  " cross U, " + std::to_string(c.crossing_self) + " cross themselves, " +
-                 std::to_string(c.rejected_walk) + " could not be traced";
+                 std::to_string(c.rejected_walk) + " could not be traced" +
+                 (c.area_escaped > 0 ? ", " + std::to_string(c.area_escaped) +
+                                           " valid but their face-by-face area escaped the region between the curves"
+                                     : std::string());
         };
         throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
                           std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +
