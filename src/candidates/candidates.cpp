@@ -43,7 +43,9 @@ bool collinear_by_construction(const Mesh<K>& mesh, int f, const SurfacePoint<K>
 template <Kernel K>
 Sign orient(const Mesh<K>& mesh, int f, const SurfacePoint<K>& A, const SurfacePoint<K>& B, const SurfacePoint<K>& C) {
   if (collinear_by_construction(mesh, f, A, B, C)) return Sign::zero;
-  const Vec3<K>&a = A.xyz, &b = B.xyz, &c = C.xyz;
+  const Vec3<K>& a = A.xyz;
+  const Vec3<K>& b = B.xyz;
+  const Vec3<K>& c = C.xyz;
   const Vec3<K>& n = mesh.normal(f);
   return K::sign(orientation_value<K>(a, b, c, n), (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm());
 }
@@ -151,7 +153,6 @@ bool polylines_cross_indexed(const Mesh<K>& mesh, const Polyline<K>& a, const Po
   }
   return false;
 }
-
 
 // Severing (thesis 3.5): where candidate c first crosses S, going out from its point `from`
 // towards its end (step +1) or its start (step −1): c's segment (its far end is the cut),

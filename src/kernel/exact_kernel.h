@@ -41,8 +41,8 @@ struct ExactKernel {
   static Sign sign(const FT& a, double /*scale: exact kernels need none*/) {
     return static_cast<Sign>(a.sign());
   }
-  // Rational arguments get the canonical shared radical (or a rational root).
   static bool same(const FT& a, const FT& b) { return a.same_as(b); }
+  // Rational arguments get the canonical shared radical (or a rational root).
   static FT sqrt(const FT& a) { return a.is_rational() ? sqrt_of_rational(a.rational()) : a.sqrt(); }
   static FT sqrt_of_rational(const mpq_class& q);
 
