@@ -3,11 +3,17 @@
 // the degenerate events each kernel must record, and a one-line README saying what is
 // degenerate. The exact kernel's decisions are the reference; where the double kernel is
 // expected to decide differently the case says so ("diverges": true). A case's command is
-// `walk` (the source geodesic) or `bound` (the walk, its windows to one side up to the width
-// and the upper bound U: the window-on-vertex cases).
+// `walk` (the source geodesic), `bound` (the walk, its windows to one side up to the width
+// and the upper bound U: the window-on-vertex cases) or `tile` (the whole tiling, which must
+// pass `check` and have the strips and material usage the case states).
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
+#include "check/check.h"
 #include "mesh/mesh.h"
+#include "mesh/raw_mesh.h"
+#include "mesh/topology.h"
+#include "output/tiling_json.h"
+#include "tiling/tiling.h"
 #include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
@@ -31,6 +37,9 @@ std::array<InputNumber, 3> triple(const nlohmann::json& j) {
 struct CaseRun {
   std::map<std::string, long> events;  // degenerate events by kind
   long convex_corners = -1;            // U's convex corners (bound cases only)
+  long strips = -1;                    // tile cases only
+  double material_usage = 0;
+  std::string check_failures;          // the checker's failure lines (tile cases only)
 };
 
 template <Kernel K>
@@ -46,6 +55,22 @@ CaseRun run_case(const std::filesystem::path& dir, const nlohmann::json& c) {
     const WindowPropagation<K> windows = propagate_from_source(mesh, walk.curve, side, delta, log, stats);
     const UpperBound<K> bound = trace_upper_bound(mesh, windows, walk.curve, side, delta, log);
     run.convex_corners = static_cast<long>(bound.convex_corners.size());
+  } else if (c.at("command") == "tile") {
+    const typename K::FT delta = K::from_input(*parse_decimal(c.at("width").get<std::string>()));
+    const Tiling<K> T = tile(mesh, walk, delta, log);
+    run.strips = static_cast<long>(T.strips.size());
+    run.material_usage = T.material_usage;
+    const nlohmann::json doc = {{"format", kTilingFormat},
+                                {"mesh", mesh_json(mesh, c.at("mesh").get<std::string>())},
+                                {"parameters", {{"width", K::to_double(delta)}}},
+                                {"curves", tiling_curves_json(mesh, T)},
+                                {"strips", tiling_strips_json(T.strips)},
+                                {"material_usage", T.material_usage}};
+    const RawMesh raw = read_mesh((dir / c.at("mesh").get<std::string>()).string());
+    const CheckReport report = check_tiling(raw, build_disk_topology(raw), doc);
+    for (const CheckReport::Check* check : report.checks())
+      for (const auto& f : check->failures) run.check_failures += check->name + ": " + f + "\n";
+    if (!report.passed() && run.check_failures.empty()) run.check_failures = "a check failed";
   }
   for (const auto& e : log.events()) ++run.events[std::string(to_string(e.kind))];
   return run;
@@ -69,6 +94,7 @@ TEST_CASE("every degeneracy case records the expected events under both kernels"
   const std::filesystem::path root = std::filesystem::path(STRAIGHTSTRIP_SOURCE_DIR) / "degeneracy_cases";
   int cases = 0;
   int bound_cases = 0;
+  int tile_cases = 0;
   for (const auto& entry : std::filesystem::directory_iterator(root)) {
     if (!entry.is_directory()) continue;
     const auto dir = entry.path();
@@ -76,7 +102,7 @@ TEST_CASE("every degeneracy case records the expected events under both kernels"
     REQUIRE(in);
     const nlohmann::json c = nlohmann::json::parse(in);
     REQUIRE(std::filesystem::exists(dir / "README"));
-    REQUIRE((c.at("command") == "walk" || c.at("command") == "bound"));
+    REQUIRE((c.at("command") == "walk" || c.at("command") == "bound" || c.at("command") == "tile"));
     const CaseRun exact = run_case<ExactKernel>(dir, c);
     const CaseRun dbl = run_case<DoubleKernel>(dir, c);
     INFO(dir.filename().string() << ": exact " << show(exact.events) << "| double " << show(dbl.events));
@@ -89,8 +115,24 @@ TEST_CASE("every degeneracy case records the expected events under both kernels"
       CHECK(dbl.convex_corners == corners.at("double").get<long>());
       ++bound_cases;
     }
+    if (c.at("command") == "tile") {
+      // `usage` is the closed form as a fraction "p/q"; both kernels' areas and lengths are
+      // sums in double (candidates.h), so they meet it to rounding over some hundred faces.
+      const std::string usage = c.at("expect").at("usage").get<std::string>();
+      const auto slash = usage.find('/');
+      const double closed_form = slash == std::string::npos
+                                     ? std::stod(usage)
+                                     : std::stod(usage.substr(0, slash)) / std::stod(usage.substr(slash + 1));
+      for (const CaseRun* r : {&exact, &dbl}) {
+        CHECK(r->strips == c.at("expect").at("strips").get<long>());
+        CHECK(r->material_usage == Approx(closed_form).epsilon(1e-12));
+        CHECK(r->check_failures.empty());
+      }
+      ++tile_cases;
+    }
     ++cases;
   }
   CHECK(cases >= 8);
   CHECK(bound_cases >= 3);
+  CHECK(tile_cases >= 1);
 }

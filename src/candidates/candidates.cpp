@@ -614,6 +614,28 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   const std::map<int, std::vector<int>> s_by_face = segments_by_face(mesh, S);
   const SourcePassages s_passages = source_passages(mesh, S);
   std::optional<Candidate<K>> best;
+  // Valid candidates whose area ties the best's under kAreaTie, the best being kept (it came
+  // first): reported once per search as an equal_area_tie (thesis appendix A).
+  struct Tie {
+    long count = 0;
+    std::string first_origin;
+  } tie;
+  // Two curves through the same vertices, edges and faces in the same order, tying in area,
+  // are one curve found twice (a bitangent reached from either of its apexes), not a tie.
+  auto same_element = [&mesh](const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
+    if (p.kind != q.kind) return false;
+    switch (p.kind) {
+      case PointKind::vertex: return p.vertex == q.vertex;
+      case PointKind::edge: return p.halfedge == q.halfedge || p.halfedge == mesh.twin(q.halfedge);
+      default: return p.face == q.face;
+    }
+  };
+  auto same_elements = [&](const Polyline<K>& a, const Polyline<K>& b) {
+    if (a.points.size() != b.points.size()) return false;
+    for (size_t i = 0; i < a.points.size(); ++i)
+      if (!same_element(a.points[i], b.points[i])) return false;
+    return true;
+  };
   // Areas carried within butterfly windows (thesis 3.3, Fig. 3.5). Two candidates through one
   // apex whose halves run in the same window of its butterfly (the same edges crossed, from
   // the apex to the same boundary edge: straight lines in the window's unfolding) enclose
@@ -844,7 +866,12 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       return -1.0;
     }
     const double area = c.area;
-    if (!best || c.area > best->area * (1 + kAreaTie)) best = std::move(c);
+    if (!best || c.area > best->area * (1 + kAreaTie)) {
+      best = std::move(c);
+      tie = {};
+    } else if (c.area >= best->area * (1 - kAreaTie) && !same_elements(c.curve, best->curve)) {
+      if (tie.count++ == 0) tie.first_origin = c.origin;
+    }
     return area;
   };
   // A bitangent's target on the boundary (an end of U or of S): the walk towards it ends on
@@ -1370,6 +1397,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       }
       i = j;
     }
+  }
+  if (best && tie.count > 0) {
+    DegeneracyEvent e{DegeneracyKind::equal_area_tie, {}, {}, {}};
+    for (const SurfacePoint<K>* end : {&best->curve.points.front(), &best->curve.points.back()})
+      if (end->kind == PointKind::vertex) e.vertices.push_back(end->vertex); else e.faces.push_back(end->face);
+    e.decision = "kept " + best->origin + " (found first) over " + std::to_string(tie.count) +
+                 " other curve(s) of equal area, the first " + tie.first_origin;
+    log.record(std::move(e));
   }
   return best;
 }

@@ -399,32 +399,14 @@ int run_tile(const TileArgs& args) {
   if (progress_shown) std::cerr << "\n";
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::json curves = nlohmann::json::array();
   std::vector<std::vector<std::array<double, 3>>> lines;
   std::vector<std::string> names;
   for (const auto& c : tiling.curves) {
-    nlohmann::json j = ss::curve_json(mesh, c.id, c.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.parent),
-                                      c.side, c.curve);
-    j["origin"] = c.origin;
-    curves.push_back(std::move(j));
     lines.push_back(ss::polyline_xyz(c.curve));
     names.push_back("curve_" + std::to_string(c.id));
   }
-  nlohmann::json strips = nlohmann::json::array();
   std::vector<ss::StripProfile> profiles;
-  for (const auto& s : tiling.strips) {
-    nlohmann::json profile = nlohmann::json::array();
-    for (const auto& p : s.width_profile) profile.push_back({p[0], p[1]});
-    strips.push_back({{"inner", s.inner},
-                      {"outer", s.outer < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.outer)},
-                      {"side", s.side},
-                      {"area", s.area},
-                      {"inner_length", s.inner_length},
-                      {"max_width", s.width_profile.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.max_width)},
-                      {"usage", s.usage},
-                      {"width_profile", profile}});
-    profiles.push_back({s.inner, s.outer, s.inner_length, s.usage, s.width_profile});
-  }
+  for (const auto& s : tiling.strips) profiles.push_back({s.inner, s.outer, s.inner_length, s.usage, s.width_profile});
   std::map<std::string, long> by_kind;
   const nlohmann::json degeneracies = degeneracy_json(log, by_kind);
   nlohmann::json doc = {{"format", ss::kTilingFormat},
@@ -437,8 +419,8 @@ int run_tile(const TileArgs& args) {
                           {"severing", options.severing},
                           {"snapped_point", ss::point_json(mesh, walk.curve.points[walk.user_index])},
                           {"snap_distance", walk.snap_distance}}},
-                        {"curves", curves},
-                        {"strips", strips},
+                        {"curves", ss::tiling_curves_json(mesh, tiling)},
+                        {"strips", ss::tiling_strips_json(tiling.strips)},
                         {"material_usage", tiling.material_usage},
                         {"stats",
                          {{"seconds", seconds},

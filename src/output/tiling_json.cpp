@@ -112,6 +112,35 @@ void write_polylines_obj(const std::string& path, const std::vector<std::vector<
   atomic_write(path, text);
 }
 
+template <Kernel K>
+nlohmann::json tiling_curves_json(const Mesh<K>& mesh, const Tiling<K>& tiling) {
+  nlohmann::json curves = nlohmann::json::array();
+  for (const auto& c : tiling.curves) {
+    nlohmann::json j = curve_json(mesh, c.id, c.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.parent),
+                                  c.side, c.curve);
+    j["origin"] = c.origin;
+    curves.push_back(std::move(j));
+  }
+  return curves;
+}
+
+nlohmann::json tiling_strips_json(const std::vector<TilingStrip>& strips) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : strips) {
+    nlohmann::json profile = nlohmann::json::array();
+    for (const auto& p : s.width_profile) profile.push_back({p[0], p[1]});
+    out.push_back({{"inner", s.inner},
+                   {"outer", s.outer < 0 ? nlohmann::json(nullptr) : nlohmann::json(s.outer)},
+                   {"side", s.side},
+                   {"area", s.area},
+                   {"inner_length", s.inner_length},
+                   {"max_width", s.width_profile.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.max_width)},
+                   {"usage", s.usage},
+                   {"width_profile", profile}});
+  }
+  return out;
+}
+
 std::string sibling_path(const std::string& path, const std::string& new_extension) {
   std::filesystem::path p(path);
   p.replace_extension(new_extension);
@@ -121,7 +150,8 @@ std::string sibling_path(const std::string& path, const std::string& new_extensi
 #define STRAIGHTSTRIP_INSTANTIATE_OUTPUT(K)                                                          \
   template nlohmann::json point_json<K>(const Mesh<K>&, const SurfacePoint<K>&);                    \
   template nlohmann::json curve_json<K>(const Mesh<K>&, int, const nlohmann::json&, int, const Polyline<K>&); \
-  template nlohmann::json mesh_json<K>(const Mesh<K>&, const std::string&);
+  template nlohmann::json mesh_json<K>(const Mesh<K>&, const std::string&);                        \
+  template nlohmann::json tiling_curves_json<K>(const Mesh<K>&, const Tiling<K>&);
 STRAIGHTSTRIP_INSTANTIATE_OUTPUT(DoubleKernel)
 STRAIGHTSTRIP_INSTANTIATE_OUTPUT(ExactKernel)
 

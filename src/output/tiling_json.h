@@ -8,6 +8,7 @@
 #include "kernel/kernel.h"
 #include "mesh/mesh.h"
 #include "mesh/surface_point.h"
+#include "tiling/tiling.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,13 @@ nlohmann::json point_json(const Mesh<K>& mesh, const SurfacePoint<K>& p);
 template <Kernel K>
 nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
                           const Polyline<K>& polyline);
+
+// A tiling's FORMAT.md "curves" (each with its "origin") and "strips": the part of the file
+// that `check` measures against the mesh, written alike by `tile` and by the tests that check
+// tilings in-process.
+template <Kernel K>
+nlohmann::json tiling_curves_json(const Mesh<K>& mesh, const Tiling<K>& tiling);
+nlohmann::json tiling_strips_json(const std::vector<TilingStrip>& strips);
 
 // {"file", "vertices", "faces", "area"}.
 template <Kernel K>
