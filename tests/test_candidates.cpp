@@ -139,6 +139,22 @@ TEST_CASE("with severing too, the butterfly search never loses to a brute-force 
   CandidateOptions severing;
   severing.sever = true;
   const auto chosen = best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, search_stats, severing);
+  // The tiling's way: the plain search keeps its butterflies for the severed one, which then
+  // propagates none and chooses the same curve.
+  ButterflyCache<K> cache;
+  CandidateStats cached_plain, cached_search;
+  CHECK_FALSE(best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, cached_plain, {}, &cache));
+  CHECK(cache.filled);
+  CHECK(cached_plain.butterfly_windows == plain_stats.butterfly_windows);
+  const auto reused =
+      best_candidate(mesh, T.curves[1].curve, b->W, 0.1, b->U, +1, log, cached_search, severing, &cache);
+  CHECK(cached_search.butterfly_windows == 0);
+  CHECK(search_stats.butterfly_windows > 0);
+  REQUIRE(reused);
+  REQUIRE(chosen);
+  CHECK(reused->origin == chosen->origin);
+  CHECK(reused->area == chosen->area);
+  CHECK(reused->curve.points.size() == chosen->curve.points.size());
   CandidateOptions sweep = severing;
   sweep.directions_per_corner = 1000;
   sweep.refinement_steps = 0;

@@ -195,3 +195,20 @@ TEST_CASE("K::same sees one value by construction and never decides a sign", "[k
   CHECK(DoubleKernel::same(0.5, 0.5));
   CHECK_FALSE(DoubleKernel::same(0.5, std::nextafter(0.5, 1.0)));
 }
+
+TEST_CASE("K::sign_if_apart decides only what needs no zero proof", "[kernel]") {
+  const FT r2 = K::sqrt_of_rational(mpq_class(2)), r3 = K::sqrt_of_rational(mpq_class(3));
+  const FT r6 = K::sqrt_of_rational(mpq_class(6));
+  CHECK(K::sign_if_apart(r2 - r3, 0) == Sign::negative);
+  CHECK(K::sign_if_apart(FT(mpq_class(1, 3)) - FT(mpq_class(1, 3)), 0) == Sign::zero);  // rational: exact
+  // Zero, but as an expression: only the field's proof can say so, and it is not asked.
+  const long field_before = FT::field_zeros();
+  CHECK_FALSE(K::sign_if_apart(r2 * r3 - r6, 0).has_value());
+  CHECK(FT::field_zeros() == field_before);
+  // Apart by 2^-400: separated at 512 bits, no proof needed either.
+  const FT tiny = K::from_rational(mpq_class(mpz_class(1), mpz_class(1) << 400));
+  CHECK(K::sign_if_apart(r2 * r3 - r6 + tiny, 0) == Sign::positive);
+  // The double kernel decides every sign as sign() does, its tolerance included.
+  CHECK(DoubleKernel::sign_if_apart(1e-20, 1.0) == Sign::zero);
+  CHECK(DoubleKernel::sign_if_apart(-0.5, 1.0) == Sign::negative);
+}

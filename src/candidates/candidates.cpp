@@ -430,7 +430,7 @@ template <Kernel K>
 std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPropagation<K>& W,
                                            const typename K::FT& delta, const UpperBound<K>& U, int side,
                                            DegeneracyLog& log, CandidateStats& stats,
-                                           const CandidateOptions& options) {
+                                           const CandidateOptions& options, ButterflyCache<K>* cache) {
   std::vector<int> boundary_edges;
   for (int h = 0; h < 3 * mesh.num_faces(); ++h)
     if (mesh.twin(h) < 0) boundary_edges.push_back(h);
@@ -1211,8 +1211,14 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const V& n = mesh.normal(f);
     return K::sign(dot<K>(cross<K>(a, b), n), a.approx_norm() * b.approx_norm() * n.approx_norm());
   };
-  // Each apex's butterfly, kept until its group (a corner's two halves) is sampled.
-  std::vector<std::optional<WindowPropagation<K>>> fly(apexes.size());
+  // Each apex's butterfly, kept until its group (a corner's two halves) is sampled, or in
+  // `cache` for the next search.
+  std::vector<std::optional<WindowPropagation<K>>> own_fly;
+  const bool reuse = cache && cache->filled;
+  if (reuse && cache->fly.size() != apexes.size())
+    throw std::logic_error("candidate search: a butterfly cache made for another upper bound");
+  std::vector<std::optional<WindowPropagation<K>>>& fly = cache ? cache->fly : own_fly;
+  if (!reuse) fly.assign(apexes.size(), std::nullopt);
   auto bitangents_from = [&](size_t k) {
     const Apex& A = apexes[k];
     const std::optional<WindowPropagation<K>>& B = fly[k];
@@ -1359,9 +1365,11 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     WindowStats ws;
     DegeneracyLog quiet;
     try {
-      fly[k].emplace(mesh, ps, reach, quiet, ws);
-      stats.butterfly_windows += ws.windows_created;
-      bitangents_from(k);
+      if (!reuse) {
+        fly[k].emplace(mesh, ps, reach, quiet, ws);
+        stats.butterfly_windows += ws.windows_created;
+      }
+      if (fly[k]) bitangents_from(k);
     } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
     }
     if (k + 1 < apexes.size() && apexes[k + 1].group == A.group) continue;
@@ -1371,7 +1379,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     AreaCarry carry;
     for (size_t j = first; j <= k; ++j) carry.halves.emplace_back(fly[j] ? &*fly[j] : nullptr, apexes[j].to_n);
     sample_apex(apexes[first], carry);
-    for (size_t j = first; j <= k; ++j) fly[j].reset();
+    if (!cache)
+      for (size_t j = first; j <= k; ++j) fly[j].reset();
   }
   // Along straight runs of U (developable regions): one candidate per run of straight pieces.
   for (size_t k = 0; k < U.components.size(); ++k) {
@@ -1398,6 +1407,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       i = j;
     }
   }
+  if (cache) cache->filled = true;
   if (best && tie.count > 0) {
     DegeneracyEvent e{DegeneracyKind::equal_area_tie, {}, {}, {}};
     for (const SurfacePoint<K>* end : {&best->curve.points.front(), &best->curve.points.back()})
@@ -1416,7 +1426,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   template std::optional<Candidate<K>> best_candidate<K>(const Mesh<K>&, const Polyline<K>&,                 \
                                                          const WindowPropagation<K>&, const typename K::FT&,  \
                                                          const UpperBound<K>&, int, DegeneracyLog&,           \
-                                                         CandidateStats&, const CandidateOptions&);
+                                                         CandidateStats&, const CandidateOptions&,           \
+                                                         ButterflyCache<K>*);
 STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(DoubleKernel)
 STRAIGHTSTRIP_INSTANTIATE_CANDIDATES(ExactKernel)
 

@@ -103,12 +103,22 @@ bool polylines_cross(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K
 template <Kernel K>
 double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>& N, int side);
 
+// The butterflies of one search (one per apex, in the search's apex order; nullopt where the
+// propagation was refused), kept for a second search on the same S, W and U: the severed
+// search (tiling.h) asks for the same butterflies, and on the hat they were half its time.
+template <Kernel K>
+struct ButterflyCache {
+  bool filled = false;
+  std::vector<std::optional<WindowPropagation<K>>> fly;
+};
+
 // The valid candidate of largest enclosed area, or nullopt when there is none.
 // `W`: the windows of S on `side` up to `delta` (U's own): a candidate's points must lie in R.
+// `cache`: when given, filled by the first search and reused by the next (same S, W, U).
 template <Kernel K>
 std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPropagation<K>& W,
                                            const typename K::FT& delta, const UpperBound<K>& U, int side,
                                            DegeneracyLog& log, CandidateStats& stats,
-                                           const CandidateOptions& options = {});
+                                           const CandidateOptions& options = {}, ButterflyCache<K>* cache = nullptr);
 
 }  // namespace straightstrip

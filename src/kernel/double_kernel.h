@@ -5,6 +5,7 @@
 #include "kernel/kernel.h"
 
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 namespace straightstrip {
@@ -38,6 +39,7 @@ struct DoubleKernel {
     if (std::fabs(a) <= kRelativeZero * std::fabs(scale)) return Sign::zero;
     return a < 0 ? Sign::negative : Sign::positive;
   }
+  static std::optional<Sign> sign_if_apart(FT a, double scale) { return sign(a, scale); }
   static bool same(FT a, FT b) { return a == b; }
   static FT sqrt(FT a) { return a <= 0 ? 0.0 : std::sqrt(a); }
   static FT sqrt_of_rational(Rational q) { return sqrt(q); }

@@ -41,6 +41,10 @@ struct ExactKernel {
   static Sign sign(const FT& a, double /*scale: exact kernels need none*/) {
     return static_cast<Sign>(a.sign());
   }
+  static std::optional<Sign> sign_if_apart(const FT& a, double /*scale*/) {
+    const auto s = a.sign_if_apart();
+    return s ? std::optional<Sign>(static_cast<Sign>(*s)) : std::nullopt;
+  }
   static bool same(const FT& a, const FT& b) { return a.same_as(b); }
   // Rational arguments get the canonical shared radical (or a rational root).
   static FT sqrt(const FT& a) { return a.is_rational() ? sqrt_of_rational(a.rational()) : a.sqrt(); }

@@ -606,20 +606,31 @@ ExactReal ExactReal::radical(const mpz_class& radicand) {
   return ExactReal(std::shared_ptr<const Node>(std::move(n)));
 }
 
-int ExactReal::sign() const {
+namespace {
+// The sign of n once MPFR at some precision from `from` to `to` bits separates it from zero;
+// 0 when it still straddles zero.
+int refined_sign(const exact_detail::Node& n, long from, long to) {
+  for (long bits = from; bits <= to; bits *= 2) {
+    const auto& i = exact_detail::evaluate(n, bits);
+    if (mpfr_sgn(i.lo) > 0) return 1;
+    if (mpfr_sgn(i.hi) < 0) return -1;
+  }
+  return 0;
+}
+}  // namespace
+
+std::optional<int> ExactReal::sign_if_apart() const {
   if (!node_) return sgn(q());
   if (node_->lo > 0) return 1;
   if (node_->hi < 0) return -1;
   ++exact_detail::g_refined_signs;
-  auto refine = [this](long from, long to) {
-    for (long bits = from; bits <= to; bits *= 2) {
-      const auto& i = exact_detail::evaluate(*node_, bits);
-      if (mpfr_sgn(i.lo) > 0) return 1;
-      if (mpfr_sgn(i.hi) < 0) return -1;
-    }
-    return 0;  // still straddling zero
-  };
-  if (const int s = refine(exact_detail::kFirstBits, exact_detail::kFieldBits)) return s;
+  if (const int s = refined_sign(*node_, exact_detail::kFirstBits, exact_detail::kFieldBits)) return s;
+  return std::nullopt;
+}
+
+int ExactReal::sign() const {
+  if (const auto s = sign_if_apart()) return *s;
+  auto refine = [this](long from, long to) { return refined_sign(*node_, from, to); };
   // Still within 2^-kFieldBits of zero: almost surely zero, which the field decides at the
   // cost of one expansion where the remaining MPFR steps would cost the most.
   {

@@ -45,6 +45,9 @@ class ExactReal {
   bool is_rational() const { return node_ == nullptr; }
   const mpq_class& rational() const { return q(); }  // only when is_rational()
   int sign() const;                                 // exact
+  // The sign when the double interval or MPFR (up to 2^-512) separates the value from zero;
+  // nullopt when it lies closer to zero than that, where only sign()'s proof decides.
+  std::optional<int> sign_if_apart() const;
   // Whether this and o are one value without deciding a sign: the same expression node, or
   // both rational and equal. False says nothing (two expressions may still be equal).
   bool same_as(const ExactReal& o) const { return node_ ? node_ == o.node_ : !o.node_ && q() == o.q(); }

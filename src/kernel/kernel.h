@@ -21,6 +21,11 @@
 //   K::to_double(FT)               for output (a few ulps from the value)
 //   K::approx(FT)                  for tolerance scales only (cheap, possibly coarse)
 //   K::sign(FT, scale)             sign of a value whose terms have magnitude <= scale
+//   K::sign_if_apart(FT, scale)    std::optional<Sign>: the sign when it is decided without
+//                                  proving a zero (the exact kernel: the value is apart from
+//                                  zero at 512 bits; the double kernel: always, as sign()),
+//                                  nullopt when only sign()'s zero proof would decide. For
+//                                  conjunctions: a cheap "apart" in any term settles them
 //   K::same(FT, FT)                true only when the two are one value by construction (one
 //                                  copied expression, equal rationals or equal doubles);
 //                                  false says nothing. Never a sign decision: it lets an
@@ -36,6 +41,7 @@
 #include <gmpxx.h>
 
 #include <concepts>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -73,6 +79,7 @@ concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
   { K::to_double(a) } -> std::same_as<double>;
   { K::approx(a) } -> std::same_as<double>;
   { K::sign(a, scale) } -> std::same_as<Sign>;
+  { K::sign_if_apart(a, scale) } -> std::same_as<std::optional<Sign>>;
   { K::same(a, b) } -> std::same_as<bool>;
   { K::sqrt(a) } -> std::same_as<typename K::FT>;
   { K::sqrt_of_rational(q) } -> std::same_as<typename K::FT>;

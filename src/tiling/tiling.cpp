@@ -159,15 +159,18 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         T.stats.butterfly_windows += c.butterfly_windows;
       };
       CandidateStats cs;
-      auto best =
-          at_stage("candidate search", [&] { return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates); });
+      ButterflyCache<K> butterflies;  // for the severed search, if it comes to that
+      ButterflyCache<K>* keep = options.severing ? &butterflies : nullptr;
+      auto best = at_stage("candidate search", [&] {
+        return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates, keep);
+      });
       tally(cs);
       CandidateStats severed;  // the second search, with severing
       if (!best && options.severing) {
         CandidateOptions severing = options.candidates;
         severing.sever = true;
         best = at_stage("severed candidate search",
-                        [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing); });
+                        [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing, keep); });
         tally(severed);
       }
       if (!best) {

@@ -422,14 +422,27 @@ struct WindowPropagation<K>::Impl {
 
   void queue_event(VertexEvent ev) {
     // The same pseudo-source reached twice (by the two windows that share a boundary ray
-    // through it): emit it once.
+    // through it): emit it once. A vertex reached twice from one earlier pseudo-source, at
+    // two distances (butterflies bending at a vertex reached along two paths), arrives along
+    // one direction: the direction test is an exact zero, which the square-root field proved
+    // at up to seconds a time on the hat, while the distances are apart and say so at once.
+    // So both are first asked only what is cheap to tell.
+    auto apart = [](const FT& v, double scale) {
+      const std::optional<Sign> s = K::sign_if_apart(v, scale);
+      return s && *s != Sign::zero;
+    };
     for (const Emitted& e : emitted[ev.vertex]) {
       if (e.face != ev.face) continue;
-      if (orient_sign(ev.face, e.incoming, ev.incoming) != Sign::zero) continue;
+      const FT dsigma = e.sigma - ev.sigma;
+      const double sigma_scale = delta_d + std::abs(K::to_double(ev.sigma));
+      const FT turn = orient(ev.face, e.incoming, ev.incoming);
+      const double turn_scale = e.incoming.approx_norm() * ev.incoming.approx_norm() * mesh.normal(ev.face).approx_norm();
+      if (apart(dsigma, sigma_scale) || apart(turn, turn_scale)) continue;
+      if (sg(turn, [&] { return turn_scale; }) != Sign::zero) continue;
       if (sg(dot<K>(e.incoming, ev.incoming), [&] { return e.incoming.approx_norm() * ev.incoming.approx_norm(); }) !=
           Sign::positive)
         continue;
-      if (sg(e.sigma - ev.sigma, [&] { return delta_d + std::abs(K::to_double(ev.sigma)); }) != Sign::zero) continue;
+      if (sg(dsigma, [&] { return sigma_scale; }) != Sign::zero) continue;
       return;
     }
     emitted[ev.vertex].push_back({ev.face, ev.incoming, ev.sigma});
