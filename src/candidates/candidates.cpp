@@ -1411,7 +1411,11 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   if (best && tie.count > 0) {
     DegeneracyEvent e{DegeneracyKind::equal_area_tie, {}, {}, {}};
     for (const SurfacePoint<K>* end : {&best->curve.points.front(), &best->curve.points.back()})
-      if (end->kind == PointKind::vertex) e.vertices.push_back(end->vertex); else e.faces.push_back(end->face);
+      if (end->kind == PointKind::vertex) {
+        e.vertices.push_back(end->vertex);
+      } else {
+        e.faces.push_back(end->face);
+      }
     e.decision = "kept " + best->origin + " (found first) over " + std::to_string(tie.count) +
                  " other curve(s) of equal area, the first " + tie.first_origin;
     log.record(std::move(e));

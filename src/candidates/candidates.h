@@ -105,7 +105,8 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
 
 // The butterflies of one search (one per apex, in the search's apex order; nullopt where the
 // propagation was refused), kept for a second search on the same S, W and U: the severed
-// search (tiling.h) asks for the same butterflies, and on the hat they were half its time.
+// search (tiling.h) asks for the same butterflies. Propagating them again was 14 % of the
+// 288-face hat's time under the exact kernel (251 s against 216 s).
 template <Kernel K>
 struct ButterflyCache {
   bool filled = false;

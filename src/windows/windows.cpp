@@ -168,11 +168,21 @@ struct WindowPropagation<K>::Impl {
     const V& x = mesh.point(vertex);
     return sg(dot<K>(x - w.source_point, w.axis), [&] { return constraint_scale(w, 2, x); });
   }
+  // Outside by one constraint is outside, whatever the others say: the constraints apart from
+  // zero are asked first, so that an exact zero in another (a point on S's line, g[2]) need
+  // not be proved, or refused, for a point another constraint already puts outside.
   bool covers(const Window<K>& w, const V& x) const {
-    Sign s[3];
-    const int n = constraint_signs(w, x, s);
+    FT g[3];
+    const int n = constraints(w, x, g);
+    bool near_zero[3] = {false, false, false};
+    for (int i = 0; i < n; ++i) {
+      if (i < 2 && same_point(x, w.base[i])) continue;  // on its own ray: zero, not outside
+      const std::optional<Sign> s = K::sign_if_apart(g[i], constraint_scale(w, i, x));
+      if (!s) near_zero[i] = true;
+      else if (*s == Sign::negative) return false;
+    }
     for (int i = 0; i < n; ++i)
-      if (s[i] == Sign::negative) return false;
+      if (near_zero[i] && sg(g[i], [&] { return constraint_scale(w, i, x); }) == Sign::negative) return false;
     return true;
   }
   FT distance_in(const Window<K>& w, const V& x) const {
@@ -710,7 +720,7 @@ struct WindowPropagation<K>::Impl {
     for (size_t item = 0; item < items.size(); ++item) {
       const Item& it = items[item];
       if (it.is_vertex) {
-        Sign s[3];
+        Sign s[3] = {Sign::zero, Sign::zero, Sign::zero};
         int n;
         if (own_vertex(w, it.element)) {  // on S's line, at a base point: s[2] is zero by construction
           FT g[3];
