@@ -557,15 +557,20 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     } catch (const std::exception&) {  // a degenerate cone (edge along the perpendicular): no cap
     }
   }
-  auto in_region = [&](const SurfacePoint<K>& y) {
+  // `beyond`, when given and y is not in R: (d − δ)/δ in double at y by the nearest window
+  // covering it (left as it was when none does), for the failure message.
+  auto in_region = [&](const SurfacePoint<K>& y, double* beyond = nullptr) {
     bool covered = false;
+    double nearest = -1;
     auto held = [&](const WindowPropagation<K>& P) {
       for (int f : incident_faces(mesh, y)) {
         for (int id : P.windows_in_face(f)) {
           const Window<K>& w = P.windows()[static_cast<size_t>(id)];
           if (!P.covers(w, y.xyz)) continue;
           covered = true;
-          if (K::sign(P.window_distance(w, y.xyz) - delta, K::to_double(delta)) != Sign::positive) return true;
+          const typename K::FT d = P.window_distance(w, y.xyz);
+          if (K::sign(d - delta, K::to_double(delta)) != Sign::positive) return true;
+          if (beyond && (nearest < 0 || K::to_double(d) < nearest)) nearest = K::to_double(d);
         }
       }
       return false;
@@ -573,7 +578,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (held(W)) return true;
     for (const auto& cap : caps)
       if (held(cap)) return true;
-    if (covered) return false;
+    if (covered) {
+      if (beyond) *beyond = std::max(0.0, (nearest - K::to_double(delta)) / K::to_double(delta));
+      return false;
+    }
     // Uncovered: accepted only within δ (in space, a lower bound of the distance on M) of
     // the mesh boundary, where it belongs to the completion region.
     const auto yd = y.xyz.to_double();
@@ -587,19 +595,6 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= dd * dd) return true;
     }
     return false;
-  };
-  // (d − δ)/δ at y by the nearest covering window, in double; 0 when none covers it.
-  auto excess = [&](const SurfacePoint<K>& y) {
-    double d = -1;
-    for (int f : incident_faces(mesh, y))
-      for (int id : W.windows_in_face(f)) {
-        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
-        if (!W.covers(w, y.xyz)) continue;
-        const double dw = K::to_double(W.window_distance(w, y.xyz));
-        if (d < 0 || dw < d) d = dw;
-      }
-    const double dd = K::to_double(delta);
-    return d < 0 ? 0.0 : std::max(0.0, (d - dd) / dd);
   };
   using FT = typename K::FT;
   using V = Vec3<K>;
@@ -807,15 +802,19 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       return -1.0;
     }
     const size_t last = c.curve.points.size() - 1;
-    for (size_t i = 0; i < c.curve.points.size(); ++i)
-      if (i != touch && i != end.index && !(i == 0 && c.on_source[0] >= 0) && !(i == last && c.on_source[1] >= 0) &&
-          !in_region(c.curve.points[i])) {
+    for (size_t i = 0; i < c.curve.points.size(); ++i) {
+      if (i == touch || i == end.index || (i == 0 && c.on_source[0] >= 0) || (i == last && c.on_source[1] >= 0))
+        continue;
+      // How near the miss came, for the failure message, is read at the point found outside
+      // R: measuring every point of every such candidate (exact window tests, for a
+      // diagnostic) was 30 % of the 288-face hat's time under the exact kernel.
+      double beyond = 0;
+      if (!in_region(c.curve.points[i], &beyond)) {
         ++stats.outside_region;
-        double worst = 0;  // a diagnostic for the failure message: how near the best miss came
-        for (size_t j = 0; j < c.curve.points.size(); ++j) worst = std::max(worst, excess(c.curve.points[j]));
-        if (stats.least_excess < 0 || worst < stats.least_excess) stats.least_excess = worst;
+        if (stats.least_excess < 0 || beyond < stats.least_excess) stats.least_excess = beyond;
         return -1.0;
       }
+    }
     if (polylines_cross_indexed(mesh, c.curve, S, s_by_face, false, on_s)) {
       ++stats.crossing_source;
       return -1.0;

@@ -69,7 +69,9 @@ struct CandidateStats {
   long rejected_walk = 0;  // the walk failed (crossed itself, hit a refused exact tie, ...)
   long outside_region = 0;  // a point of the candidate lies beyond δ from S
   long not_spanning = 0;    // its ends do not bracket U along the boundary
-  double least_excess = -1;  // over candidates leaving R: the smallest max (d − δ)/δ, in double (−1: none)
+  // Over candidates leaving R: the smallest (d − δ)/δ, in double, at the point found beyond R
+  // (−1: none).
+  double least_excess = -1;
   long crossing_source = 0, crossing_self = 0, crossing_bound = 0;
   long cut_at_source = 0;      // severing: candidates cut where they cross S
   long area_escaped = 0;       // refused: the face-by-face area escaped R (see candidates.cpp)
