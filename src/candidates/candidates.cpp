@@ -570,7 +570,10 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
           covered = true;
           const typename K::FT d = P.window_distance(w, y.xyz);
           if (K::sign(d - delta, K::to_double(delta)) != Sign::positive) return true;
-          if (beyond && (nearest < 0 || K::to_double(d) < nearest)) nearest = K::to_double(d);
+          if (beyond) {
+            const double dd = K::to_double(d);
+            if (nearest < 0 || dd < nearest) nearest = dd;
+          }
         }
       }
       return false;
@@ -621,7 +624,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     if (p.kind != q.kind) return false;
     switch (p.kind) {
       case PointKind::vertex: return p.vertex == q.vertex;
-      case PointKind::edge: return p.halfedge == q.halfedge || p.halfedge == mesh.twin(q.halfedge);
+      case PointKind::edge: return mesh.edge_key(p.halfedge) == mesh.edge_key(q.halfedge);
       default: return p.face == q.face;
     }
   };

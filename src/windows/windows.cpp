@@ -445,9 +445,10 @@ struct WindowPropagation<K>::Impl {
       if (e.face != ev.face) continue;
       const FT dsigma = e.sigma - ev.sigma;
       const double sigma_scale = delta_d + std::abs(K::to_double(ev.sigma));
+      if (apart(dsigma, sigma_scale)) continue;  // the common case: not even the turn is made
       const FT turn = orient(ev.face, e.incoming, ev.incoming);
       const double turn_scale = e.incoming.approx_norm() * ev.incoming.approx_norm() * mesh.normal(ev.face).approx_norm();
-      if (apart(dsigma, sigma_scale) || apart(turn, turn_scale)) continue;
+      if (apart(turn, turn_scale)) continue;
       if (sg(turn, [&] { return turn_scale; }) != Sign::zero) continue;
       if (sg(dot<K>(e.incoming, ev.incoming), [&] { return e.incoming.approx_norm() * ev.incoming.approx_norm(); }) !=
           Sign::positive)
