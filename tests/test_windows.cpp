@@ -597,3 +597,50 @@ TEST_CASE("a point source on a sphere cap holds every traced geodesic of its con
   }
   CHECK(checked > 200);
 }
+
+TEMPLATE_TEST_CASE("a window whose boundary ray runs along an edge does not cross that edge", "[windows]", DoubleKernel,
+                   ExactKernel) {
+  using K = TestType;
+  // The 0.1 grid with its diagonals mirrored about the column x = 0.5 and vertex (0.5, 0.6)
+  // raised by 0.1. The saddle (0.4, 0.6) beside it is a pseudo-source within δ of S, and its
+  // cone's boundary runs up the column x = 0.4, along edges. Beyond such an edge the window
+  // held only its ray: a window of width zero, whose arc about the pseudo-source the upper
+  // bound then took to be a diameter (under the exact kernel, "division by zero").
+  const int m = 10;
+  const mpq_class h(1, 10);
+  std::vector<std::array<InputNumber, 3>> points;
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i)
+      points.push_back({rational(h * i), rational(h * j), rational(i == 5 && j == 6 ? h : mpq_class(0))});
+  std::vector<std::vector<int>> faces;
+  auto id = [&](int i, int j) { return j * (m + 1) + i; };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      if (i < m / 2) {
+        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        faces.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        faces.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  const auto mesh = make_mesh<K>(raw_from(std::move(points), std::move(faces), "test:mirrored_grid"));
+  DegeneracyLog log;
+  const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
+  WindowStats stats;
+  const auto wp = propagate_from_source(mesh, walk.curve, +1, K::from_int(1) / K::from_int(4), log, stats);
+  int along_column = 0;  // windows of the saddle's cone in faces touching the column x = 0.4
+  for (const auto& w : wp.windows()) {
+    const Vec3<K>& n = mesh.normal(w.face);
+    INFO("window " << w.id << " in face " << w.face);
+    if (w.kind == WindowKind::vertex) {
+      // Two rays from one point: a sector of positive angle.
+      CHECK(K::sign(dot<K>(cross<K>(w.dir[0], w.dir[1]), n), 1.0) != Sign::zero);
+      if (w.pseudo_source == id(4, 6)) ++along_column;
+    } else {
+      // Two parallel rays: a strip of positive width.
+      CHECK(K::sign(dot<K>(cross<K>(w.dir[0], w.base[1] - w.base[0]), n), 1.0) != Sign::zero);
+    }
+  }
+  CHECK(along_column > 0);  // the saddle's cone was propagated, so the case was exercised
+}

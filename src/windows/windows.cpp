@@ -256,6 +256,10 @@ struct WindowPropagation<K>::Impl {
       };
       const Sign su = sign_at(mesh.source(e), gu[i], u);
       const Sign sx = sign_at(mesh.target(e), gx[i], x);
+      // The edge lies along a boundary ray: beyond it the window holds that ray only (a window
+      // of width zero, whose arc about a pseudo-source would be a single point), and the
+      // window on the ray's other side holds the far face.
+      if (i < 2 && su == Sign::zero && sx == Sign::zero) return std::nullopt;
       if (su != Sign::negative && sx != Sign::negative) continue;
       if (su == Sign::negative && sx == Sign::negative) return std::nullopt;
       // A constraint line exactly through an end point crosses the edge there: say so
