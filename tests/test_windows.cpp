@@ -598,7 +598,7 @@ TEST_CASE("a point source on a sphere cap holds every traced geodesic of its con
   CHECK(checked > 200);
 }
 
-TEMPLATE_TEST_CASE("a window whose boundary ray runs along an edge does not cross that edge", "[windows]", DoubleKernel,
+TEMPLATE_TEST_CASE("a boundary ray up a column of edges: no window of width zero beyond it, one pseudo-source where it meets a saddle", "[windows]", DoubleKernel,
                    ExactKernel) {
   using K = TestType;
   // The 0.1 grid with its diagonals mirrored about the column x = 0.5 and vertex (0.5, 0.6)
@@ -643,4 +643,12 @@ TEMPLATE_TEST_CASE("a window whose boundary ray runs along an edge does not cros
     }
   }
   CHECK(along_column > 0);  // the saddle's cone was propagated, so the case was exercised
+  // The saddle is reached up that column twice, in the faces either side of it: by the cone
+  // of S's vertex (0.4, 0.5) along its edge, and by the strip beside it along the same ray.
+  // One arrival: one pseudo-source (two laid the same cone twice over, an exact tie for the
+  // upper bound).
+  int at_saddle = 0;
+  for (const auto& ps : wp.pseudo_sources())
+    if (ps.vertex == id(4, 6)) ++at_saddle;
+  CHECK(at_saddle == 1);
 }

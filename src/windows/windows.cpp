@@ -43,6 +43,7 @@ struct WindowPropagation<K>::Impl {
     int face;
     V incoming;
     FT sigma;
+    std::pair<int, std::int64_t> ray_base;
   };
   // A ray leaving vertex c inside the corner of face(halfedge) at c (halfedge starts at c).
   struct FanRay {
@@ -445,11 +446,23 @@ struct WindowPropagation<K>::Impl {
       const std::optional<Sign> s = K::sign_if_apart(v, scale);
       return s && *s != Sign::zero;
     };
+    // Reached along one boundary ray from either of its sides (one ray id: one line, e.g. a
+    // cone's edge along a mesh edge and a strip's perpendicular up that edge), the vertex may
+    // be reached in the two faces beside the ray: one arrival when the distances agree.
+    auto one_ray = [&](const Emitted& e) {
+      return e.ray_base.first == 1 && ev.ray_base.first == 1 && e.ray_base.second >= 0 &&
+             e.ray_base.second == ev.ray_base.second;
+    };
     for (const Emitted& e : emitted[ev.vertex]) {
-      if (e.face != ev.face) continue;
+      const bool along_one_ray = one_ray(e);
+      if (e.face != ev.face && !along_one_ray) continue;
       const FT dsigma = e.sigma - ev.sigma;
       const double sigma_scale = delta_d + std::abs(K::to_double(ev.sigma));
       if (apart(dsigma, sigma_scale)) continue;  // the common case: not even the turn is made
+      if (along_one_ray) {
+        if (sg(dsigma, [&] { return sigma_scale; }) != Sign::zero) continue;
+        return;
+      }
       const FT turn = orient(ev.face, e.incoming, ev.incoming);
       const double turn_scale = e.incoming.approx_norm() * ev.incoming.approx_norm() * mesh.normal(ev.face).approx_norm();
       if (apart(turn, turn_scale)) continue;
@@ -460,7 +473,7 @@ struct WindowPropagation<K>::Impl {
       if (sg(dsigma, [&] { return sigma_scale; }) != Sign::zero) continue;
       return;
     }
-    emitted[ev.vertex].push_back({ev.face, ev.incoming, ev.sigma});
+    emitted[ev.vertex].push_back({ev.face, ev.incoming, ev.sigma, ev.ray_base});
     events.push_back(std::move(ev));
     pending.push_back(-static_cast<int>(events.size()));
   }
