@@ -913,6 +913,12 @@ struct WindowPropagation<K>::Impl {
       w.order = strip_key(i);
       w.ray_id[0] = perpendicular_ray(side > 0 ? i : i + 1, i);
       w.ray_id[1] = perpendicular_ray(side > 0 ? i + 1 : i, i);
+      // A perpendicular from a vertex of S starts at that vertex: crossing the edges of its
+      // star it stays one line, the one the fan sector beside it has as its own ray.
+      for (int r = 0; r < 2; ++r) {
+        const SurfacePoint<K>& X = P[static_cast<size_t>((r == 0) == (side > 0) ? i : i + 1)];
+        if (X.kind == PointKind::vertex) w.ray_start[static_cast<size_t>(r)] = X.vertex;
+      }
       add(std::move(w));
     }
     // Interior vertices of S: the gap (saddle) or overlap (spherical) between the
