@@ -55,12 +55,14 @@
 //  - window_edge_through_vertex: a vertex exactly on a boundary ray of a window (or a
 //    pseudo-source cone boundary exactly along a mesh edge). Decision: the vertex is taken
 //    as reached (closed cones); the two windows sharing that ray then both reach it, and the
-//    second pseudo-source from the same face, direction and distance is not emitted again.
+//    second pseudo-source from the same face, direction and distance (or along the same ray,
+//    one id, from the face across it) is not emitted again.
 //  - zero_width_window: a pseudo-source cone of width zero (a vertex that is flat only up
 //    to the double kernel's tolerance, or a vertex of S with θ = π on the chosen side).
 //    Decision: no window is emitted.
-// Windows that merely touch an edge in one point (interval of length zero from clipping) are
-// not windows and are not recorded: the neighbours sharing that point cover it.
+// Windows that merely touch an edge in one point (interval of length zero from clipping), or
+// whose boundary ray runs along the edge (the far face would hold the ray only), are not
+// windows and are not recorded: the neighbours sharing that point or ray cover it.
 //
 // Known limits, written down: boundary vertices emit no pseudo-source (thesis ch. 4: the
 // upper bound is completed along the boundary instead), so shortest paths that bend round a
