@@ -608,6 +608,9 @@ int main(int argc, char** argv) {
   } catch (const ss::WalkError& e) {
     std::cerr << "straightstrip: error: " << e.what() << "\n";
     return 1;
+  } catch (const ss::UnsupportedVertex& e) {
+    std::cerr << "straightstrip: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "straightstrip: internal error: " << e.what() << "\n";
     return 3;

@@ -131,6 +131,9 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         } catch (const WalkError& e) {  // U's completion walk, which cannot be skipped as a candidate can
           throw WalkError(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) + ", side " +
                           std::to_string(side) + ")");
+        } catch (const UnsupportedVertex& e) {
+          throw UnsupportedVertex(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) +
+                                  ", side " + std::to_string(side) + ")");
         }
       };
       WindowStats ws;

@@ -529,7 +529,7 @@ struct WindowPropagation<K>::Impl {
     int edge_vertex_before = from.along_first ? mesh.target(k) : -1;
     const int limit = 2 * mesh.num_faces() + 4;
     for (int steps = 0;; ++steps) {
-      if (steps > limit) throw std::logic_error("window propagation: a pseudo-source cone wraps round vertex " + std::to_string(c));
+      if (steps > limit) throw UnsupportedVertex("window propagation: a pseudo-source cone wraps round vertex " + std::to_string(c));
       const int g = Mesh<K>::face_of(k);
       const V e2 = mesh.point(mesh.source(Mesh<K>::prev(k))) - mesh.point(c);
       bool last = false;
@@ -632,8 +632,8 @@ struct WindowPropagation<K>::Impl {
                vertex_ray(ev.vertex, ev.ray_base.first, ev.ray_base.second, 1));
     } else {
       if (compare(mesh.total_turn(ev.vertex), Turn<K>::half()) != Sign::positive) {
-        throw std::logic_error("window propagation: spherical vertex " + std::to_string(ev.vertex) +
-                               " has total angle at most π, which this implementation does not handle");
+        throw UnsupportedVertex("window propagation: spherical vertex " + std::to_string(ev.vertex) +
+                                " has total angle at most π, which this implementation does not handle (a spike: smooth the mesh there)");
       }
       emit_fan(ev.vertex, ev.sigma, cw, ccw, ev.window, ev.order, -1, fresh_ray(), fresh_ray());
     }

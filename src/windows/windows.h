@@ -66,8 +66,8 @@
 //
 // Known limits, written down: boundary vertices emit no pseudo-source (thesis ch. 4: the
 // upper bound is completed along the boundary instead), so shortest paths that bend round a
-// reflex boundary vertex are not represented; spherical vertices with Θ < π are refused
-// (std::logic_error with the vertex id), as are cones that would wrap more than once round a
+// reflex boundary vertex are not represented; spherical vertices with Θ ≤ π are refused
+// (UnsupportedVertex with the vertex id), as are cones that would wrap more than once round a
 // vertex.
 // Under the exact kernel an exact tie between two windows' distances (as at a
 // pseudo-source itself) costs a full exact-zero test in distance().
@@ -81,9 +81,19 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace straightstrip {
+
+// A vertex this implementation does not handle (the known limits above: a spherical vertex of
+// total angle at most π, a cone wrapping more than once round a vertex), named by id: a limit
+// met by this input, not an internal error.
+class UnsupportedVertex : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 enum class WindowKind { linear, vertex };
 enum class WindowOrigin { source_segment, through_edge, fan_sector, point_sector };
