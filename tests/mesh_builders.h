@@ -103,6 +103,34 @@ inline RawMesh vertex_star(int n, double apex_height, double saddle_amplitude) {
   return raw_from(std::move(points), faces, "test:star");
 }
 
+// The 10×10 grid of spacing 0.1 with its diagonals mirrored about the column x = 0.5 (so that
+// the mesh is symmetric under x ↦ 1 − x) and vertex (i, j) raised by `height`.
+inline RawMesh mirrored_grid(int raised_i, int raised_j, const std::string& height) {
+  const int m = 10;
+  const mpq_class h(1, 10);
+  std::vector<std::array<InputNumber, 3>> points;
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i <= m; ++i)
+      points.push_back({rational(h * i), rational(h * j),
+                        i == raised_i && j == raised_j ? exact(height) : rational(mpq_class(0))});
+  std::vector<std::vector<int>> faces;
+  auto id = [&](int i, int j) { return j * (m + 1) + i; };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) {
+      if (i < m / 2) {
+        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        faces.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        faces.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  return raw_from(std::move(points), std::move(faces), "test:mirrored_grid");
+}
+
+// The id of vertex (i, j) of mirrored_grid.
+inline int mirrored_grid_vertex(int i, int j) { return j * 11 + i; }
+
 // A generic curved mesh: a 16×12 grid, rows sheared by a small irregular offset and lifted by
 // a smooth bump (no flat vertices, no symmetry): where the two kernels must agree.
 inline RawMesh bump_grid() {

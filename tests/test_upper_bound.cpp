@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 
 using namespace straightstrip;
 using namespace straightstrip::test;
@@ -397,5 +398,44 @@ TEMPLATE_TEST_CASE("U can end exactly at a boundary vertex that its last face to
     for (const auto& p : pts) CHECK(K::to_double(p.point.xyz.y) == Approx(y).margin(1e-12));
     CHECK(b->bound.components.front().front().end_a == PieceEnd::mesh_boundary);
     CHECK(b->bound.components.back().back().end_b == PieceEnd::mesh_boundary);
+  }
+}
+
+TEMPLATE_TEST_CASE("a bump off S on a mirrored grid: U is one curve, mirror-symmetric, and each saddle one pseudo-source",
+                   "[upper_bound]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // The mirrored 0.1 grid with (0.5, 0.7) raised 0.1, S along y = 0.5 (its vertices stay
+  // flat), δ = 0.25. The perpendicular from S's vertex (0.4, 0.5) runs up the column x = 0.4
+  // through the saddles (0.4, 0.6) and (0.4, 0.7). A strip crossing an edge whose end is such
+  // a saddle ends at the edge's end: its ray beyond the saddle must keep the line's identity,
+  // the one the saddle's fan has there. It got the window's own id, so (0.4, 0.7) was reached
+  // twice, up one line under two ids, its cone was laid twice, and U came out as two
+  // components overlapping in one arc.
+  const auto id = mirrored_grid_vertex;
+  const auto mesh = make_mesh<K>(mirrored_grid(5, 7, "0.1"));
+  DegeneracyLog log;
+  const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
+  const typename K::FT delta = num<K>("0.25");
+  WindowStats stats;
+  const auto W = propagate_from_source(mesh, walk.curve, +1, delta, log, stats);
+  std::map<int, int> emitted;
+  for (const auto& ps : W.pseudo_sources()) ++emitted[ps.vertex];
+  for (const auto& [v, count] : emitted) {
+    INFO("vertex " << v);
+    CHECK(count == 1);
+  }
+  CHECK(emitted.count(id(4, 7)) == 1);
+  const UpperBound<K> U = trace_upper_bound(mesh, W, walk.curve, +1, delta, log);
+  REQUIRE(U.status == UpperBoundStatus::found);
+  REQUIRE(U.polylines.size() == 1);
+  // Mirror-symmetric (x ↦ 1 − x) like the mesh and S: U's points, read from either end, pair.
+  // (Compared in double: 1e-12 is far above the rounding of either kernel's points, which are
+  // computed in the unfoldings of two different sides, and far below the grid's 0.1.)
+  const auto& P = U.polylines[0];
+  for (size_t k = 0; k < P.size(); ++k) {
+    const auto a = P[k].point.xyz.to_double(), b = P[P.size() - 1 - k].point.xyz.to_double();
+    INFO("point " << k << " of " << P.size());
+    CHECK(a[0] + b[0] == Approx(1.0).margin(1e-12));
+    CHECK(a[1] == Approx(b[1]).margin(1e-12));
   }
 }

@@ -606,25 +606,8 @@ TEMPLATE_TEST_CASE("a boundary ray up a column of edges: no window of width zero
   // cone's boundary runs up the column x = 0.4, along edges. Beyond such an edge the window
   // held only its ray: a window of width zero, whose arc about the pseudo-source the upper
   // bound then took to be a diameter (under the exact kernel, "division by zero").
-  const int m = 10;
-  const mpq_class h(1, 10);
-  std::vector<std::array<InputNumber, 3>> points;
-  for (int j = 0; j <= m; ++j)
-    for (int i = 0; i <= m; ++i)
-      points.push_back({rational(h * i), rational(h * j), rational(i == 5 && j == 6 ? h : mpq_class(0))});
-  std::vector<std::vector<int>> faces;
-  auto id = [&](int i, int j) { return j * (m + 1) + i; };
-  for (int j = 0; j < m; ++j)
-    for (int i = 0; i < m; ++i) {
-      if (i < m / 2) {
-        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-        faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-      } else {
-        faces.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
-        faces.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-      }
-    }
-  const auto mesh = make_mesh<K>(raw_from(std::move(points), std::move(faces), "test:mirrored_grid"));
+  const auto id = mirrored_grid_vertex;
+  const auto mesh = make_mesh<K>(mirrored_grid(5, 6, "0.1"));
   DegeneracyLog log;
   const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
   WindowStats stats;

@@ -330,6 +330,14 @@ struct WindowPropagation<K>::Impl {
   }
 
   // The window that w's part [lo, hi] of edge e (of w's face) becomes in the twin face.
+  // Whether vertex x of w's face lies exactly on w's ray r, as decided when w's face was
+  // processed (the stored window's bits: process() works on a copy).
+  bool on_ray(const Window<K>& w, int r, int x) const {
+    const auto& tri = mesh.face(w.face);
+    for (int k = 0; k < 3; ++k)
+      if (tri[k] == x) return (out.windows_[static_cast<size_t>(w.id)].ray_vertices[static_cast<size_t>(r)] >> k) & 1u;
+    return false;
+  }
   void through_edge(const Window<K>& w, int e, const Clipped& piece, Key order) {
     const FT& lo = piece.lo;
     const FT& hi = piece.hi;
@@ -352,6 +360,10 @@ struct WindowPropagation<K>::Impl {
         // id per face of the star, one geodesic had several, and a window and the fan sector
         // beside it compared that line with itself (an exact tie).
         if (w.ray_start[static_cast<size_t>(ray)] == x) return w.ray_id[static_cast<size_t>(ray)];
+        // A ray through x ends the interval at the edge's end, where the clip names the edge,
+        // not the ray: it is still the ray (the vertex was found on it, Window::ray_vertices),
+        // whose two sides beyond x are the lines the pseudo-source's fan at x has too.
+        if (from == kEdgeEnd && on_ray(w, ray, x)) from = ray;
         // Exactly at a non-flat vertex: the two sides go on as different lines.
         return from == 0 || from == 1 ? vertex_ray(x, 1, w.ray_id[from], lr) : vertex_ray(x, 0, w.id, lr);
       }
