@@ -598,8 +598,9 @@ TEST_CASE("a point source on a sphere cap holds every traced geodesic of its con
   CHECK(checked > 200);
 }
 
-TEMPLATE_TEST_CASE("a boundary ray up a column of edges: no window of width zero beyond it, one pseudo-source where it meets a saddle", "[windows]", DoubleKernel,
-                   ExactKernel) {
+TEMPLATE_TEST_CASE(
+    "a boundary ray up a column of edges: no window of width zero beyond it, one pseudo-source where it meets a saddle",
+    "[windows]", DoubleKernel, ExactKernel) {
   using K = TestType;
   // The 0.1 grid with its diagonals mirrored about the column x = 0.5 and vertex (0.5, 0.6)
   // raised by 0.1. The saddle (0.4, 0.6) beside it is a pseudo-source within δ of S, and its
@@ -612,7 +613,7 @@ TEMPLATE_TEST_CASE("a boundary ray up a column of edges: no window of width zero
   const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
   WindowStats stats;
   const auto wp = propagate_from_source(mesh, walk.curve, +1, K::from_int(1) / K::from_int(4), log, stats);
-  int along_column = 0;  // windows of the saddle's cone in faces touching the column x = 0.4
+  int along_column = 0;  // windows of the saddle's cone, whose boundary runs up the column
   for (const auto& w : wp.windows()) {
     const Vec3<K>& n = mesh.normal(w.face);
     INFO("window " << w.id << " in face " << w.face);

@@ -123,17 +123,18 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       const Polyline<K>& inner = T.curves[static_cast<size_t>(cur)].curve;
       // An exact tie the exact kernel refuses is reported with the stage, side and curve.
       auto at_stage = [&](const char* stage, auto&& run) {
+        auto where = [&](const std::exception& e) {
+          return std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) + ", side " +
+                 std::to_string(side) + ")";
+        };
         try {
           return run();
         } catch (const UndecidableSign& e) {
-          throw UndecidableSign(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) +
-                                ", side " + std::to_string(side) + ")");
+          throw UndecidableSign(where(e));
         } catch (const WalkError& e) {  // U's completion walk, which cannot be skipped as a candidate can
-          throw WalkError(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) + ", side " +
-                          std::to_string(side) + ")");
+          throw WalkError(where(e));
         } catch (const UnsupportedVertex& e) {
-          throw UnsupportedVertex(std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) +
-                                  ", side " + std::to_string(side) + ")");
+          throw UnsupportedVertex(where(e));
         }
       };
       WindowStats ws;

@@ -329,7 +329,6 @@ struct WindowPropagation<K>::Impl {
     return out.windows_.back().id;
   }
 
-  // The window that w's part [lo, hi] of edge e (of w's face) becomes in the twin face.
   // Whether vertex x of w's face lies exactly on w's ray r, as decided when w's face was
   // processed (the stored window's bits: process() works on a copy).
   bool on_ray(const Window<K>& w, int r, int x) const {
@@ -338,6 +337,7 @@ struct WindowPropagation<K>::Impl {
       if (tri[k] == x) return (out.windows_[static_cast<size_t>(w.id)].ray_vertices[static_cast<size_t>(r)] >> k) & 1u;
     return false;
   }
+  // The window that w's part [lo, hi] of edge e (of w's face) becomes in the twin face.
   void through_edge(const Window<K>& w, int e, const Clipped& piece, Key order) {
     const FT& lo = piece.lo;
     const FT& hi = piece.hi;
