@@ -7,6 +7,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "output/width_profile_svg.h"
+#include "tiling/checkpoint.h"
 #include "tiling/tiling.h"
 
 #include <catch2/catch.hpp>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -271,4 +273,144 @@ TEST_CASE("the width-profile picture marks a strip wider than δ, not one a roun
   const std::string first = svg.substr(row0, row1 - row0), second = svg.substr(row1);
   CHECK(first.find("VIOLATION") == std::string::npos);
   CHECK(second.find("VIOLATION") != std::string::npos);
+}
+
+namespace {
+// The checkpoint's text with the one field a resumed run may change (seconds) set aside, and
+// each number written as a hash of its whole expression tree instead of its table index: a
+// resumed run's curves share fewer nodes with the mesh's own (the mesh's are rebuilt apart from
+// the curves' copies), so its table lists some subexpressions twice, but every tree is the same.
+template <Kernel K>
+std::string checkpoint_text(const TilingSide<K>& side, const std::string& path) {
+  TilingSide<K> copy = side;
+  copy.stats.seconds = 0;
+  write_checkpoint(path, "test", copy);
+  std::ifstream in(path);
+  std::vector<std::uint64_t> tree;  // per table entry
+  auto mix = [](std::uint64_t h, const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    return (h ^ 0xff) * 1099511628211ull;
+  };
+  std::string out, line;
+  size_t entries = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("numbers ", 0) == 0) {
+      entries = std::stoul(line.substr(8));
+      continue;
+    }
+    std::istringstream words(line);
+    std::vector<std::string> w{std::istream_iterator<std::string>(words), {}};
+    if (entries > 0) {  // a table entry: a leaf, or an operation on earlier entries
+      --entries;
+      std::uint64_t h = mix(1469598103934665603ull, w[0]);
+      if (w[0] == "q" || w[0] == "r" || w.size() == 1) {
+        h = mix(h, line);
+      } else {
+        for (size_t k = 1; k < w.size(); ++k) h = mix(h, std::to_string(tree.at(std::stoul(w[k]))));
+      }
+      tree.push_back(h);
+      continue;
+    }
+    if (!w.empty() && w[0] == "p") {
+      for (size_t k = 5; k < w.size(); ++k) w[k] = std::to_string(tree.at(std::stoul(w[k])));
+      line.clear();
+      for (const auto& x : w) line += x + " ";
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+struct StopHere {};
+}  // namespace
+
+TEMPLATE_TEST_CASE("a side stopped after a strip and resumed from its checkpoint goes on exactly as before",
+                   "[tiling][checkpoint]", DoubleKernel, ExactKernel) {
+  // The 50-face hat (a hemisphere: its unfoldings are irrational, so under the exact kernel the
+  // curves are square-root expressions many unfoldings deep), δ 0.3, from a source off its
+  // mirror planes. Side +1 once to its third strip in one go; once stopped after its first
+  // strip, written, read back and resumed to its third. The two checkpoints must be the same
+  // text: the same curves, to the last node of their expressions (or bit of their doubles),
+  // the same strips and the same degeneracy records.
+  using K = TestType;
+  const auto mesh = make_mesh<K>(generate("hat", 50));
+  DegeneracyLog walk_log;
+  const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), walk_log);
+  const typename K::FT delta = K::from_input(exact("0.3"));
+  const auto folder = std::filesystem::temp_directory_path() / ("straightstrip_checkpoint_" + std::string(K::name));
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "side.ckpt").string();
+  auto run_until = [&](TilingSide<K>& side, size_t strips) {
+    try {
+      tile_side<K>(mesh, S, delta, side, TilingOptions{}, [&](const TilingSide<K>& s) {
+        if (s.strips.size() >= strips) throw StopHere{};
+      });
+    } catch (const StopHere&) {
+    }
+  };
+  TilingSide<K> whole;
+  whole.side = +1;
+  run_until(whole, 3);
+  REQUIRE(whole.strips.size() == 3);
+  REQUIRE_FALSE(whole.finished);
+  CHECK(whole.stats.severed_curves > 0);  // severed chains (Polyline::joints) are among what is stored
+
+  TilingSide<K> first;
+  first.side = +1;
+  run_until(first, 1);
+  REQUIRE(first.strips.size() == 1);
+  write_checkpoint(path, "this run", first);
+  CHECK_THROWS_AS(read_checkpoint<K>(path, "another run"), CheckpointError);
+  std::optional<TilingSide<K>> resumed = read_checkpoint<K>(path, "this run");
+  REQUIRE(resumed);
+  CHECK(resumed->strips.size() == 1);
+  CHECK(resumed->log.size() == first.log.size());
+  run_until(*resumed, 3);
+  REQUIRE(resumed->strips.size() == 3);
+  const std::string a = checkpoint_text(whole, path), b = checkpoint_text(*resumed, path);
+  CHECK(a.size() > 1000);
+  CHECK(a == b);
+  std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("a checkpoint that is cut short or malformed is refused with its line", "[tiling][checkpoint]") {
+  const auto mesh = make_mesh<DoubleKernel>(generate("hat", 50));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), log);
+  TilingSide<DoubleKernel> side;
+  side.side = -1;
+  tile_side(mesh, S, 0.3, side, TilingOptions{});
+  REQUIRE(side.finished);
+  const auto folder = std::filesystem::temp_directory_path() / "straightstrip_checkpoint_bad";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "side.ckpt").string();
+  CHECK_FALSE(read_checkpoint<DoubleKernel>(path, "fp"));  // none there: a fresh start
+  write_checkpoint(path, "fp", side);
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  auto write_lines = [&](const std::vector<std::string>& ls) {
+    std::ofstream out(path);
+    for (const auto& l : ls) out << l << "\n";
+  };
+  auto refusal = [&]() -> std::string {
+    try {
+      read_checkpoint<DoubleKernel>(path, "fp");
+    } catch (const CheckpointError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  write_lines({lines.begin(), lines.begin() + static_cast<long>(lines.size() / 2)});
+  CHECK_THAT(refusal(), Catch::Contains("ends early"));
+  std::vector<std::string> broken = lines;
+  const auto p = std::find_if(broken.begin(), broken.end(), [](const std::string& l) { return l.rfind("p ", 0) == 0; });
+  REQUIRE(p != broken.end());
+  *p = "p 0 -1 -1 0 999999999 0 0 0 0 0";  // a number entry that is not in the table
+  write_lines(broken);
+  CHECK_THAT(refusal(), Catch::Contains("line " + std::to_string(p - broken.begin() + 1) + ":"));
+  write_lines(lines);
+  CHECK(read_checkpoint<DoubleKernel>(path, "fp")->strips.size() == side.strips.size());
+  std::filesystem::remove_all(folder);
 }

@@ -13,13 +13,20 @@
 #include "windows/windows.h"
 #include "output/width_profile_svg.h"
 #include "output/window_svg.h"
+#include "tiling/checkpoint.h"
 #include "tiling/tiling.h"
 
 #include <CLI/CLI.hpp>
 
-#include <chrono>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -356,7 +363,61 @@ struct TileArgs {
   int max_bends = 1;
   bool triangulate = false;
   bool no_severing = false;
+  std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
+  int jobs = 1;            // 2: the two sides in two processes
 };
+
+// What a checkpoint belongs to: the mesh file's bytes, every option that changes the tiling,
+// and this program's own bytes (a checkpoint of another build would mix two programs' choices).
+std::string tile_fingerprint(const TileArgs& args, const std::string& mesh_file, const char* kernel) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits
+  auto mix = [&h](const std::string& bytes) {
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xff) * 1099511628211ull;  // a separator, so that fields cannot run into each other
+  };
+  auto file = [&](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ss::InputError("cannot read '" + path + "' to fingerprint a checkpoint");
+    mix(std::string(std::istreambuf_iterator<char>(in), {}));
+  };
+  file(mesh_file);
+  file("/proc/self/exe");
+  for (const std::string& field : {args.point, args.direction, args.width, std::string(kernel),
+                                   std::to_string(args.directions), std::to_string(args.max_bends),
+                                   std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f")})
+    mix(field);
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// A failure's message on stderr and its exit status (the top of this file).
+int report_failure(const std::exception_ptr& failure) {
+  auto error = [](const std::exception& e, int status, const char* advice = "") {
+    std::cerr << "straightstrip: error: " << e.what() << advice << "\n";
+    return status;
+  };
+  try {
+    std::rethrow_exception(failure);
+  } catch (const ss::InputError& e) {
+    return error(e, 2);
+  } catch (const ss::CheckpointError& e) {
+    return error(e, 2);
+  } catch (const ss::UndecidableSign& e) {
+    return error(e, 1,
+                 "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
+                 "within its stated tolerance");
+  } catch (const ss::TilingError& e) {
+    return error(e, 1);
+  } catch (const ss::WalkError& e) {
+    return error(e, 1);
+  } catch (const ss::UnsupportedVertex& e) {
+    return error(e, 1);
+  } catch (const std::exception& e) {
+    std::cerr << "straightstrip: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
 
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
@@ -373,25 +434,132 @@ int run_tile(const TileArgs& args) {
   options.candidates.max_bends = args.max_bends;
   options.severing = !args.no_severing;
   bool progress_shown = false;
-  const bool progress_tty = isatty(2) != 0;
+  // Two processes share the terminal: each writes whole lines, naming its side.
+  const bool progress_tty = isatty(2) != 0 && args.jobs == 1;
   double last_logged = -1;
-  options.progress = [&](int done, int estimate) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (elapsed < 1.0) return;  // a progress line only for runs over a second
-    // On a terminal one line rewritten in place; in a log, the first line and then one every
-    // ten seconds, so a log holds a handful of lines, not one per strip.
-    if (!progress_tty) {
-      if (last_logged >= 0 && elapsed - last_logged < 10.0) return;
-      last_logged = elapsed;
+  std::array<int, 2> done_by_side{0, 0};
+  auto progress_for = [&](int side) {
+    return [&, side](int done, int estimate) {
+      done_by_side[side > 0 ? 0 : 1] = done;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (elapsed < 1.0) return;  // a progress line only for runs over a second
+      // On a terminal one line rewritten in place; in a log, the first line and then one every
+      // ten seconds, so a log holds a handful of lines, not one per strip.
+      if (!progress_tty) {
+        if (last_logged >= 0 && elapsed - last_logged < 10.0) return;
+        last_logged = elapsed;
+      }
+      const int total = args.jobs == 1 ? done_by_side[0] + done_by_side[1] : done;
+      std::cerr << (progress_tty ? "\r" : "") << "straightstrip: "
+                << (args.jobs == 1 ? std::string() : "side " + std::to_string(side) + ": ") << "strip " << total
+                << " of about " << std::max(total, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
+                << (progress_tty ? "" : "\n") << std::flush;
+      progress_shown = progress_tty;
+    };
+  };
+
+  // Each side from its checkpoint (when there is one), then on to its end: here, or with
+  // --jobs 2 in two child processes that hand their sides back through checkpoint files.
+  std::array<ss::TilingSide<K>, 2> sides;
+  sides[0].side = +1;
+  sides[1].side = -1;
+  const std::string fingerprint =
+      args.checkpoint.empty() && args.jobs == 1 ? std::string() : tile_fingerprint(args, mesh_file, K::name.data());
+  std::filesystem::path folder = args.checkpoint;
+  bool temporary_folder = false;
+  if (folder.empty() && args.jobs > 1) {
+    std::string name = (std::filesystem::temp_directory_path() / "straightstrip-sides-XXXXXX").string();
+    if (!mkdtemp(name.data())) throw std::runtime_error("cannot make a temporary folder for the two sides");
+    folder = name;
+    temporary_folder = true;
+  }
+  struct RemoveTemporary {
+    const std::filesystem::path& folder;
+    bool on;
+    ~RemoveTemporary() {
+      std::error_code ec;
+      if (on) std::filesystem::remove_all(folder, ec);
     }
-    std::cerr << (progress_tty ? "\r" : "") << "straightstrip: strip " << done << " of about "
-              << std::max(done, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
-              << (progress_tty ? "" : "\n") << std::flush;
-    progress_shown = progress_tty;
+  } remove_temporary{folder, temporary_folder};
+  if (!folder.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) throw ss::InputError("cannot make the checkpoint folder '" + folder.string() + "': " + ec.message());
+  }
+  auto checkpoint_file = [&](int side) { return (folder / (side > 0 ? "side+1.ckpt" : "side-1.ckpt")).string(); };
+  if (!args.checkpoint.empty()) {
+    for (auto& s : sides) {
+      if (auto stored = ss::read_checkpoint<K>(checkpoint_file(s.side), fingerprint)) {
+        s = std::move(*stored);
+        std::cerr << "straightstrip: side " << s.side << " resumed from " << checkpoint_file(s.side) << ": "
+                  << s.strips.size() << " strips" << (s.finished ? " (finished)" : "") << "\n";
+      }
+    }
+  }
+  auto run_side = [&](ss::TilingSide<K>& s) {
+    ss::TilingOptions side_options = options;
+    side_options.progress = progress_for(s.side);
+    std::function<void(const ss::TilingSide<K>&)> save;
+    if (!folder.empty()) save = [&](const ss::TilingSide<K>& done) { ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done); };
+    tile_side(mesh, walk, delta, s, side_options, save);
   };
   ss::Tiling<K> tiling;
   try {
-    tiling = ss::tile(mesh, walk, delta, log, options);
+    if (args.jobs == 1) {
+      for (auto& s : sides) run_side(s);
+    } else {
+      std::cout << std::flush;
+      std::cerr << std::flush;
+      std::vector<std::pair<pid_t, int>> children;
+      for (auto& s : sides) {
+        if (s.finished) continue;
+        const pid_t pid = fork();
+        if (pid < 0) throw std::runtime_error("cannot start a process for side " + std::to_string(s.side));
+        if (pid == 0) {
+          int status = 0;
+          try {
+            run_side(s);
+          } catch (...) {
+            status = report_failure(std::current_exception());
+          }
+          std::cerr << std::flush;
+          _exit(status);  // no destructors, no atexit: the parent owns the outputs
+        }
+        children.push_back({pid, s.side});
+      }
+      // The first side to fail decides the exit status (its message is on stderr already), and
+      // the other side is stopped: there will be no tiling (its checkpoint keeps what it did).
+      int failed = 0;
+      for (size_t running = children.size(); running > 0; --running) {
+        int status = 0;
+        const pid_t pid = wait(&status);
+        if (pid < 0) break;
+        const auto child = std::find_if(children.begin(), children.end(), [pid](const auto& c) { return c.first == pid; });
+        const int side = child == children.end() ? 0 : child->second;
+        if (child != children.end()) child->first = -1;
+        int code = 0;
+        if (!WIFEXITED(status)) {
+          if (failed) continue;  // stopped by us
+          std::cerr << "straightstrip: error: the process for side " << side << " did not finish (killed?)\n";
+          code = 3;
+        } else {
+          code = WEXITSTATUS(status);
+        }
+        if (code != 0 && !failed) {
+          failed = code;
+          for (const auto& c : children)
+            if (c.first > 0) kill(c.first, SIGTERM);
+        }
+      }
+      if (failed) return failed;
+      for (auto& s : sides) {
+        auto stored = ss::read_checkpoint<K>(checkpoint_file(s.side), fingerprint);
+        if (!stored || !stored->finished)
+          throw std::runtime_error("side " + std::to_string(s.side) + "'s process left no finished checkpoint");
+        s = std::move(*stored);
+      }
+    }
+    tiling = ss::join_sides(mesh, walk, delta, sides[0], sides[1], log);
   } catch (...) {
     if (progress_shown) std::cerr << "\n";
     throw;
@@ -433,7 +601,8 @@ int run_tile(const TileArgs& args) {
                           {"butterfly_windows", tiling.stats.butterfly_windows},
                           {"areas_summed", tiling.stats.areas_summed},
                           {"areas_carried", tiling.stats.areas_carried},
-                          {"severed_curves", tiling.stats.severed_curves}}},
+                          {"severed_curves", tiling.stats.severed_curves},
+                          {"seconds_tiling_sides", tiling.stats.seconds}}},
                         {"degeneracies", degeneracies}};
   add_run_stats<K>(doc["stats"], log, by_kind);
 
@@ -525,6 +694,12 @@ int main(int argc, char** argv) {
                    "windows multiply at each: 2 takes ten times as long as 1 on the 1K hull)")
       ->check(CLI::Range(0, 3))
       ->capture_default_str();
+  tile->add_option("--checkpoint", ta.checkpoint,
+                   "Folder for each side's state after every strip; a run given a folder with a checkpoint of the "
+                   "same computation goes on from it");
+  tile->add_option("--jobs", ta.jobs, "Processes: 2 computes the two sides at once")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   tile->add_flag("--no-severing", ta.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
 
@@ -594,26 +769,8 @@ int main(int argc, char** argv) {
     if (*walk) {
       return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
     }
-  } catch (const ss::InputError& e) {
-    std::cerr << "straightstrip: error: " << e.what() << "\n";
-    return 2;
-  } catch (const ss::UndecidableSign& e) {
-    std::cerr << "straightstrip: error: " << e.what()
-              << "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
-                 "within its stated tolerance\n";
-    return 1;
-  } catch (const ss::TilingError& e) {
-    std::cerr << "straightstrip: error: " << e.what() << "\n";
-    return 1;
-  } catch (const ss::WalkError& e) {
-    std::cerr << "straightstrip: error: " << e.what() << "\n";
-    return 1;
-  } catch (const ss::UnsupportedVertex& e) {
-    std::cerr << "straightstrip: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "straightstrip: internal error: " << e.what() << "\n";
-    return 3;
+  } catch (...) {
+    return report_failure(std::current_exception());
   }
   return 0;
 }

@@ -724,6 +724,90 @@ ExactReal operator-(const ExactReal& a) {
   return ExactReal(exact_detail::make(Op::neg, a.node_, nullptr));
 }
 
+std::size_t ExactRealTable::add(const ExactReal& x) {
+  if (!x.node_) {
+    lines_.push_back("q " + x.q().get_str());
+    return lines_.size() - 1;
+  }
+  // Post-order without recursion: the DAGs of a long walk are far deeper than the stack.
+  std::vector<std::pair<const Node*, bool>> stack{{x.node_.get(), false}};
+  while (!stack.empty()) {
+    auto [n, children_done] = stack.back();
+    stack.pop_back();
+    if (index_.count(n)) continue;
+    if (!children_done) {
+      stack.push_back({n, true});
+      for (const Node* c : {n->b.get(), n->a.get()})
+        if (c && !index_.count(c)) stack.push_back({c, false});
+      continue;
+    }
+    auto at = [this](const std::shared_ptr<const Node>& c) { return std::to_string(index_.at(c.get())); };
+    std::string line;
+    switch (n->op) {
+      case Op::rational: line = "q " + n->q->get_str(); break;
+      case Op::radical: line = "r " + n->q->get_str(); break;
+      case Op::add: line = "+ " + at(n->a) + " " + at(n->b); break;
+      case Op::sub: line = "- " + at(n->a) + " " + at(n->b); break;
+      case Op::mul: line = "* " + at(n->a) + " " + at(n->b); break;
+      case Op::div: line = "/ " + at(n->a) + " " + at(n->b); break;
+      case Op::neg: line = "n " + at(n->a); break;
+      case Op::sqrt: line = "s " + at(n->a); break;
+    }
+    index_.emplace(n, lines_.size());
+    lines_.push_back(std::move(line));
+  }
+  return index_.at(x.node_.get());
+}
+
+void ExactRealTable::read(const std::string& line, const std::function<ExactReal(const mpz_class&)>& radical) {
+  auto bad = [&line](const std::string& why) { return std::invalid_argument(why + ": \"" + line + "\""); };
+  if (line.size() < 3 || line[1] != ' ') throw bad("not a number entry");
+  const std::string rest = line.substr(2);
+  auto entry = [&](const std::string& text) -> const ExactReal& {
+    std::size_t used = 0;
+    unsigned long i = 0;
+    try {
+      i = std::stoul(text, &used);
+    } catch (const std::exception&) {
+      throw bad("not an entry index");
+    }
+    if (used != text.size() || i >= values_.size()) throw bad("entry index out of range");
+    return values_[i];
+  };
+  auto two = [&]() -> std::pair<const ExactReal*, const ExactReal*> {
+    const auto space = rest.find(' ');
+    if (space == std::string::npos) throw bad("two entry indices expected");
+    return {&entry(rest.substr(0, space)), &entry(rest.substr(space + 1))};
+  };
+  switch (line[0]) {
+    case 'q':
+    case 'r': {
+      mpq_class q;
+      if (q.set_str(rest, 10) != 0) throw bad("not a rational");
+      q.canonicalize();
+      if (line[0] == 'q') {
+        values_.emplace_back(q);
+      } else {
+        if (q.get_den() != 1 || sgn(q) <= 0) throw bad("a radicand is a positive integer");
+        values_.push_back(radical(q.get_num()));
+      }
+      return;
+    }
+    case '+': { auto [a, b] = two(); values_.push_back(*a + *b); return; }
+    case '-': { auto [a, b] = two(); values_.push_back(*a - *b); return; }
+    case '*': { auto [a, b] = two(); values_.push_back(*a * *b); return; }
+    case '/': { auto [a, b] = two(); values_.push_back(*a / *b); return; }
+    case 'n': values_.push_back(-entry(rest)); return;
+    case 's': values_.push_back(entry(rest).sqrt()); return;
+    default: throw bad("unknown entry kind");
+  }
+}
+
+const ExactReal& ExactRealTable::value(std::size_t i) const {
+  if (i >= values_.size()) throw std::invalid_argument("number entry " + std::to_string(i) + " is not defined");
+  return values_[i];
+}
+
 long ExactReal::refined_signs() { return exact_detail::g_refined_signs; }
 long ExactReal::core_signs() { return exact_detail::g_core_signs; }
 long ExactReal::field_zeros() { return exact_detail::g_field_zeros; }

@@ -25,9 +25,13 @@
 
 #include <gmpxx.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
+#include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace straightstrip {
 
@@ -68,6 +72,8 @@ class ExactReal {
   // The double nearest to q (ties to even).
   static double nearest(const mpq_class& q);
 
+  friend class ExactRealTable;
+
   // How many signs needed MPFR (step 3), were zeros proved in the multi-quadratic field
   // (step 3½) and needed CORE (step 4) so far: for stats and tests.
   static long refined_signs();
@@ -83,6 +89,32 @@ class ExactReal {
   std::optional<mpq_class> q_;
   const mpq_class& q() const;
   std::shared_ptr<const exact_detail::Node> node_;
+};
+
+// Values written down as the expression DAGs that made them, and rebuilt from that text
+// (the tiling's checkpoints): each shared node once, children before their parents, so that a
+// rebuilt value is the same expression, not merely the same number (the same signs are then
+// asked of the same trees, and nodes the written values shared are shared again; nodes shared
+// with values not written come back as copies). One entry per line:
+//   q <rational>    r <radicand>    + i j   - i j   * i j   / i j   n i (negation)   s i (√)
+// with i, j earlier entries' indices.
+class ExactRealTable {
+ public:
+  // Writing: the entry of x, adding the entries of its nodes not yet in the table.
+  std::size_t add(const ExactReal& x);
+  const std::vector<std::string>& lines() const { return lines_; }
+
+  // Reading: appends the entry one line describes; a radical's leaf is `radical(radicand)`,
+  // so that it can be the canonical shared one. Throws std::invalid_argument for a malformed
+  // line or an index not yet defined.
+  void read(const std::string& line, const std::function<ExactReal(const mpz_class&)>& radical);
+  const ExactReal& value(std::size_t i) const;
+  std::size_t size() const { return values_.size(); }
+
+ private:
+  std::unordered_map<const exact_detail::Node*, std::size_t> index_;
+  std::vector<std::string> lines_;
+  std::vector<ExactReal> values_;
 };
 
 }  // namespace straightstrip

@@ -103,131 +103,184 @@ Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std:
 
 }  // namespace
 
+std::string side_curve_name(int side, int curve) {
+  return (curve == 0 ? std::string("S") : "curve " + std::to_string(curve) + " out from S") + " on side " +
+         std::to_string(side);
+}
+
 template <Kernel K>
-Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
-               const TilingOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Tiling<K> T;
-  T.curves.push_back({0, -1, 0, source.curve, source.curve.length(), "source geodesic"});
+void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
+               TilingSide<K>& state, const TilingOptions& options,
+               const std::function<void(const TilingSide<K>&)>& after_strip) {
+  const int side = state.side;
   const double delta_d = K::to_double(delta);
+  const double source_length = source.curve.length();
   // About how many strips: the area over δ times S's length, at least one per side.
   const int estimate =
-      std::max(2, static_cast<int>(std::ceil(mesh.area() / (delta_d * std::max(T.curves[0].length, 1e-300)))) + 2);
-  for (int side : {+1, -1}) {
-    int cur = 0;
-    for (int k = 0;; ++k) {
-      if (k >= options.max_strips_per_side) {
-        throw TilingError("more than " + std::to_string(options.max_strips_per_side) + " strips on side " +
-                          std::to_string(side) + ": the tiling does not converge");
-      }
-      const Polyline<K>& inner = T.curves[static_cast<size_t>(cur)].curve;
-      // An exact tie the exact kernel refuses is reported with the stage, side and curve.
-      auto at_stage = [&](const char* stage, auto&& run) {
-        auto where = [&](const std::exception& e) {
-          return std::string(e.what()) + " (" + stage + " of curve " + std::to_string(cur) + ", side " +
-                 std::to_string(side) + ")";
-        };
-        try {
-          return run();
-        } catch (const UndecidableSign& e) {
-          throw UndecidableSign(where(e));
-        } catch (const WalkError& e) {  // U's completion walk, which cannot be skipped as a candidate can
-          throw WalkError(where(e));
-        } catch (const UnsupportedVertex& e) {
-          throw UnsupportedVertex(where(e));
-        }
-      };
-      WindowStats ws;
-      const WindowPropagation<K> W =
-          at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws); });
-      T.stats.windows += ws.windows_created;
-      T.stats.pseudo_sources += ws.pseudo_sources;
-      const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log); });
-      TilingStrip strip;
-      strip.inner = cur;
-      strip.side = side;
-      strip.inner_length = T.curves[static_cast<size_t>(cur)].length;
-      if (U.status == UpperBoundStatus::reaches_boundary_everywhere) {
-        strip.area = area_between(mesh, inner, Polyline<K>{}, side);
-        strip.usage = strip.area / (delta_d * strip.inner_length);
-        T.strips.push_back(std::move(strip));
-        if (options.progress) options.progress(static_cast<int>(T.strips.size()), estimate);
-        break;
-      }
-      T.stats.convex_corners += static_cast<long>(U.convex_corners.size());
-      auto tally = [&](const CandidateStats& c) {
-        T.stats.candidates_traced += c.traced;
-        T.stats.candidates_valid += c.valid;
-        T.stats.areas_summed += c.areas_summed;
-        T.stats.areas_carried += c.areas_carried;
-        T.stats.butterfly_windows += c.butterfly_windows;
-      };
-      CandidateStats cs;
-      ButterflyCache<K> butterflies;  // for the severed search, if it comes to that
-      ButterflyCache<K>* keep = options.severing ? &butterflies : nullptr;
-      auto best = at_stage("candidate search", [&] {
-        return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates, keep);
-      });
-      tally(cs);
-      CandidateStats severed;  // the second search, with severing
-      if (!best && options.severing) {
-        CandidateOptions severing = options.candidates;
-        severing.sever = true;
-        best = at_stage("severed candidate search",
-                        [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing, keep); });
-        tally(severed);
-      }
-      if (!best) {
-        // Why each candidate was refused, so that a failure says what to look at.
-        auto refusals = [](const CandidateStats& c) {
-          return std::to_string(c.not_spanning) + " end beyond U's ends, " + std::to_string(c.outside_region) +
-                 " leave R" +
-                 (c.least_excess >= 0 ? " (the nearest by " + short_number(c.least_excess) + " δ)" : std::string()) +
-                 ", " + std::to_string(c.crossing_source) + " cross S, " + std::to_string(c.crossing_bound) +
-                 " cross U, " + std::to_string(c.crossing_self) + " cross themselves, " +
-                 std::to_string(c.rejected_walk) + " could not be traced" +
-                 (c.area_escaped > 0 ? ", " + std::to_string(c.area_escaped) +
-                                           " valid but their face-by-face area escaped the region between the curves"
-                                     : std::string());
-        };
-        throw TilingError("no valid candidate neighbour on side " + std::to_string(side) + " of curve " +
-                          std::to_string(cur) + " (its upper bound has " + std::to_string(U.convex_corners.size()) +
-                          " convex corners; " + std::to_string(cs.traced) + " candidates traced: " + refusals(cs) +
-                          ")" +
-                          (options.severing
-                               ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
-                                     " traced again, " + std::to_string(severed.cut_at_source) +
-                                     " crossed S and were cut there, none into a valid piece (" + refusals(severed) +
-                                     ")"
-                               : std::string(": severing (thesis 3.5) would be needed and is off")));
-      }
-      TilingCurve<K> next;
-      next.id = static_cast<int>(T.curves.size());
-      next.parent = cur;
-      next.side = side;
-      next.curve = best->curve;
-      std::array<long, 2> cut = best->on_source;  // segments of `inner` holding N's ends, along U
-      if (side < 0) {  // along S
-        std::reverse(next.curve.points.begin(), next.curve.points.end());
-        std::swap(cut[0], cut[1]);
-      }
-      next.origin = best->origin;
-      if (cut[0] >= 0 || cut[1] >= 0) {
-        next.curve = severed_chain(inner, next.curve, cut);
-        next.origin += ", severed on curve " + std::to_string(cur);
-        ++T.stats.severed_curves;
-      }
-      next.length = next.curve.length();
-      strip.outer = next.id;
-      strip.area = best->area;
-      strip.usage = strip.area / (delta_d * strip.inner_length);
-      strip.width_profile = at_stage("width profile", [&] { return width_profile(mesh, W, inner, best->curve, side); });
-      for (const auto& p : strip.width_profile) strip.max_width = std::max(strip.max_width, p[1]);
-      T.strips.push_back(std::move(strip));
-      T.curves.push_back(std::move(next));
-      cur = static_cast<int>(T.curves.size()) - 1;
-      if (options.progress) options.progress(static_cast<int>(T.strips.size()), estimate);
+      std::max(2, static_cast<int>(std::ceil(mesh.area() / (delta_d * std::max(source_length, 1e-300)))) + 2);
+  DegeneracyLog& log = state.log;
+  while (!state.finished) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int cur = static_cast<int>(state.curves.size());  // the inner curve: the last one, or S
+    const std::string cur_name = side_curve_name(side, cur);
+    if (static_cast<int>(state.strips.size()) >= options.max_strips_per_side) {
+      throw TilingError("more than " + std::to_string(options.max_strips_per_side) + " strips on side " +
+                        std::to_string(side) + ": the tiling does not converge");
     }
+    const Polyline<K>& inner = cur == 0 ? source.curve : state.curves.back().curve;
+    const double inner_length = cur == 0 ? source_length : state.curves.back().length;
+    // An exact tie the exact kernel refuses is reported with the stage, side and curve.
+    auto at_stage = [&](const char* stage, auto&& run) {
+      auto where = [&](const std::exception& e) {
+        return std::string(e.what()) + " (" + stage + " of " + cur_name + ")";
+      };
+      try {
+        return run();
+      } catch (const UndecidableSign& e) {
+        throw UndecidableSign(where(e));
+      } catch (const WalkError& e) {  // U's completion walk, which cannot be skipped as a candidate can
+        throw WalkError(where(e));
+      } catch (const UnsupportedVertex& e) {
+        throw UnsupportedVertex(where(e));
+      }
+    };
+    TilingStats& stats = state.stats;
+    WindowStats ws;
+    const WindowPropagation<K> W =
+        at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws); });
+    stats.windows += ws.windows_created;
+    stats.pseudo_sources += ws.pseudo_sources;
+    const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log); });
+    TilingStrip strip;
+    strip.inner = cur;
+    strip.side = side;
+    strip.inner_length = inner_length;
+    auto strip_done = [&] {
+      stats.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (after_strip) after_strip(state);
+      if (options.progress) options.progress(static_cast<int>(state.strips.size()), estimate);
+    };
+    if (U.status == UpperBoundStatus::reaches_boundary_everywhere) {
+      strip.area = area_between(mesh, inner, Polyline<K>{}, side);
+      strip.usage = strip.area / (delta_d * strip.inner_length);
+      state.strips.push_back(std::move(strip));
+      state.finished = true;
+      strip_done();
+      break;
+    }
+    stats.convex_corners += static_cast<long>(U.convex_corners.size());
+    auto tally = [&](const CandidateStats& c) {
+      stats.candidates_traced += c.traced;
+      stats.candidates_valid += c.valid;
+      stats.areas_summed += c.areas_summed;
+      stats.areas_carried += c.areas_carried;
+      stats.butterfly_windows += c.butterfly_windows;
+    };
+    CandidateStats cs;
+    ButterflyCache<K> butterflies;  // for the severed search, if it comes to that
+    ButterflyCache<K>* keep = options.severing ? &butterflies : nullptr;
+    auto best = at_stage("candidate search", [&] {
+      return best_candidate(mesh, inner, W, delta, U, side, log, cs, options.candidates, keep);
+    });
+    tally(cs);
+    CandidateStats severed;  // the second search, with severing
+    if (!best && options.severing) {
+      CandidateOptions severing = options.candidates;
+      severing.sever = true;
+      best = at_stage("severed candidate search",
+                      [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing, keep); });
+      tally(severed);
+    }
+    if (!best) {
+      // Why each candidate was refused, so that a failure says what to look at.
+      auto refusals = [](const CandidateStats& c) {
+        return std::to_string(c.not_spanning) + " end beyond U's ends, " + std::to_string(c.outside_region) +
+               " leave R" +
+               (c.least_excess >= 0 ? " (the nearest by " + short_number(c.least_excess) + " δ)" : std::string()) +
+               ", " + std::to_string(c.crossing_source) + " cross S, " + std::to_string(c.crossing_bound) +
+               " cross U, " + std::to_string(c.crossing_self) + " cross themselves, " +
+               std::to_string(c.rejected_walk) + " could not be traced" +
+               (c.area_escaped > 0 ? ", " + std::to_string(c.area_escaped) +
+                                         " valid but their face-by-face area escaped the region between the curves"
+                                   : std::string());
+      };
+      throw TilingError("no valid candidate neighbour beyond " + cur_name +
+                        " (its upper bound has " + std::to_string(U.convex_corners.size()) + " convex corners; " +
+                        std::to_string(cs.traced) + " candidates traced: " + refusals(cs) + ")" +
+                        (options.severing
+                             ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
+                                   " traced again, " + std::to_string(severed.cut_at_source) +
+                                   " crossed S and were cut there, none into a valid piece (" + refusals(severed) +
+                                   ")"
+                             : std::string(": severing (thesis 3.5) would be needed and is off")));
+    }
+    TilingCurve<K> next;
+    next.id = cur + 1;
+    next.parent = cur;
+    next.side = side;
+    next.curve = best->curve;
+    std::array<long, 2> cut = best->on_source;  // segments of `inner` holding N's ends, along U
+    if (side < 0) {  // along S
+      std::reverse(next.curve.points.begin(), next.curve.points.end());
+      std::swap(cut[0], cut[1]);
+    }
+    next.origin = best->origin;
+    if (cut[0] >= 0 || cut[1] >= 0) {
+      next.curve = severed_chain(inner, next.curve, cut);
+      next.origin += ", severed on curve " + std::to_string(cur);  // join_sides renumbers it
+      ++stats.severed_curves;
+    }
+    next.length = next.curve.length();
+    strip.outer = next.id;
+    strip.area = best->area;
+    strip.usage = strip.area / (delta_d * strip.inner_length);
+    strip.width_profile = at_stage("width profile", [&] { return width_profile(mesh, W, inner, best->curve, side); });
+    for (const auto& p : strip.width_profile) strip.max_width = std::max(strip.max_width, p[1]);
+    state.strips.push_back(std::move(strip));
+    state.curves.push_back(std::move(next));
+    strip_done();
+  }
+}
+
+template <Kernel K>
+Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
+                     const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log) {
+  Tiling<K> T;
+  T.curves.push_back({0, -1, 0, source.curve, source.curve.length(), "source geodesic"});
+  for (const TilingSide<K>* s : {&left, &right}) {
+    if (!s->finished) throw std::logic_error("join_sides: side " + std::to_string(s->side) + " is not finished");
+    // Side-local numbers (0 = S, i = the i-th curve out) to the tiling's: S stays 0, the
+    // side's curves follow those already there.
+    const int base = static_cast<int>(T.curves.size()) - 1;
+    auto global = [base](int local) { return local <= 0 ? local : local + base; };
+    for (TilingCurve<K> c : s->curves) {
+      c.id = global(c.id);
+      c.parent = global(c.parent);
+      if (c.parent > 0) {  // the origin names the parent by its tiling number
+        const std::string said = ", severed on curve " + std::to_string(c.parent - base);
+        if (c.origin.ends_with(said))
+          c.origin.replace(c.origin.size() - said.size(), said.size(), ", severed on curve " + std::to_string(c.parent));
+      }
+      T.curves.push_back(std::move(c));
+    }
+    for (TilingStrip strip : s->strips) {
+      strip.inner = global(strip.inner);
+      strip.outer = strip.outer < 0 ? -1 : global(strip.outer);
+      T.strips.push_back(std::move(strip));
+    }
+    const TilingStats& a = s->stats;
+    TilingStats& t = T.stats;
+    t.windows += a.windows;
+    t.pseudo_sources += a.pseudo_sources;
+    t.convex_corners += a.convex_corners;
+    t.candidates_traced += a.candidates_traced;
+    t.candidates_valid += a.candidates_valid;
+    t.areas_summed += a.areas_summed;
+    t.areas_carried += a.areas_carried;
+    t.butterfly_windows += a.butterfly_windows;
+    t.severed_curves += a.severed_curves;
+    t.seconds += a.seconds;
+    for (const DegeneracyEvent& e : s->log.events()) log.record(e);
   }
   // The strips partition the mesh: their areas, each summed face by face in double, must add
   // up to its area (to the sums' rounding, 1e-15 relative per face over some thousands of
@@ -240,10 +293,33 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                       std::to_string(mesh.area()) + ": a strip's region was measured wrongly (a tracing fault)");
   double inner_total = 0;
   for (const TilingStrip& s : T.strips) inner_total += s.inner_length;
-  T.material_usage = mesh.area() / (delta_d * inner_total);
-  T.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  T.material_usage = mesh.area() / (K::to_double(delta) * inner_total);
   return T;
 }
+
+template <Kernel K>
+Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
+               const TilingOptions& options) {
+  std::array<TilingSide<K>, 2> sides;
+  sides[0].side = +1;
+  sides[1].side = -1;
+  TilingOptions per_side = options;
+  for (TilingSide<K>& s : sides) {
+    const int before = s.side > 0 ? 0 : static_cast<int>(sides[0].strips.size());
+    if (options.progress)
+      per_side.progress = [&options, before](int done, int estimate) { options.progress(before + done, estimate); };
+    tile_side(mesh, source, delta, s, per_side);
+  }
+  return join_sides(mesh, source, delta, sides[0], sides[1], log);
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_TILING(K)                                                                       \
+  template void tile_side<K>(const Mesh<K>&, const SourceGeodesic<K>&, const K::FT&, TilingSide<K>&,                 \
+                             const TilingOptions&, const std::function<void(const TilingSide<K>&)>&);                \
+  template Tiling<K> join_sides<K>(const Mesh<K>&, const SourceGeodesic<K>&, const K::FT&, const TilingSide<K>&,    \
+                                   const TilingSide<K>&, DegeneracyLog&);
+STRAIGHTSTRIP_INSTANTIATE_TILING(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_TILING(ExactKernel)
 
 template Tiling<DoubleKernel> tile<DoubleKernel>(const Mesh<DoubleKernel>&, const SourceGeodesic<DoubleKernel>&,
                                                  const DoubleKernel::FT&, DegeneracyLog&, const TilingOptions&);

@@ -99,4 +99,36 @@ template <Kernel K>
 Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
                const TilingOptions& options = {});
 
+// One side of a tiling, finished or stopped after some of its strips. The two sides are
+// independent given S (each grows outward from S alone), so they can be computed apart, in
+// two processes, and a long run can stop after any strip and go on from there
+// (checkpoint.h). Curves are numbered within the side: curve i (from 1) is the i-th out
+// from S, its parent i − 1 (0: S); strips' inner and outer use those numbers.
+template <Kernel K>
+struct TilingSide {
+  int side = 0;
+  std::vector<TilingCurve<K>> curves;
+  std::vector<TilingStrip> strips;
+  TilingStats stats;  // seconds: spent on this side, over all the runs that made it
+  DegeneracyLog log;  // what this side's stages recorded
+  bool finished = false;
+};
+
+// Strips on `state.side` (set by the caller) from where `state` stopped until the side is
+// finished, calling `after_strip` (when set) after each strip, progress with this side's count.
+template <Kernel K>
+void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
+               TilingSide<K>& state, const TilingOptions& options,
+               const std::function<void(const TilingSide<K>&)>& after_strip = {});
+
+// The tiling from its two finished sides (+1, then −1), numbered as tile numbers them; their
+// degeneracy records are appended to `log`. Throws TilingError when the strips' areas do not
+// add up to the mesh's.
+template <Kernel K>
+Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
+                     const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log);
+
+// "curve 3 out from S on side -1", or "S on side 1": how messages name a side's curve.
+std::string side_curve_name(int side, int curve);
+
 }  // namespace straightstrip

@@ -67,7 +67,7 @@ fi
 "$bin" tile hat.off --width 0.1 --no-severing -o hat.json > out.txt 2> err.txt
 code=$?
 [ $code -eq 1 ] || fail "tile hat: exit $code, expected 1"
-grep -Eq "no valid candidate neighbour on side -?1 of curve [0-9]+ .*severing \(thesis 3.5\) would be needed and is off" err.txt ||
+grep -Eq "no valid candidate neighbour beyond (S|curve [0-9]+ out from S) on side -?1 .*severing \(thesis 3.5\) would be needed and is off" err.txt ||
   fail "tile hat: message: $(cat err.txt)"
 [ -e hat.json ] && fail "tile hat: wrote hat.json"
 
