@@ -311,8 +311,10 @@ std::string checkpoint_text(const TilingSide<K>& side, const std::string& path) 
       tree.push_back(h);
       continue;
     }
-    if (!w.empty() && w[0] == "p") {
-      for (size_t k = 5; k < w.size(); ++k) w[k] = std::to_string(tree.at(std::stoul(w[k])));
+    // Lines that refer to numbers: points (from field 5), level points (3), segment lines (2).
+    const size_t first = w.empty() ? 0 : w[0] == "p" ? 5 : w[0] == "l" ? 3 : w[0] == "s" ? 2 : 0;
+    if (first > 0) {
+      for (size_t k = first; k < w.size(); ++k) w[k] = std::to_string(tree.at(std::stoul(w[k])));
       line.clear();
       for (const auto& x : w) line += x + " ";
     }
@@ -413,4 +415,30 @@ TEST_CASE("a checkpoint that is cut short or malformed is refused with its line"
   write_lines(lines);
   CHECK(read_checkpoint<DoubleKernel>(path, "fp")->strips.size() == side.strips.size());
   std::filesystem::remove_all(folder);
+}
+
+TEST_CASE("the exact kernel tiles a hat whose severed sources pass through U's corners, by construction",
+          "[tiling][exact][severing]") {
+  // The 50-face hat at δ 0.3 from a source off its mirror planes: most curves are severed,
+  // chains of a geodesic N through a corner of the parent's U and the parent's kept part, so
+  // the corner lies exactly δ from a kept segment, on its strip's level line again. The next
+  // upper bound meets two bounds there whose equality the exact kernel could not prove (the
+  // expressions run through every unfolding since S); it was refused at curve 5 on both
+  // sides. Known by construction now (Polyline::level_points, segment_lines): it tiles, with
+  // the double kernel's strips, and passes the width bound.
+  const RawMesh raw = generate("hat", 50);
+  const auto exact_mesh = make_mesh<ExactKernel>(raw);
+  const auto double_mesh = make_mesh<DoubleKernel>(raw);
+  DegeneracyLog log;
+  const auto p = triple("0.11", "0.05", "0.99"), d = triple("1", "0.07", "0");
+  const Tiling<ExactKernel> X =
+      tile(exact_mesh, trace_source_geodesic(exact_mesh, p, d, log), ExactKernel::from_input(exact("0.3")), log);
+  const Tiling<DoubleKernel> D = tile(double_mesh, trace_source_geodesic(double_mesh, p, d, log), 0.3, log);
+  CHECK(X.stats.severed_curves >= 4);
+  size_t certified = 0;
+  for (const auto& c : X.curves) certified += c.curve.level_points.size();
+  CHECK(certified > 0);
+  REQUIRE(X.strips.size() == D.strips.size());
+  CHECK(X.material_usage == Approx(D.material_usage).epsilon(1e-4));
+  for (const TilingStrip& s : X.strips) CHECK(s.max_width <= 0.3 * (1 + 1e-9));
 }

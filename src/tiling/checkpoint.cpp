@@ -11,7 +11,7 @@
 namespace straightstrip {
 namespace {
 
-constexpr const char* kMagic = "straightstrip checkpoint 1";
+constexpr const char* kMagic = "straightstrip checkpoint 2";
 
 std::string bits(double x) {  // every bit of a double, and read back by strtod
   char buf[40];
@@ -122,7 +122,16 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
     }
     body << "j";
     for (size_t j : c.curve.joints) body << " " << j;
-    body << "\n";
+    body << "\nlevels " << c.curve.level_points.size() << "\n";
+    for (const LevelPoint<K>& l : c.curve.level_points)
+      body << "l " << l.index << " " << l.face << " " << numbers.add(l.source_point.x) << " "
+           << numbers.add(l.source_point.y) << " " << numbers.add(l.source_point.z) << " " << numbers.add(l.axis.x)
+           << " " << numbers.add(l.axis.y) << " " << numbers.add(l.axis.z) << " " << numbers.add(l.inv_norm) << "\n";
+    body << "lines " << c.curve.segment_lines.size() << "\n";
+    for (const SegmentLine<K>& l : c.curve.segment_lines)
+      body << "s " << l.segment << " " << numbers.add(l.from.x) << " " << numbers.add(l.from.y) << " "
+           << numbers.add(l.from.z) << " " << numbers.add(l.to.x) << " " << numbers.add(l.to.y) << " "
+           << numbers.add(l.to.z) << "\n";
   }
   body << "strips " << side.strips.size() << "\n";
   for (const TilingStrip& s : side.strips) {
@@ -260,6 +269,39 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       }
       auto j = r.expect("j");
       for (std::size_t x; j >> x;) curve.curve.joints.push_back(x);
+      auto vec = [&](std::istringstream& in_line) {
+        Vec3<K> v;
+        v.x = number(in_line);
+        v.y = number(in_line);
+        v.z = number(in_line);
+        return v;
+      };
+      {
+        auto ls = r.expect("levels");
+        for (auto n_l = r.take<std::size_t>(ls, "the level point count"); n_l > 0; --n_l) {
+          auto l = r.expect("l");
+          LevelPoint<K> lp;
+          lp.index = r.take<std::size_t>(l, "the point index");
+          lp.face = r.take<int>(l, "the face");
+          lp.source_point = vec(l);
+          lp.axis = vec(l);
+          lp.inv_norm = number(l);
+          if (lp.index >= points) r.fail("a level point beyond the curve's points");
+          curve.curve.level_points.push_back(std::move(lp));
+        }
+      }
+      {
+        auto ls = r.expect("lines");
+        for (auto n_l = r.take<std::size_t>(ls, "the segment line count"); n_l > 0; --n_l) {
+          auto l = r.expect("s");
+          SegmentLine<K> sl;
+          sl.segment = r.take<std::size_t>(l, "the segment");
+          sl.from = vec(l);
+          sl.to = vec(l);
+          if (sl.segment + 1 >= points) r.fail("a segment line beyond the curve's segments");
+          curve.curve.segment_lines.push_back(std::move(sl));
+        }
+      }
       side.curves.push_back(std::move(curve));
     }
   }

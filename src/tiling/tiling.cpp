@@ -81,24 +81,60 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
 // The next source after a severed neighbour N (oriented along S, its ends on S's segments
 // cut[0] and cut[1], −1 for an end on the boundary): S up to N's first end, N, then S on
 // from N's last end. N's ends become joints, and S's own joints on the parts kept stay.
+// The segments kept from S keep S's lines (Polyline::segment_lines), the two cut ones too.
 template <Kernel K>
 Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std::array<long, 2>& cut) {
   Polyline<K> chain;
+  auto keep_line = [&](size_t of_S, size_t in_chain) {
+    const auto [from, to] = S.line_of(of_S);
+    chain.segment_lines.push_back({in_chain, *from, *to});
+  };
   if (cut[0] >= 0) {
     chain.points.assign(S.points.begin(), S.points.begin() + cut[0] + 1);
     for (size_t j : S.joints)
       if (j <= static_cast<size_t>(cut[0])) chain.joints.push_back(j);
+    for (const SegmentLine<K>& l : S.segment_lines)
+      if (l.segment < static_cast<size_t>(cut[0])) chain.segment_lines.push_back(l);
+    keep_line(static_cast<size_t>(cut[0]), static_cast<size_t>(cut[0]));  // S's point cut[0] to N's first
     chain.joints.push_back(chain.points.size());
   }
   chain.points.insert(chain.points.end(), N.points.begin(), N.points.end());
   if (cut[1] >= 0) {
     chain.joints.push_back(chain.points.size() - 1);
     const size_t base = chain.points.size(), from = static_cast<size_t>(cut[1]) + 1;
+    keep_line(static_cast<size_t>(cut[1]), base - 1);  // N's last point to S's point cut[1] + 1
     chain.points.insert(chain.points.end(), S.points.begin() + static_cast<long>(from), S.points.end());
     for (size_t j : S.joints)
       if (j >= from) chain.joints.push_back(base + (j - from));
+    for (const SegmentLine<K>& l : S.segment_lines)
+      if (l.segment >= from) chain.segment_lines.push_back({base + (l.segment - from), l.from, l.to});
   }
   return chain;
+}
+
+// The points of a severed chain that are points of U (N passes through a corner of U, or ends
+// at an end of it), with the level lines that hold them: the chain keeps part of S, so some
+// of those lines are its own strips' lines again (Polyline::level_points, upper_bound.cpp).
+// The points are U's own (candidates.cpp puts them into N), so they are found by identity.
+template <Kernel K>
+std::vector<LevelPoint<K>> level_points(const WindowPropagation<K>& W, const UpperBound<K>& U,
+                                        const Polyline<K>& chain) {
+  std::vector<LevelPoint<K>> out;
+  for (size_t j = 0; j < chain.points.size(); ++j) {
+    std::vector<int> seen;
+    for (const auto& polyline : U.polylines) {
+      for (const UpperBoundPoint<K>& u : polyline) {
+        if (!same_point(u.point.xyz, chain.points[j].xyz)) continue;
+        for (const int id : u.level_windows) {
+          if (id < 0 || std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
+          seen.push_back(id);
+          const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+          out.push_back({j, w.face, w.source_point, w.axis, w.inv_norm});
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -229,6 +265,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       next.curve = severed_chain(inner, next.curve, cut);
       next.origin += ", severed on curve " + std::to_string(cur);  // join_sides renumbers it
       ++stats.severed_curves;
+      next.curve.level_points = level_points(W, U, next.curve);
     }
     next.length = next.curve.length();
     strip.outer = next.id;

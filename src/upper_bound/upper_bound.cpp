@@ -31,6 +31,13 @@ struct Cut {
   int edge = -1;
 };
 
+// Which line of which window a bound on a level line came from (for zeros known by construction).
+enum class LineRole : std::uint8_t { other, ray0, ray1, source, level };
+struct LineTag {
+  int window = -1;
+  LineRole role = LineRole::other;
+};
+
 template <Kernel K>
 class Tracer {
  public:
@@ -147,6 +154,7 @@ class Tracer {
   double diagonal() const { return diagonal_; }
 
  private:
+  int current_ = -1;  // the linear window whose pieces are being cut (meet_at_a_level_point)
   Sign sg(const FT& v, double scale) const { return K::sign(v, scale); }
   const V& normal(int f) const { return mesh_.normal(f); }
 
@@ -213,6 +221,94 @@ class Tracer {
     return sg(dot<K>(r, r) - room * room, rn * rn + delta_d_ * delta_d_) == Sign::negative;
   }
 
+  // --- zeros known by construction: a severed source's points on its own strips' δ-lines -----
+  // A severed source S keeps part of its parent and passes through points of the parent's U
+  // (Polyline::level_points): such a point X lies exactly δ from a kept segment, so the level
+  // line of that segment's window passes through X, as do the lines of the windows of S's
+  // segments at X (their source line, the perpendicular at X). Two bounds on w's level line
+  // from two of those lines are then one point; proving it from the numbers would take the
+  // exact kernel through every unfolding since the parent's start (thesis 3.5; the 288- and
+  // 968-face hats were refused there). It is known here instead, when all three lines carry X
+  // by the same development: from one face holding X across the same edges into w's face.
+  struct Development {
+    int from = -1;               // the face where the line passes through X itself
+    std::vector<int> crossings;  // the entry halfedges from there to the window's face
+    bool operator==(const Development&) const = default;
+  };
+  // The linear window x and its ancestors, x first, back to its strip of S (or to where a
+  // vertex window's cone began).
+  std::vector<const Window<K>*> ancestry(const Window<K>& x) const {
+    std::vector<const Window<K>*> out{&x};
+    while (out.back()->parent >= 0 && out.back()->kind == WindowKind::linear)
+      out.push_back(&wp_.windows()[static_cast<size_t>(out.back()->parent)]);
+    return out;
+  }
+  // How x's data was carried from its ancestor chain[k] (through_edge children cross one edge).
+  static Development development(const std::vector<const Window<K>*>& chain, size_t k) {
+    Development d{chain[k]->face, {}};
+    for (size_t i = k; i-- > 0;) d.crossings.push_back(chain[i]->halfedge);
+    return d;
+  }
+  // The source's points (index, development) that the tagged line passes through by construction.
+  std::vector<std::pair<size_t, Development>> source_points_on(const LineTag& tag) const {
+    std::vector<std::pair<size_t, Development>> out;
+    if (tag.window < 0 || tag.role == LineRole::other) return out;
+    const Window<K>& x = wp_.windows()[static_cast<size_t>(tag.window)];
+    if (x.kind != WindowKind::linear) return out;
+    const auto chain = ancestry(x);
+    if (tag.role == LineRole::level) {
+      for (const LevelPoint<K>& lp : S_.level_points) {
+        // The windows of this propagation in lp's face that are lp's window again (the same
+        // expressions: a kept segment of the parent, developed as before) ...
+        std::vector<const Window<K>*> again;
+        for (const int id : wp_.windows_in_face(lp.face)) {
+          const Window<K>& y = wp_.windows()[static_cast<size_t>(id)];
+          if (y.kind == WindowKind::linear && !y.dominated && K::same_expression(y.inv_norm, lp.inv_norm) &&
+              same_vector(y.source_point, lp.source_point) && same_vector(y.axis, lp.axis))
+            again.push_back(&y);
+        }
+        // ... and x's ancestor there, if it has one of their distance functions (one level line).
+        for (size_t k = 0; k < chain.size(); ++k) {
+          const Window<K>& a = *chain[k];
+          if (a.face != lp.face) continue;
+          if (std::any_of(again.begin(), again.end(), [&](const Window<K>* y) { return same_function(a, *y); })) {
+            out.push_back({lp.index, development(chain, k)});
+            break;
+          }
+        }
+      }
+      return out;
+    }
+    const Window<K>& root = *chain.back();
+    if (root.origin != WindowOrigin::source_segment) return out;
+    const size_t i = static_cast<size_t>(root.segment);
+    const Development d = development(chain, chain.size() - 1);
+    if (tag.role == LineRole::source) {
+      out.push_back({i, d});
+      out.push_back({i + 1, d});
+      return out;
+    }
+    const std::int64_t id = x.ray_id[tag.role == LineRole::ray0 ? 0 : 1];
+    for (int r = 0; r < 2; ++r)  // the root's ray r starts at S's point (windows.cpp: base[0] first along the side)
+      if (root.ray_id[static_cast<size_t>(r)] == id) out.push_back({(r == 0) == (side_ > 0) ? i : i + 1, d});
+    return out;
+  }
+  static bool same_vector(const V& a, const V& b) {
+    return K::same_expression(a.x, b.x) && K::same_expression(a.y, b.y) && K::same_expression(a.z, b.z);
+  }
+  // Whether the lines of bounds a and b and w's own level line all pass through one point of
+  // the source, developed alike (then the two bounds on w's level line are that point).
+  bool meet_at_a_level_point(const LineTag& a, const LineTag& b) const {
+    if (current_ < 0 || S_.level_points.empty()) return false;
+    const auto on_w = source_points_on({current_, LineRole::level});
+    if (on_w.empty()) return false;
+    const auto on_a = source_points_on(a), on_b = source_points_on(b);
+    for (const auto& x : on_w)
+      if (std::find(on_a.begin(), on_a.end(), x) != on_a.end() && std::find(on_b.begin(), on_b.end(), x) != on_b.end())
+        return true;
+    return false;
+  }
+
   // --- linear windows: a segment of the line at distance δ ------------------------------------
   // A bound on the parameter, with the identity of the ray that made it (Window::ray_id):
   // two bounds from one ray are one point, known without arithmetic (under the exact kernel,
@@ -222,11 +318,18 @@ class Tracer {
     Cut<K> cut;
     std::int64_t line = -1;
     std::int64_t line2 = -1;  // a second identity (a level curve's function across faces)
+    LineTag tag;              // which window's which line made it
   };
   Sign compare_bounds(const Bound& a, const Bound& b, double scale) const {
     if (a.line >= 0 && a.line == b.line) return Sign::zero;
     if (a.line2 >= 0 && a.line2 == b.line2) return Sign::zero;
-    return sg(a.s - b.s, scale);
+    try {
+      return sg(a.s - b.s, scale);
+    } catch (const UndecidableSign&) {
+      // Only where the exact kernel cannot decide: the zero may be one known by construction.
+      if (meet_at_a_level_point(a.tag, b.tag)) return Sign::zero;
+      throw;
+    }
   }
   struct Interval {
     Bound lo, hi;
@@ -250,7 +353,7 @@ class Tracer {
     // Constrains the parameter s of x0 + s·t by an inside-line; false when nothing is left.
     // `line`: the line's identity for Bound::line.
     auto constrain = [&](const Line2<K>& l, Cut<K> cut, std::optional<Bound>& lo_, std::optional<Bound>& hi_,
-                         bool* along = nullptr, std::int64_t line = -1, std::int64_t line2 = -1) {
+                         bool* along = nullptr, std::int64_t line = -1, std::int64_t line2 = -1, LineTag tag = {}) {
       const FT g0 = value(l, x0), gt = dot<K>(t, l.m);
       stage_ = "parallel test";
       const Sign st = sg(gt, t_norm * l.m.approx_norm());
@@ -263,7 +366,7 @@ class Tracer {
       const FT s = -g0 / gt;
       stage_ = "bound comparison";
       const double scale = std::abs(K::approx(s)) + 1.0 / (t_norm + 1e-300) * (diagonal_ + 1.0);
-      const Bound b{s, cut, line, line2};
+      const Bound b{s, cut, line, line2, tag};
       if (st == Sign::positive) {
         if (!lo_ || compare_bounds(b, *lo_, scale) == Sign::positive) lo_ = b;
       } else {
@@ -271,8 +374,9 @@ class Tracer {
       }
       return true;
     };
-    if (!constrain(ray_line(w, 0), ray_cut(w, 0), lo, hi, nullptr, 2 * w.ray_id[0])) return;
-    if (!constrain(ray_line(w, 1), ray_cut(w, 1), lo, hi, nullptr, 2 * w.ray_id[1])) return;
+    current_ = w.id;
+    if (!constrain(ray_line(w, 0), ray_cut(w, 0), lo, hi, nullptr, 2 * w.ray_id[0], -1, {w.id, LineRole::ray0})) return;
+    if (!constrain(ray_line(w, 1), ray_cut(w, 1), lo, hi, nullptr, 2 * w.ray_id[1], -1, {w.id, LineRole::ray1})) return;
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * f + i;
       if (along_ray(w, h) >= 0) continue;  // the ray's bound is this edge's
@@ -294,12 +398,15 @@ class Tracer {
       // The part of the line where o is closer than δ: one interval (o's closer set is convex).
       std::optional<Bound> olo, ohi;
       const Cut<K> cut{PieceEnd::envelope, -1};
-      if (!constrain(ray_line(*o, 0), cut, olo, ohi, nullptr, 2 * o->ray_id[0])) continue;
-      if (!constrain(ray_line(*o, 1), cut, olo, ohi, nullptr, 2 * o->ray_id[1])) continue;
+      if (!constrain(ray_line(*o, 0), cut, olo, ohi, nullptr, 2 * o->ray_id[0], -1, {o->id, LineRole::ray0})) continue;
+      if (!constrain(ray_line(*o, 1), cut, olo, ohi, nullptr, 2 * o->ray_id[1], -1, {o->id, LineRole::ray1})) continue;
       if (o->kind == WindowKind::linear) {
-        if (!constrain(through(o->source_point, o->axis), cut, olo, ohi)) continue;
+        if (!constrain(through(o->source_point, o->axis), cut, olo, ohi, nullptr, -1, -1, {o->id, LineRole::source}))
+          continue;
         const V level = o->source_point + (delta_ * o->inv_norm) * o->axis;
-        if (!constrain(through(level, -o->axis), cut, olo, ohi, nullptr, 2 * level_id(*o), 2 * level_class(*o))) continue;
+        if (!constrain(through(level, -o->axis), cut, olo, ohi, nullptr, 2 * level_id(*o), 2 * level_class(*o),
+                       {o->id, LineRole::level}))
+          continue;
       } else {
         const FT room = delta_ - o->sigma;
         if (sg(room, delta_d_) != Sign::positive) continue;
@@ -316,8 +423,8 @@ class Tracer {
         const FT s1 = (-B - root) / (FT(2) * A), s2 = (-B + root) / (FT(2) * A);
         const double sc = (diagonal_ + 1.0) / (t_norm + 1e-300);
         // One circle for all o of one function: its two points keep their identities.
-        const Bound b1{s1, cut, 2 * level_id(*o), 2 * level_class(*o)};
-        const Bound b2{s2, cut, 2 * level_id(*o) + 1, 2 * level_class(*o) + 1};
+        const Bound b1{s1, cut, 2 * level_id(*o), 2 * level_class(*o), {}};
+        const Bound b2{s2, cut, 2 * level_id(*o) + 1, 2 * level_class(*o) + 1, {}};
         if (!olo || compare_bounds(b1, *olo, sc + std::abs(K::approx(s1))) == Sign::positive) olo = b1;
         if (!ohi || compare_bounds(b2, *ohi, sc + std::abs(K::approx(s2))) == Sign::negative) ohi = b2;
       }
@@ -342,9 +449,9 @@ class Tracer {
           continue;
         }
         if (olo && cmp(*olo, k.lo) == Sign::positive)
-          next.push_back({k.lo, Bound{olo->s, {PieceEnd::envelope, o->id}, olo->line, olo->line2}});
+          next.push_back({k.lo, Bound{olo->s, {PieceEnd::envelope, o->id}, olo->line, olo->line2, olo->tag}});
         if (ohi && cmp(*ohi, k.hi) == Sign::negative)
-          next.push_back({Bound{ohi->s, {PieceEnd::envelope, o->id}, ohi->line, ohi->line2}, k.hi});
+          next.push_back({Bound{ohi->s, {PieceEnd::envelope, o->id}, ohi->line, ohi->line2, ohi->tag}, k.hi});
       }
       kept = std::move(next);
       if (kept.empty()) return;
@@ -356,6 +463,8 @@ class Tracer {
       p.a = x0 + k.lo.s * t;
       p.b = x0 + k.hi.s * t;
       set_ends(p, k.lo.cut, k.hi.cut);
+      p.level_a = k.lo.tag.role == LineRole::level ? k.lo.tag.window : -1;
+      p.level_b = k.hi.tag.role == LineRole::level ? k.hi.tag.window : -1;
       p.key = placement(w, p);
       out.push_back(std::move(p));
     }
@@ -704,13 +813,18 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
     const auto& comp = result.components[c];
     std::vector<UpperBoundPoint<K>> pts;
     const auto& first = comp.front();
+    auto level_windows = [&](const UpperBoundPiece<K>& p, int other) -> std::array<int, 2> {
+      if (p.completion || windows.windows()[static_cast<size_t>(p.window)].kind != WindowKind::linear) return {-1, -1};
+      return {p.window, other};
+    };
     pts.push_back({first.completion ? first.point_a : surface_point(mesh, first.face, first.a, first.edge_a),
-                   first.completion});
+                   first.completion, level_windows(first, first.level_a)});
     for (size_t i = 0; i < comp.size(); ++i) {
       const auto& p = comp[i];
       // A completion piece's far end is a completion point, except where it meets U proper.
       const bool completion_point = p.completion && (i + 1 == comp.size() || comp[i + 1].completion);
-      pts.push_back({p.completion ? p.point_b : surface_point(mesh, p.face, p.b, p.edge_b), completion_point});
+      pts.push_back({p.completion ? p.point_b : surface_point(mesh, p.face, p.b, p.edge_b), completion_point,
+                     level_windows(p, p.level_b)});
       if (i + 1 == comp.size()) continue;
       const auto& q = comp[i + 1];
       if (p.end_b != PieceEnd::envelope && q.end_a != PieceEnd::envelope) continue;

@@ -51,6 +51,7 @@
 #include "mesh/surface_point.h"
 #include "windows/windows.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -74,6 +75,8 @@ struct UpperBoundPiece {
   bool chord = false;            // a chord of an arc about the window's pseudo-source
   bool completion = false;
   SurfacePoint<K> point_a, point_b;  // completion pieces: the walk's own points
+  // The other linear window whose level line (distance δ) made each end, or −1.
+  int level_a = -1, level_b = -1;
   std::vector<std::int32_t> key;  // placement along U (see the file comment)
 };
 
@@ -81,6 +84,11 @@ template <Kernel K>
 struct UpperBoundPoint {
   SurfacePoint<K> point;
   bool completion = false;
+  // Linear windows whose level lines hold the point by construction (its piece's window, and
+  // the one whose level line ended that piece there), −1 for none: exactly δ from their
+  // segments, developed as those windows are (the tiling carries this into a severed source's
+  // Polyline::level_points).
+  std::array<int, 2> level_windows{-1, -1};
 };
 
 template <Kernel K>
