@@ -311,8 +311,7 @@ std::string checkpoint_text(const TilingSide<K>& side, const std::string& path) 
       tree.push_back(h);
       continue;
     }
-    // Lines that refer to numbers: points (from field 5), level points (3), segment lines (2).
-    const size_t first = w.empty() ? 0 : w[0] == "p" ? 5 : w[0] == "l" ? 3 : w[0] == "s" ? 2 : 0;
+    const size_t first = !w.empty() && w[0] == "p" ? 5 : 0;  // a point's numbers, from field 5
     if (first > 0) {
       for (size_t k = first; k < w.size(); ++k) w[k] = std::to_string(tree.at(std::stoul(w[k])));
       line.clear();
@@ -424,7 +423,7 @@ TEST_CASE("the exact kernel tiles a hat whose severed sources pass through U's c
   // the corner lies exactly δ from a kept segment, on its strip's level line again. The next
   // upper bound meets two bounds there whose equality the exact kernel could not prove (the
   // expressions run through every unfolding since S); it was refused at curve 5 on both
-  // sides. Known by construction now (Polyline::level_points, segment_lines): it tiles, with
+  // sides. Known by construction now (Polyline::level_points): it tiles, with
   // the double kernel's strips, and passes the width bound.
   const RawMesh raw = generate("hat", 50);
   const auto exact_mesh = make_mesh<ExactKernel>(raw);

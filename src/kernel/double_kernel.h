@@ -41,7 +41,6 @@ struct DoubleKernel {
   }
   static std::optional<Sign> sign_if_apart(FT a, double scale) { return sign(a, scale); }
   static bool same(FT a, FT b) { return a == b; }
-  static bool same_expression(FT a, FT b) { return a == b; }
   static FT sqrt(FT a) { return a <= 0 ? 0.0 : std::sqrt(a); }
   static FT sqrt_of_rational(Rational q) { return sqrt(q); }
 };

@@ -46,7 +46,6 @@ struct ExactKernel {
     return s ? std::optional<Sign>(static_cast<Sign>(*s)) : std::nullopt;
   }
   static bool same(const FT& a, const FT& b) { return a.same_as(b); }
-  static bool same_expression(const FT& a, const FT& b) { return a.same_expression(b); }
   // Rational arguments get the canonical shared radical (or a rational root).
   static FT sqrt(const FT& a) { return a.is_rational() ? sqrt_of_rational(a.rational()) : a.sqrt(); }
   static FT sqrt_of_rational(const mpq_class& q);

@@ -10,7 +10,6 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <set>
 #include <unordered_map>
 #include <stdexcept>
 #include <unordered_set>
@@ -723,22 +722,6 @@ ExactReal operator/(const ExactReal& a, const ExactReal& b) {
 ExactReal operator-(const ExactReal& a) {
   if (!a.node_) return ExactReal(mpq_class(-a.q()));
   return ExactReal(exact_detail::make(Op::neg, a.node_, nullptr));
-}
-
-bool ExactReal::same_expression(const ExactReal& o) const {
-  if (!node_ || !o.node_) return !node_ && !o.node_ && q() == o.q();
-  std::vector<std::pair<const Node*, const Node*>> stack{{node_.get(), o.node_.get()}};
-  std::set<std::pair<const Node*, const Node*>> seen;
-  while (!stack.empty()) {
-    const auto [a, b] = stack.back();
-    stack.pop_back();
-    if (a == b || !seen.insert({a, b}).second) continue;
-    if (a->op != b->op || (!a->a) != (!b->a) || (!a->b) != (!b->b)) return false;
-    if ((a->op == Op::rational || a->op == Op::radical) && *a->q != *b->q) return false;
-    if (a->a) stack.push_back({a->a.get(), b->a.get()});
-    if (a->b) stack.push_back({a->b.get(), b->b.get()});
-  }
-  return true;
 }
 
 std::size_t ExactRealTable::add(const ExactReal& x) {

@@ -55,9 +55,6 @@ class ExactReal {
   // Whether this and o are one value without deciding a sign: the same expression node, or
   // both rational and equal. False says nothing (two expressions may still be equal).
   bool same_as(const ExactReal& o) const { return node_ ? node_ == o.node_ : !o.node_ && q() == o.q(); }
-  // Whether this and o are the same expression: the same operations on equal leaves, node by
-  // node (shared or not). Linear in the DAGs' sizes; false says nothing about the values.
-  bool same_expression(const ExactReal& o) const;
   double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
   ExactReal sqrt() const;    // of a non-negative value

@@ -30,12 +30,6 @@
 //                                  copied expression, equal rationals or equal doubles);
 //                                  false says nothing. Never a sign decision: it lets an
 //                                  algorithm see a zero it made without paying to prove it
-//   K::same_expression(FT, FT)     true only when the two were computed by the same operations
-//                                  from equal leaves (the exact kernel compares the two
-//                                  expression DAGs, in time linear in their size; the double
-//                                  kernel compares bits); false says nothing. Like same(), for
-//                                  zeros an algorithm knows by construction across two
-//                                  computations of one thing
 //   K::sqrt(FT)                    square root of a non-negative FT
 //   K::sqrt_of_rational(Rational)  square root of a non-negative Rational; the exact
 //                                  kernel returns a rational when there is one and shares
@@ -87,7 +81,6 @@ concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
   { K::sign(a, scale) } -> std::same_as<Sign>;
   { K::sign_if_apart(a, scale) } -> std::same_as<std::optional<Sign>>;
   { K::same(a, b) } -> std::same_as<bool>;
-  { K::same_expression(a, b) } -> std::same_as<bool>;
   { K::sqrt(a) } -> std::same_as<typename K::FT>;
   { K::sqrt_of_rational(q) } -> std::same_as<typename K::FT>;
   { a + b } -> std::convertible_to<typename K::FT>;

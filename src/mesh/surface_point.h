@@ -8,7 +8,6 @@
 
 #include <array>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 namespace straightstrip {
@@ -27,26 +26,18 @@ struct SurfacePoint {
   Vec3<K> xyz;        // exact position
 };
 
-// A point of a polyline that lies, by construction, on the line of one face's plane at
-// distance δ (the strip width) from the line through `source_point` with normal `axis`
-// (|axis| = 1/inv_norm), on the side it points to: the level line of a window of a previous
-// step (upper_bound.h). Kept as that window's own numbers, so that a window of the next step
-// developed the same way (the same expressions) is known to hold the point.
-template <Kernel K>
+// A point of a severed chain that lies, by construction, exactly δ (the strip width) from
+// the line of one of its own segments, as developed into some face: it was a point of the
+// upper bound of the curve the chain was severed from, on the level line of a window of a
+// segment the chain keeps (or of one on the same straight run). The development is the one
+// the window engine makes: from `face` (where the segment lies) across `crossings` (entry
+// halfedges, in order), so a window of the chain's propagation reached that way has a level
+// line through the point, which the upper bound need not prove (upper_bound.cpp).
 struct LevelPoint {
-  std::size_t index = 0;  // in Polyline::points
-  int face = -1;
-  Vec3<K> source_point, axis;
-  typename K::FT inv_norm{0};
-};
-
-// A segment of a severed chain that is part of a segment of the curve it was severed from:
-// the line it lies on, as that curve's two points (their own numbers), so that the windows
-// of its strip are the very expressions the earlier curve's were (windows.cpp).
-template <Kernel K>
-struct SegmentLine {
+  std::size_t index = 0;    // in Polyline::points
   std::size_t segment = 0;  // points[segment] to points[segment + 1]
-  Vec3<K> from, to;         // on its line, in its direction
+  int face = -1;            // the segment's face
+  std::vector<int> crossings;
 };
 
 template <Kernel K>
@@ -57,18 +48,8 @@ struct Polyline {
   // an edge the parent ran along, or at one of the parent's vertices).
   // Empty for a geodesic. Kept in increasing order.
   std::vector<size_t> joints;
-  // A severed source's points on its own strips' level lines (upper_bound.cpp says why).
-  // Empty for a geodesic.
-  std::vector<LevelPoint<K>> level_points;
-  // Segments that lie on a longer segment of an earlier curve (a severed chain's), in
-  // increasing order. Empty for a geodesic.
-  std::vector<SegmentLine<K>> segment_lines;
-  // The line segment i lies on, as two of its points in its direction.
-  std::pair<const Vec3<K>*, const Vec3<K>*> line_of(std::size_t i) const {
-    for (const SegmentLine<K>& l : segment_lines)
-      if (l.segment == i) return {&l.from, &l.to};
-    return {&points[i].xyz, &points[i + 1].xyz};
-  }
+  // A severed source's points on its own strips' level lines. Empty for a geodesic.
+  std::vector<LevelPoint> level_points;
 
   // Euclidean length of the polyline (each segment lies in one face, so this is its length
   // on the mesh), in double.

@@ -123,15 +123,11 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
     body << "j";
     for (size_t j : c.curve.joints) body << " " << j;
     body << "\nlevels " << c.curve.level_points.size() << "\n";
-    for (const LevelPoint<K>& l : c.curve.level_points)
-      body << "l " << l.index << " " << l.face << " " << numbers.add(l.source_point.x) << " "
-           << numbers.add(l.source_point.y) << " " << numbers.add(l.source_point.z) << " " << numbers.add(l.axis.x)
-           << " " << numbers.add(l.axis.y) << " " << numbers.add(l.axis.z) << " " << numbers.add(l.inv_norm) << "\n";
-    body << "lines " << c.curve.segment_lines.size() << "\n";
-    for (const SegmentLine<K>& l : c.curve.segment_lines)
-      body << "s " << l.segment << " " << numbers.add(l.from.x) << " " << numbers.add(l.from.y) << " "
-           << numbers.add(l.from.z) << " " << numbers.add(l.to.x) << " " << numbers.add(l.to.y) << " "
-           << numbers.add(l.to.z) << "\n";
+    for (const LevelPoint& l : c.curve.level_points) {
+      body << "l " << l.index << " " << l.segment << " " << l.face << " " << l.crossings.size();
+      for (int h : l.crossings) body << " " << h;
+      body << "\n";
+    }
   }
   body << "strips " << side.strips.size() << "\n";
   for (const TilingStrip& s : side.strips) {
@@ -269,37 +265,18 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       }
       auto j = r.expect("j");
       for (std::size_t x; j >> x;) curve.curve.joints.push_back(x);
-      auto vec = [&](std::istringstream& in_line) {
-        Vec3<K> v;
-        v.x = number(in_line);
-        v.y = number(in_line);
-        v.z = number(in_line);
-        return v;
-      };
       {
         auto ls = r.expect("levels");
         for (auto n_l = r.take<std::size_t>(ls, "the level point count"); n_l > 0; --n_l) {
           auto l = r.expect("l");
-          LevelPoint<K> lp;
+          LevelPoint lp;
           lp.index = r.take<std::size_t>(l, "the point index");
+          lp.segment = r.take<std::size_t>(l, "the segment");
           lp.face = r.take<int>(l, "the face");
-          lp.source_point = vec(l);
-          lp.axis = vec(l);
-          lp.inv_norm = number(l);
-          if (lp.index >= points) r.fail("a level point beyond the curve's points");
+          for (auto n_h = r.take<std::size_t>(l, "the crossing count"); n_h > 0; --n_h)
+            lp.crossings.push_back(r.take<int>(l, "a halfedge"));
+          if (lp.index >= points || lp.segment + 1 >= points) r.fail("a level point beyond the curve's points");
           curve.curve.level_points.push_back(std::move(lp));
-        }
-      }
-      {
-        auto ls = r.expect("lines");
-        for (auto n_l = r.take<std::size_t>(ls, "the segment line count"); n_l > 0; --n_l) {
-          auto l = r.expect("s");
-          SegmentLine<K> sl;
-          sl.segment = r.take<std::size_t>(l, "the segment");
-          sl.from = vec(l);
-          sl.to = vec(l);
-          if (sl.segment + 1 >= points) r.fail("a segment line beyond the curve's segments");
-          curve.curve.segment_lines.push_back(std::move(sl));
         }
       }
       side.curves.push_back(std::move(curve));

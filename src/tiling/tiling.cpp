@@ -81,55 +81,87 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
 // The next source after a severed neighbour N (oriented along S, its ends on S's segments
 // cut[0] and cut[1], −1 for an end on the boundary): S up to N's first end, N, then S on
 // from N's last end. N's ends become joints, and S's own joints on the parts kept stay.
-// The segments kept from S keep S's lines (Polyline::segment_lines), the two cut ones too.
 template <Kernel K>
 Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std::array<long, 2>& cut) {
   Polyline<K> chain;
-  auto keep_line = [&](size_t of_S, size_t in_chain) {
-    const auto [from, to] = S.line_of(of_S);
-    chain.segment_lines.push_back({in_chain, *from, *to});
-  };
   if (cut[0] >= 0) {
     chain.points.assign(S.points.begin(), S.points.begin() + cut[0] + 1);
     for (size_t j : S.joints)
       if (j <= static_cast<size_t>(cut[0])) chain.joints.push_back(j);
-    for (const SegmentLine<K>& l : S.segment_lines)
-      if (l.segment < static_cast<size_t>(cut[0])) chain.segment_lines.push_back(l);
-    keep_line(static_cast<size_t>(cut[0]), static_cast<size_t>(cut[0]));  // S's point cut[0] to N's first
     chain.joints.push_back(chain.points.size());
   }
   chain.points.insert(chain.points.end(), N.points.begin(), N.points.end());
   if (cut[1] >= 0) {
     chain.joints.push_back(chain.points.size() - 1);
     const size_t base = chain.points.size(), from = static_cast<size_t>(cut[1]) + 1;
-    keep_line(static_cast<size_t>(cut[1]), base - 1);  // N's last point to S's point cut[1] + 1
     chain.points.insert(chain.points.end(), S.points.begin() + static_cast<long>(from), S.points.end());
     for (size_t j : S.joints)
       if (j >= from) chain.joints.push_back(base + (j - from));
-    for (const SegmentLine<K>& l : S.segment_lines)
-      if (l.segment >= from) chain.segment_lines.push_back({base + (l.segment - from), l.from, l.to});
   }
   return chain;
 }
 
 // The points of a severed chain that are points of U (N passes through a corner of U, or ends
-// at an end of it), with the level lines that hold them: the chain keeps part of S, so some
-// of those lines are its own strips' lines again (Polyline::level_points, upper_bound.cpp).
-// The points are U's own (candidates.cpp puts them into N), so they are found by identity.
+// at an end of it) on level lines of windows of S's segments the chain keeps, or of segments
+// on one straight run with a kept one: the chain's own strips have those level lines again
+// (Polyline::level_points, upper_bound.cpp). The points are U's own (candidates.cpp puts them
+// into N), so they are found by identity. `kept[i]`: the segment of S that the chain's segment
+// i lies on (all of it or, at a cut, part of it), −1 for N's segments.
 template <Kernel K>
-std::vector<LevelPoint<K>> level_points(const WindowPropagation<K>& W, const UpperBound<K>& U,
-                                        const Polyline<K>& chain) {
-  std::vector<LevelPoint<K>> out;
+std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagation<K>& W, const UpperBound<K>& U,
+                                     const Polyline<K>& S, const Polyline<K>& chain, const std::vector<long>& kept) {
+  // The face of each segment of S, where the window engine puts its strip (−1: along an edge,
+  // where that face depends on the side; such segments are left out).
+  std::vector<int> face(S.points.size() > 0 ? S.points.size() - 1 : 0, -1);
+  for (size_t m = 0; m < face.size(); ++m) {
+    const auto common = common_faces(mesh, S.points[m], S.points[m + 1]);
+    if (common.size() == 1) face[m] = common[0];
+  }
+  // The halfedges S's strips cross from segment a's face to segment b's along S, when S runs
+  // straight between them across edges only; nullopt otherwise.
+  auto along_run = [&](size_t a, size_t b) -> std::optional<std::vector<int>> {
+    std::vector<int> out;
+    const int step = b > a ? 1 : -1;
+    for (size_t m = a; m != b; m = static_cast<size_t>(static_cast<long>(m) + step)) {
+      const size_t next = static_cast<size_t>(static_cast<long>(m) + step);
+      const size_t at = step > 0 ? next : m;  // the point between segments m and next
+      const SurfacePoint<K>& X = S.points[at];
+      if (X.kind != PointKind::edge || source_bends_at(mesh, S, at) || face[m] < 0 || face[next] < 0) return std::nullopt;
+      const int h = Mesh<K>::face_of(X.halfedge) == face[next] ? X.halfedge : mesh.twin(X.halfedge);
+      if (h < 0 || Mesh<K>::face_of(h) != face[next]) return std::nullopt;
+      out.push_back(h);
+    }
+    return out;
+  };
+  std::vector<LevelPoint> out;
   for (size_t j = 0; j < chain.points.size(); ++j) {
-    std::vector<int> seen;
     for (const auto& polyline : U.polylines) {
       for (const UpperBoundPoint<K>& u : polyline) {
         if (!same_point(u.point.xyz, chain.points[j].xyz)) continue;
         for (const int id : u.level_windows) {
-          if (id < 0 || std::find(seen.begin(), seen.end(), id) != seen.end()) continue;
-          seen.push_back(id);
-          const Window<K>& w = W.windows()[static_cast<size_t>(id)];
-          out.push_back({j, w.face, w.source_point, w.axis, w.inv_norm});
+          if (id < 0) continue;
+          // The window's development from its strip of S: segment k's face, then its crossings.
+          std::vector<int> crossings;
+          int at = id;
+          while (W.windows()[static_cast<size_t>(at)].parent >= 0) {
+            crossings.push_back(W.windows()[static_cast<size_t>(at)].halfedge);
+            at = W.windows()[static_cast<size_t>(at)].parent;
+          }
+          const Window<K>& root = W.windows()[static_cast<size_t>(at)];
+          if (root.kind != WindowKind::linear || root.origin != WindowOrigin::source_segment) continue;
+          std::reverse(crossings.begin(), crossings.end());
+          const size_t k = static_cast<size_t>(root.segment);
+          for (size_t i = 0; i < kept.size(); ++i) {
+            if (kept[i] < 0 || face[static_cast<size_t>(kept[i])] < 0) continue;
+            auto run = along_run(static_cast<size_t>(kept[i]), k);
+            if (!run) continue;
+            run->insert(run->end(), crossings.begin(), crossings.end());
+            LevelPoint lp{j, i, face[static_cast<size_t>(kept[i])], std::move(*run)};
+            if (std::none_of(out.begin(), out.end(), [&](const LevelPoint& o) {
+                  return o.index == lp.index && o.segment == lp.segment && o.crossings == lp.crossings;
+                }))
+              out.push_back(std::move(lp));
+          }
         }
       }
     }
@@ -265,7 +297,15 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       next.curve = severed_chain(inner, next.curve, cut);
       next.origin += ", severed on curve " + std::to_string(cur);  // join_sides renumbers it
       ++stats.severed_curves;
-      next.curve.level_points = level_points(W, U, next.curve);
+      // Which segment of `inner` each segment of the chain lies on (severed_chain's layout).
+      std::vector<long> kept(next.curve.points.size() - 1, -1);
+      if (cut[0] >= 0)
+        for (long m = 0; m <= cut[0]; ++m) kept[static_cast<size_t>(m)] = m;
+      if (cut[1] >= 0) {
+        const long tail = static_cast<long>(inner.points.size()) - 1 - cut[1];  // segments cut[1] ... end
+        for (long m = 0; m < tail; ++m) kept[kept.size() - static_cast<size_t>(tail) + static_cast<size_t>(m)] = cut[1] + m;
+      }
+      next.curve.level_points = level_points(mesh, W, U, inner, next.curve, kept);
     }
     next.length = next.curve.length();
     strip.outer = next.id;

@@ -249,6 +249,20 @@ class Tracer {
     for (size_t i = k; i-- > 0;) d.crossings.push_back(chain[i]->halfedge);
     return d;
   }
+  // The same development without crossings straight back over the edge just crossed, so that
+  // two descriptions of one path compare equal.
+  Development reduced(Development d) const {
+    std::vector<int> path;
+    for (const int h : d.crossings) {
+      if (!path.empty() && mesh_.twin(h) == path.back()) {
+        path.pop_back();
+      } else {
+        path.push_back(h);
+      }
+    }
+    d.crossings = std::move(path);
+    return d;
+  }
   // The source's points (index, development) that the tagged line passes through by construction.
   std::vector<std::pair<size_t, Development>> source_points_on(const LineTag& tag) const {
     std::vector<std::pair<size_t, Development>> out;
@@ -256,33 +270,23 @@ class Tracer {
     const Window<K>& x = wp_.windows()[static_cast<size_t>(tag.window)];
     if (x.kind != WindowKind::linear) return out;
     const auto chain = ancestry(x);
+    const Window<K>& root = *chain.back();
+    if (root.origin != WindowOrigin::source_segment) return out;
+    const Development d = reduced(development(chain, chain.size() - 1));
     if (tag.role == LineRole::level) {
-      for (const LevelPoint<K>& lp : S_.level_points) {
-        // The windows of this propagation in lp's face that are lp's window again (the same
-        // expressions: a kept segment of the parent, developed as before) ...
-        std::vector<const Window<K>*> again;
-        for (const int id : wp_.windows_in_face(lp.face)) {
-          const Window<K>& y = wp_.windows()[static_cast<size_t>(id)];
-          if (y.kind == WindowKind::linear && !y.dominated && K::same_expression(y.inv_norm, lp.inv_norm) &&
-              same_vector(y.source_point, lp.source_point) && same_vector(y.axis, lp.axis))
-            again.push_back(&y);
-        }
-        // ... and x's ancestor there, if it has one of their distance functions (one level line).
-        for (size_t k = 0; k < chain.size(); ++k) {
-          const Window<K>& a = *chain[k];
-          if (a.face != lp.face) continue;
-          if (std::any_of(again.begin(), again.end(), [&](const Window<K>* y) { return same_function(a, *y); })) {
-            out.push_back({lp.index, development(chain, k)});
-            break;
-          }
-        }
+      // x's level line is its segment's developed along d; a level point lies on that
+      // segment's level line developed along its own crossings: carried back across those
+      // and on along d, it lies on x's.
+      for (const LevelPoint& lp : S_.level_points) {
+        if (lp.segment != static_cast<size_t>(root.segment) || lp.face != root.face) continue;
+        Development back{lp.crossings.empty() ? lp.face : Mesh<K>::face_of(lp.crossings.back()), {}};
+        for (auto h = lp.crossings.rbegin(); h != lp.crossings.rend(); ++h) back.crossings.push_back(mesh_.twin(*h));
+        back.crossings.insert(back.crossings.end(), d.crossings.begin(), d.crossings.end());
+        out.push_back({lp.index, reduced(std::move(back))});
       }
       return out;
     }
-    const Window<K>& root = *chain.back();
-    if (root.origin != WindowOrigin::source_segment) return out;
     const size_t i = static_cast<size_t>(root.segment);
-    const Development d = development(chain, chain.size() - 1);
     if (tag.role == LineRole::source) {
       out.push_back({i, d});
       out.push_back({i + 1, d});
@@ -292,9 +296,6 @@ class Tracer {
     for (int r = 0; r < 2; ++r)  // the root's ray r starts at S's point (windows.cpp: base[0] first along the side)
       if (root.ray_id[static_cast<size_t>(r)] == id) out.push_back({(r == 0) == (side_ > 0) ? i : i + 1, d});
     return out;
-  }
-  static bool same_vector(const V& a, const V& b) {
-    return K::same_expression(a.x, b.x) && K::same_expression(a.y, b.y) && K::same_expression(a.z, b.z);
   }
   // Whether the lines of bounds a and b and w's own level line all pass through one point of
   // the source, developed alike (then the two bounds on w's level line are that point).

@@ -914,13 +914,9 @@ struct WindowPropagation<K>::Impl {
       w.kind = WindowKind::linear;
       w.origin = WindowOrigin::source_segment;
       w.face = f;
-      // On the line of the earlier curve's segment when this one is part of it (a severed
-      // chain's): the same line, written with the same numbers.
-      const auto [from, to] = S.line_of(static_cast<size_t>(i));
-      const V along = *to - *from;
-      w.source_point = *from;
-      w.axis = side_normal(f, along);
-      w.inv_norm = K::sqrt(FT(1) / dot<K>(along, along));
+      w.source_point = P[i].xyz;
+      w.axis = side_normal(f, d);
+      w.inv_norm = K::sqrt(FT(1) / dot<K>(d, d));
       w.base[0] = side > 0 ? P[i].xyz : P[i + 1].xyz;
       w.base[1] = side > 0 ? P[i + 1].xyz : P[i].xyz;
       w.dir[0] = w.axis;
@@ -947,12 +943,8 @@ struct WindowPropagation<K>::Impl {
       if (kind == VertexKind::flat) continue;
       note_vertex(vertex_key(j), kind);
       const int f_in = seg_face[j - 1], f_out = seg_face[j];
-      auto along = [&](int i) {
-        const auto [from, to] = S.line_of(static_cast<size_t>(i));
-        return V(*to - *from);
-      };
-      const V m_in = side_normal(f_in, along(j - 1));
-      const V m_out = side_normal(f_out, along(j));
+      const V m_in = side_normal(f_in, P[j].xyz - P[j - 1].xyz);
+      const V m_out = side_normal(f_out, P[j + 1].xyz - P[j].xyz);
       // side +1: m_out is π/2 counter-clockwise of the outgoing ray, m_in π/2 clockwise of
       // the backward one; side −1 mirrored.
       const FanRay r_out = carry_round(v, f_out, m_out, side);
