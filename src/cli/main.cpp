@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -500,7 +501,8 @@ int run_tile(const TileArgs& args) {
     ss::TilingOptions side_options = options;
     side_options.progress = progress_for(s.side);
     std::function<void(const ss::TilingSide<K>&)> save;
-    if (!folder.empty()) save = [&](const ss::TilingSide<K>& done) { ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done); };
+    if (!folder.empty())
+      save = [&](const ss::TilingSide<K>& done) { ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done); };
     tile_side(mesh, walk, delta, s, side_options, save);
   };
   ss::Tiling<K> tiling;
@@ -516,6 +518,7 @@ int run_tile(const TileArgs& args) {
         const pid_t pid = fork();
         if (pid < 0) throw std::runtime_error("cannot start a process for side " + std::to_string(s.side));
         if (pid == 0) {
+          prctl(PR_SET_PDEATHSIG, SIGTERM);  // a side outlives no stopped run
           int status = 0;
           try {
             run_side(s);

@@ -126,7 +126,8 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
       const size_t next = static_cast<size_t>(static_cast<long>(m) + step);
       const size_t at = step > 0 ? next : m;  // the point between segments m and next
       const SurfacePoint<K>& X = S.points[at];
-      if (X.kind != PointKind::edge || source_bends_at(mesh, S, at) || face[m] < 0 || face[next] < 0) return std::nullopt;
+      if (X.kind != PointKind::edge || source_bends_at(mesh, S, at) || face[m] < 0 || face[next] < 0)
+        return std::nullopt;
       const int h = Mesh<K>::face_of(X.halfedge) == face[next] ? X.halfedge : mesh.twin(X.halfedge);
       if (h < 0 || Mesh<K>::face_of(h) != face[next]) return std::nullopt;
       out.push_back(h);
