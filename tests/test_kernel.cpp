@@ -212,3 +212,35 @@ TEST_CASE("K::sign_if_apart decides only what needs no zero proof", "[kernel]") 
   CHECK(DoubleKernel::sign_if_apart(1e-20, 1.0) == Sign::zero);
   CHECK(DoubleKernel::sign_if_apart(-0.5, 1.0) == Sign::negative);
 }
+
+TEST_CASE("an expression written to an ExactRealTable is rebuilt as the same expression", "[kernel][checkpoint]") {
+  // x = √2·(1/3) + 5/(7 − √3) and y = x·x − √2, with x shared by y: the table lists x's nodes
+  // once; read back, x is x and y − x·x + √2 is exactly zero, and writing the rebuilt values
+  // gives the same table (the same expressions, node for node).
+  const FT r2 = K::sqrt_of_rational(2), r3 = K::sqrt_of_rational(3);
+  const FT x = r2 * FT(mpq_class(1, 3)) + FT(5) / (FT(7) - r3);
+  const FT y = x * x - r2;
+  ExactRealTable out;
+  const std::size_t ix = out.add(x), iy = out.add(y), iq = out.add(FT(mpq_class(-4, 9)));
+  const std::size_t entries = out.lines().size();
+  CHECK(out.add(x) == ix);  // already there: nothing added
+  CHECK(out.lines().size() == entries);
+  ExactRealTable in;
+  auto radical = [](const mpz_class& r) { return K::sqrt_of_rational(mpq_class(r)); };
+  for (const std::string& line : out.lines()) in.read(line, radical);
+  REQUIRE(in.size() == entries);
+  const FT& x2 = in.value(ix);
+  const FT& y2 = in.value(iy);
+  CHECK(K::sign(x2 - x, 1.0) == Sign::zero);
+  CHECK(K::sign(y2 - x2 * x2 + K::sqrt_of_rational(2), 1.0) == Sign::zero);
+  CHECK(in.value(iq).is_rational());
+  CHECK(in.value(iq).rational() == mpq_class(-4, 9));
+  ExactRealTable again;
+  again.add(x2);
+  again.add(y2);
+  again.add(in.value(iq));
+  CHECK(again.lines() == out.lines());
+  // Malformed entries are refused, naming the line.
+  for (const std::string bad : {"+ 0", "* 0 99", "x 1", "q 1/0x", "r -2", "s"})
+    CHECK_THROWS_AS(in.read(bad, radical), std::invalid_argument);
+}
