@@ -6,7 +6,11 @@
 # sources off the meshes' mirror planes (on a mirror plane every choice has its mirror
 # twin, an exact tie that is real), each beside the double kernel's row for the same source.
 # Results go to bench/results/tile_table-<date>.tsv with the machine, compiler and commit.
-# Not part of the test suite (the 20K hull alone takes minutes).
+# Not part of the test suite (the 20K hull alone takes minutes). Exact rows run the two sides
+# in two processes (--jobs 2); with STRAIGHTSTRIP_CHECKPOINTS=DIR set they also keep
+# checkpoints there, one folder per row, so that a rung longer than one sitting (the 5K hat:
+# hours) goes on where it stopped when the script is run again with the same binary
+# (seconds_sides then adds up the time over all the runs; seconds is the last run's).
 #   bench/tile_table.sh [max_faces_double] [max_faces_exact]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +23,7 @@ out="bench/results/tile_table-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bench_header mesh faces kernel status seconds strips usage worst_width_ratio check severed_curves windows \
-  butterfly_windows areas_carried areas_summed > "$out"
+  butterfly_windows areas_carried areas_summed seconds_sides > "$out"
 run() {  # label faces kernel gen-args -- tile-args
   local label=$1 faces=$2 kernel=$3
   shift 3
@@ -27,6 +31,12 @@ run() {  # label faces kernel gen-args -- tile-args
   while [ $# -gt 0 ] && [ "$1" != -- ]; do gen+=("$1"); shift; done
   [ $# -gt 0 ] && shift
   tile=("$@")
+  if [ "$kernel" = exact ]; then
+    tile+=(--jobs 2)
+    if [ -n "${STRAIGHTSTRIP_CHECKPOINTS:-}" ]; then
+      tile+=(--checkpoint "$STRAIGHTSTRIP_CHECKPOINTS/$(echo "$label" | tr -c 'a-zA-Z0-9\n' _)-$faces")
+    fi
+  fi
   $bin gen "${gen[@]}" --faces "$faces" -o "$tmp/m.off" > /dev/null
   if $bin tile "$tmp/m.off" --kernel "$kernel" --width 0.1 "${tile[@]}" -o "$tmp/t.json" > /dev/null 2> "$tmp/err.txt"; then
     local check=pass
@@ -39,7 +49,8 @@ worst = re.search(r"worst d/δ = ([0-9.]+)", open(sys.argv[2]).read())
 print("\t".join(str(x) for x in [sys.argv[3], t["mesh"]["faces"], sys.argv[4], "tiled", "%.2f" % s["seconds"],
       len(t["strips"]), "%.4f" % t["material_usage"], worst.group(1) if worst else "", sys.argv[5],
       s.get("severed_curves", ""), s["windows"],
-      s.get("butterfly_windows", ""), s.get("areas_carried", ""), s.get("areas_summed", "")]))
+      s.get("butterfly_windows", ""), s.get("areas_carried", ""), s.get("areas_summed", ""),
+      "%.2f" % s["seconds_tiling_sides"] if "seconds_tiling_sides" in s else ""]))
 PY
   else
     printf "%s\t%s\t%s\tfailed: %s\n" "$label" "$faces" "$kernel" "$(tail -1 "$tmp/err.txt" | cut -c1-200)" >> "$out"
@@ -63,7 +74,9 @@ for faces in 1000 2000 5000; do
     run "roof (domes 0.1), S off-axis" "$faces" $kernel roof --undulation 0.1 -- --point 1.7,2.23,0 --direction 1,0.05,0
     run "ship hull, S off-axis" "$faces" $kernel hull -- --point 1.7,0.23,-0.3 --direction 1,0.05,0
     run "fuselage, S off-axis" "$faces" $kernel fuselage -- --point 1.7,0.13,0.05 --direction 1,0.05,0.02
-    run "hat" "$faces" $kernel hat
+    # Off the hat's mirror planes: from its pole along x curve 1 is its own mirror image, and
+    # the 5K hat's perpendicular there runs exactly along a mirror edge (a real exact tie).
+    run "hat, off the mirror planes" "$faces" $kernel hat -- --point 0.11,0.05,0.99 --direction 1,0.07,0
   done
 done
 # The thesis' O(n^1.5) claim (3.4, Fig. 5.7), measured: per mesh, the least-squares exponent
