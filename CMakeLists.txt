@@ -8,6 +8,7 @@ endif()
 
 option(STRAIGHTSTRIP_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(STRAIGHTSTRIP_TESTS "Build the test suite" ON)
+option(STRAIGHTSTRIP_JEMALLOC "Link jemalloc as the allocator of every executable" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +23,21 @@ find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
+
+# The exact kernel allocates and frees expression nodes and MPFR/GMP limbs by the hundred
+# million; on the 5K hat glibc's malloc spent about half the run in malloc_consolidate and
+# unlink_chunk over a heap of some 8 GB, and a strip took 13-16 minutes where it takes 8 with
+# jemalloc (README, "Long runs"). The allocator decides no result.
+add_library(straightstrip_allocator INTERFACE)
+if(STRAIGHTSTRIP_JEMALLOC)
+  find_library(JEMALLOC_LIBRARY jemalloc)
+  if(JEMALLOC_LIBRARY)
+    target_link_libraries(straightstrip_allocator INTERFACE ${JEMALLOC_LIBRARY})
+  else()
+    message(WARNING "jemalloc not found (Debian: libjemalloc-dev): glibc's malloc is used, and long "
+                    "exact-kernel runs are up to twice as slow")
+  endif()
+endif()
 
 add_library(straightstrip_warnings INTERFACE)
 target_compile_options(straightstrip_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -41,7 +57,7 @@ target_link_libraries(straightstrip_lib
 target_compile_definitions(straightstrip_lib PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK=ON)
 
 add_executable(straightstrip src/cli/main.cpp)
-target_link_libraries(straightstrip PRIVATE straightstrip_lib CLI11::CLI11 straightstrip_warnings)
+target_link_libraries(straightstrip PRIVATE straightstrip_lib CLI11::CLI11 straightstrip_warnings straightstrip_allocator)
 set_target_properties(straightstrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(STRAIGHTSTRIP_TESTS)

@@ -6,6 +6,8 @@ bench_header() {  # columns...
   cache="$(dirname "${bin:-build/straightstrip}")/CMakeCache.txt"  # the build the scripts' binary came from
   echo "# compiler: $(c++ --version | head -1); build: $(grep -m1 CMAKE_BUILD_TYPE "$cache" 2>/dev/null || echo unknown)"
   echo "# commit: $(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  # The allocator decides no result but up to half the exact kernel's time (CMakeLists.txt).
+  echo "# allocator: $(ldd "${bin:-build/straightstrip}" 2>/dev/null | grep -o 'libjemalloc[^ ]*' | head -1 | grep . || echo 'glibc malloc')"
   local IFS=$'\t'
   echo "$*"
 }

@@ -4,7 +4,7 @@ include(Catch)
 
 file(GLOB STRAIGHTSTRIP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(straightstrip_tests main.cpp ${STRAIGHTSTRIP_TEST_SOURCES})
-target_link_libraries(straightstrip_tests PRIVATE straightstrip_lib Catch2::Catch2 straightstrip_warnings)
+target_link_libraries(straightstrip_tests PRIVATE straightstrip_lib Catch2::Catch2 straightstrip_warnings straightstrip_allocator)
 target_compile_definitions(straightstrip_tests PRIVATE
   STRAIGHTSTRIP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRAIGHTSTRIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -21,3 +21,10 @@ foreach(script ${STRAIGHTSTRIP_CLI_TESTS})
            COMMAND bash ${script} $<TARGET_FILE:straightstrip> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The allocator the build chose is the one the binaries run with (a link that fell back to
+# glibc's malloc would make long exact runs up to twice as slow, silently).
+if(JEMALLOC_LIBRARY)
+  add_test(NAME build.binaries_run_with_jemalloc
+           COMMAND sh -c "for b in '$<TARGET_FILE:straightstrip>' '$<TARGET_FILE:straightstrip_tests>'; do ldd \"$b\" | grep -q libjemalloc || { echo \"$b does not load jemalloc\"; exit 1; }; done")
+endif()
