@@ -1122,7 +1122,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     std::string name;
   };
   std::vector<Apex> apexes;
-  auto unit = [](const V& x) { return K::from_input(*parse_decimal(round_trip_text(1 / x.approx_norm()))) * x; };
+  auto unit = [](const V& x) { return K::from_input(*parse_decimal(round_trip_text(1 / x.nearest_norm()))) * x; };
   // Strictly inside the cone between u and v: a ray along a boundary edge or along S itself is
   // not a candidate, and the window engine wants its apex's cone open.
   auto open_cone = [&](const V& u, const V& v) {
@@ -1177,7 +1177,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   // a geodesic inside R, which follows S; twice S's length and 4δ more is beyond any that
   // does not wind back along the strip (and never beyond 4 diagonals of the mesh).
   double s_length = 0;
-  for (size_t i = 0; i + 1 < S.points.size(); ++i) s_length += (S.points[i + 1].xyz - S.points[i].xyz).approx_norm();
+  for (size_t i = 0; i + 1 < S.points.size(); ++i) s_length += (S.points[i + 1].xyz - S.points[i].xyz).nearest_norm();
   const FT reach = K::from_input(*parse_decimal(
       round_trip_text(std::min(4 * mesh.diagonal(), 2 * s_length + 4 * K::to_double(delta)) + 1e-3 * mesh.diagonal())));
   // The butterflies propagate only over the faces that can hold a candidate: those R reaches
@@ -1396,7 +1396,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       size_t j = i, longest = i;
       double best_len = -1;
       while (j < comp.size() && !comp[j].chord && !comp[j].completion && (j == i || comp[j].end_a != PieceEnd::envelope)) {
-        const double len = (comp[j].b - comp[j].a).approx_norm();
+        const double len = (comp[j].b - comp[j].a).nearest_norm();
         if (len > best_len) best_len = len, longest = j;
         ++j;
       }

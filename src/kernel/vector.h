@@ -26,10 +26,17 @@ struct Vec3 {
   std::array<double, 3> to_double() const {
     return {K::to_double(x), K::to_double(y), K::to_double(z)};
   }
-  // Euclidean norm, roughly: for tolerance scales, never for decisions or output.
+  // Euclidean norm, roughly: for tolerance scales, never for decisions or output. Under the
+  // exact kernel it depends on how far the coordinates' enclosures were narrowed before.
   double approx_norm() const {
     const double a = K::approx(x), b = K::approx(y), c = K::approx(z);
     return std::sqrt(a * a + b * b + c * c);
+  }
+  // The Euclidean norm of the nearest doubles: the same whatever was asked of the coordinates
+  // before, so it may steer the computation (a sampled direction's scale, a reach).
+  double nearest_norm() const {
+    const auto d = to_double();
+    return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   }
 };
 

@@ -40,7 +40,7 @@ double norm_d(const R3<R>& a, double (*to_d)(const R&)) {
 template <Kernel K>
 std::array<double, 3> unit_double(const Vec3<K>& v) {
   const auto d = v.to_double();
-  const double n = v.approx_norm();
+  const double n = v.nearest_norm();
   return {d[0] / n, d[1] / n, d[2] / n};
 }
 
