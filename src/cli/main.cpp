@@ -497,13 +497,34 @@ int run_tile(const TileArgs& args) {
       }
     }
   }
+  // The exact kernel's counters are this process's: each side adds what its run added to
+  // what its checkpoint held, so that the sides' counts survive processes and resumed runs.
+  auto sign_counts = [] {
+    return K::is_exact ? std::array<long, 3>{ss::ExactReal::refined_signs(), ss::ExactReal::field_zeros(),
+                                             ss::ExactReal::core_signs()}
+                       : std::array<long, 3>{0, 0, 0};
+  };
+  std::array<long, 3> counted_here{0, 0, 0};  // by the sides run in this process
+  auto add_signs = [](ss::TilingStats& t, const std::array<long, 3>& from, const std::array<long, 3>& to) {
+    t.exact_refined_signs += to[0] - from[0];
+    t.exact_field_zeros += to[1] - from[1];
+    t.exact_core_signs += to[2] - from[2];
+  };
   auto run_side = [&](ss::TilingSide<K>& s) {
     ss::TilingOptions side_options = options;
     side_options.progress = progress_for(s.side);
+    const std::array<long, 3> before = sign_counts();
     std::function<void(const ss::TilingSide<K>&)> save;
     if (!folder.empty())
-      save = [&](const ss::TilingSide<K>& done) { ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done); };
+      save = [&](const ss::TilingSide<K>& done) {
+        ss::TilingSide<K> counted = done;
+        add_signs(counted.stats, before, sign_counts());
+        ss::write_checkpoint(checkpoint_file(s.side), fingerprint, counted);
+      };
     tile_side(mesh, walk, delta, s, side_options, save);
+    const std::array<long, 3> after = sign_counts();
+    add_signs(s.stats, before, after);
+    for (int i = 0; i < 3; ++i) counted_here[i] += after[i] - before[i];
   };
   ss::Tiling<K> tiling;
   try {
@@ -608,6 +629,14 @@ int run_tile(const TileArgs& args) {
                           {"seconds_tiling_sides", tiling.stats.seconds}}},
                         {"degeneracies", degeneracies}};
   add_run_stats<K>(doc["stats"], log, by_kind);
+  // This process's counts without its own sides' (they are in the sides' stats, with what
+  // other processes and earlier runs counted for them).
+  doc["stats"]["exact_refined_signs"] =
+      doc["stats"]["exact_refined_signs"].get<long>() - counted_here[0] + tiling.stats.exact_refined_signs;
+  doc["stats"]["exact_field_zeros"] =
+      doc["stats"]["exact_field_zeros"].get<long>() - counted_here[1] + tiling.stats.exact_field_zeros;
+  doc["stats"]["exact_core_signs"] =
+      doc["stats"]["exact_core_signs"].get<long>() - counted_here[2] + tiling.stats.exact_core_signs;
 
   const std::string obj = ss::sibling_path(args.output, ".obj");
   const std::string svg = ss::sibling_path(args.output, ".svg");

@@ -11,7 +11,7 @@
 namespace straightstrip {
 namespace {
 
-constexpr const char* kMagic = "straightstrip checkpoint 2";
+constexpr const char* kMagic = "straightstrip checkpoint 3";
 
 std::string bits(double x) {  // every bit of a double, and read back by strtod
   char buf[40];
@@ -154,7 +154,8 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
     out << kMagic << "\nfingerprint " << fingerprint << "\nkernel " << K::name << "\nside " << side.side
         << "\nfinished " << (side.finished ? 1 : 0) << "\nstats " << t.windows << " " << t.pseudo_sources << " "
         << t.convex_corners << " " << t.candidates_traced << " " << t.candidates_valid << " " << t.areas_summed << " "
-        << t.areas_carried << " " << t.butterfly_windows << " " << t.severed_curves << " " << bits(t.seconds) << "\n";
+        << t.areas_carried << " " << t.butterfly_windows << " " << t.severed_curves << " " << t.exact_refined_signs << " "
+        << t.exact_field_zeros << " " << t.exact_core_signs << " " << bits(t.seconds) << "\n";
     const auto& lines = table_lines(numbers);
     out << "numbers " << lines.size() << "\n";
     for (const std::string& l : lines) out << l << "\n";
@@ -206,7 +207,8 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
     auto s = r.expect("stats");
     TilingStats& t = side.stats;
     for (long* v : {&t.windows, &t.pseudo_sources, &t.convex_corners, &t.candidates_traced, &t.candidates_valid,
-                    &t.areas_summed, &t.areas_carried, &t.butterfly_windows, &t.severed_curves})
+                    &t.areas_summed, &t.areas_carried, &t.butterfly_windows, &t.severed_curves, &t.exact_refined_signs,
+                    &t.exact_field_zeros, &t.exact_core_signs})
       *v = r.take<long>(s, "a count");
     t.seconds = r.take_double(s, "seconds");
   }

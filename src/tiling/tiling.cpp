@@ -358,6 +358,9 @@ Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const
     t.butterfly_windows += a.butterfly_windows;
     t.severed_curves += a.severed_curves;
     t.seconds += a.seconds;
+    t.exact_refined_signs += a.exact_refined_signs;
+    t.exact_field_zeros += a.exact_field_zeros;
+    t.exact_core_signs += a.exact_core_signs;
     for (const DegeneracyEvent& e : s->log.events()) log.record(e);
   }
   // The strips partition the mesh: their areas, each summed face by face in double, must add

@@ -77,6 +77,12 @@ struct TilingStats {
   long butterfly_windows = 0;
   long severed_curves = 0;
   double seconds = 0;
+  // The exact kernel's sign work (ExactReal's counters) on this side over all the runs that
+  // made it, as the command counted it: a side run in another process or resumed from a
+  // checkpoint is not in this process's counters. Zero under the double kernel.
+  long exact_refined_signs = 0;
+  long exact_field_zeros = 0;
+  long exact_core_signs = 0;
 };
 
 template <Kernel K>
