@@ -513,18 +513,21 @@ int run_tile(const TileArgs& args) {
   auto run_side = [&](ss::TilingSide<K>& s) {
     ss::TilingOptions side_options = options;
     side_options.progress = progress_for(s.side);
-    const std::array<long, 3> before = sign_counts();
+    std::array<long, 3> since = sign_counts();
+    auto count = [&] {  // into s's stats (tile_side leaves those three alone) and this process's
+      const std::array<long, 3> now = sign_counts();
+      add_signs(s.stats, since, now);
+      for (int i = 0; i < 3; ++i) counted_here[i] += now[i] - since[i];
+      since = now;
+    };
     std::function<void(const ss::TilingSide<K>&)> save;
     if (!folder.empty())
       save = [&](const ss::TilingSide<K>& done) {
-        ss::TilingSide<K> counted = done;
-        add_signs(counted.stats, before, sign_counts());
-        ss::write_checkpoint(checkpoint_file(s.side), fingerprint, counted);
+        count();  // `done` is `s`
+        ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done);
       };
     tile_side(mesh, walk, delta, s, side_options, save);
-    const std::array<long, 3> after = sign_counts();
-    add_signs(s.stats, before, after);
-    for (int i = 0; i < 3; ++i) counted_here[i] += after[i] - before[i];
+    count();
   };
   ss::Tiling<K> tiling;
   try {
@@ -631,12 +634,13 @@ int run_tile(const TileArgs& args) {
   add_run_stats<K>(doc["stats"], log, by_kind);
   // This process's counts without its own sides' (they are in the sides' stats, with what
   // other processes and earlier runs counted for them).
-  doc["stats"]["exact_refined_signs"] =
-      doc["stats"]["exact_refined_signs"].get<long>() - counted_here[0] + tiling.stats.exact_refined_signs;
-  doc["stats"]["exact_field_zeros"] =
-      doc["stats"]["exact_field_zeros"].get<long>() - counted_here[1] + tiling.stats.exact_field_zeros;
-  doc["stats"]["exact_core_signs"] =
-      doc["stats"]["exact_core_signs"].get<long>() - counted_here[2] + tiling.stats.exact_core_signs;
+  const std::array<long, 3> sides_counted{tiling.stats.exact_refined_signs, tiling.stats.exact_field_zeros,
+                                           tiling.stats.exact_core_signs};
+  int k = 0;
+  for (const char* key : {"exact_refined_signs", "exact_field_zeros", "exact_core_signs"}) {
+    doc["stats"][key] = doc["stats"][key].get<long>() - counted_here[k] + sides_counted[k];
+    ++k;
+  }
 
   const std::string obj = ss::sibling_path(args.output, ".obj");
   const std::string svg = ss::sibling_path(args.output, ".svg");
