@@ -3,6 +3,7 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "kernel/turn.h"
+#include "kernel/vector.h"
 
 #include <catch2/catch.hpp>
 
@@ -211,6 +212,25 @@ TEST_CASE("K::sign_if_apart decides only what needs no zero proof", "[kernel]") 
   // The double kernel decides every sign as sign() does, its tolerance included.
   CHECK(DoubleKernel::sign_if_apart(1e-20, 1.0) == Sign::zero);
   CHECK(DoubleKernel::sign_if_apart(-0.5, 1.0) == Sign::negative);
+}
+
+TEST_CASE("a zero vector is decided as signs, not from an approximate norm", "[kernel]") {
+  const FT r2 = K::sqrt_of_rational(mpq_class(2)), r3 = K::sqrt_of_rational(mpq_class(3));
+  const FT r6 = K::sqrt_of_rational(mpq_class(6));
+  // Zero in every coordinate, but as expressions whose enclosures straddle 0.
+  const Vec3<K> zero{r2 * r3 - r6, r2 * r2 - FT(2), FT(0)};
+  CHECK(is_zero_vector<K>(zero));
+  // 2^-1100 is below the smallest double: its approximation, and so approx_norm(), is 0.
+  const FT below_doubles = K::from_rational(mpq_class(mpz_class(1), mpz_class(1) << 1100));
+  const Vec3<K> tiny{FT(0), below_doubles, FT(0)};
+  CHECK(tiny.approx_norm() == 0);
+  CHECK_FALSE(is_zero_vector<K>(tiny));
+  CHECK_FALSE(is_zero_vector<K>(Vec3<K>{FT(0), r2 * r3 - r6 + below_doubles, FT(0)}));
+  // The double kernel: exactly zero coordinates only, no tolerance (1e-200 squared underflows).
+  CHECK(is_zero_vector<DoubleKernel>(Vec3<DoubleKernel>{0.0, -0.0, 0.0}));
+  const Vec3<DoubleKernel> small{1e-200, 0.0, 0.0};
+  CHECK(small.approx_norm() == 0);
+  CHECK_FALSE(is_zero_vector<DoubleKernel>(small));
 }
 
 TEST_CASE("an expression written to an ExactRealTable is rebuilt as the same expression", "[kernel][checkpoint]") {

@@ -529,7 +529,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     const SurfacePoint<K>& Q = end == 0 ? S.points[1] : S.points[S.points.size() - 2];
     if (P.kind != PointKind::edge || mesh.twin(P.halfedge) >= 0) return std::nullopt;
     SourceEnd e{P, Mesh<K>::face_of(P.halfedge), Q.xyz - P.xyz, mesh.edge_vector(P.halfedge), end == 0 ? side : -side};
-    if (e.dir.approx_norm() == 0) return std::nullopt;
+    if (is_zero_vector<K>(e.dir)) return std::nullopt;
     e.point.face = e.face;
     const Vec3<K>& n = mesh.normal(e.face);
     const double scale = e.dir.approx_norm() * e.edge.approx_norm() * n.approx_norm();
@@ -1132,7 +1132,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   for (size_t k = 0; k < U.convex_corners.size(); ++k) {
     const ConvexCorner<K>& c = U.convex_corners[k];
     if (c.point.kind != PointKind::face) continue;  // on an edge or vertex: logged by the tracer
-    if (c.incoming.approx_norm() == 0 || c.outgoing.approx_norm() == 0) continue;
+    if (is_zero_vector<K>(c.incoming) || is_zero_vector<K>(c.outgoing)) continue;
     const V in = unit(c.incoming), out = unit(c.outgoing);
     for (int half = 0; half < 2; ++half)
       apexes.push_back({c.point, c.face, half == 0 ? in : V(-in), half == 0 ? out : V(-out), half == 0 ? +1 : -1, 0,
@@ -1149,7 +1149,7 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
       const UpperBoundPoint<K>& E = end == 0 ? U.polylines[k].front() : U.polylines[k].back();
       if (E.point.kind != PointKind::edge) continue;
       V along = piece.b - piece.a;
-      if (along.approx_norm() == 0) continue;
+      if (is_zero_vector<K>(along)) continue;
       const V& n = mesh.normal(piece.face);
       V edge = mesh.edge_vector(h);
       if (K::sign(dot<K>(cross<K>(along, edge), n), along.approx_norm() * edge.approx_norm() * n.approx_norm()) ==

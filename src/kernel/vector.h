@@ -46,6 +46,18 @@ bool same_point(const Vec3<K>& a, const Vec3<K>& b) {
   return K::same(a.x, b.x) && K::same(a.y, b.y) && K::same(a.z, b.z);
 }
 
+// Whether v is the zero vector, decided as a sign (exactly by the exact kernel; by the double
+// kernel only for coordinates that are exactly 0, since a scale of 0 admits no tolerance). A
+// cheap "apart" on any coordinate settles it before a zero proof is asked for.
+template <Kernel K>
+bool is_zero_vector(const Vec3<K>& v) {
+  for (const auto* c : {&v.x, &v.y, &v.z}) {
+    const auto apart = K::sign_if_apart(*c, 0.0);
+    if (apart && *apart != Sign::zero) return false;
+  }
+  return K::sign(v.x, 0.0) == Sign::zero && K::sign(v.y, 0.0) == Sign::zero && K::sign(v.z, 0.0) == Sign::zero;
+}
+
 template <Kernel K>
 typename K::FT dot(const Vec3<K>& a, const Vec3<K>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;

@@ -25,12 +25,13 @@ struct NumberTable;
 
 template <>
 struct NumberTable<DoubleKernel> {
-  std::vector<std::string> lines;
+  std::vector<std::string> entries;
   std::vector<double> values;
   std::size_t add(double x) {
-    lines.push_back(bits(x));
-    return lines.size() - 1;
+    entries.push_back(bits(x));
+    return entries.size() - 1;
   }
+  const std::vector<std::string>& lines() const { return entries; }
   void read(const std::string& line) {
     char* end = nullptr;
     const double x = std::strtod(line.c_str(), &end);
@@ -47,16 +48,13 @@ template <>
 struct NumberTable<ExactKernel> {
   ExactRealTable table;
   std::size_t add(const ExactReal& x) { return table.add(x); }
-  const std::vector<std::string>& all_lines() const { return table.lines(); }
+  const std::vector<std::string>& lines() const { return table.lines(); }
   void read(const std::string& line) {
     // The canonical shared radical of the square-free radicand, as the run made it.
     table.read(line, [](const mpz_class& r) { return ExactKernel::sqrt_of_rational(mpq_class(r)); });
   }
   const ExactReal& value(std::size_t i) const { return table.value(i); }
 };
-
-const std::vector<std::string>& table_lines(const NumberTable<DoubleKernel>& t) { return t.lines; }
-const std::vector<std::string>& table_lines(const NumberTable<ExactKernel>& t) { return t.all_lines(); }
 
 // Reads a checkpoint line by line, naming the line in every complaint.
 class LineReader {
@@ -156,7 +154,7 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
         << t.convex_corners << " " << t.candidates_traced << " " << t.candidates_valid << " " << t.areas_summed << " "
         << t.areas_carried << " " << t.butterfly_windows << " " << t.severed_curves << " " << t.exact_refined_signs << " "
         << t.exact_field_zeros << " " << t.exact_core_signs << " " << bits(t.seconds) << "\n";
-    const auto& lines = table_lines(numbers);
+    const auto& lines = numbers.lines();
     out << "numbers " << lines.size() << "\n";
     for (const std::string& l : lines) out << l << "\n";
     out << body.str();
