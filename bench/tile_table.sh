@@ -11,6 +11,8 @@
 # checkpoints there, one folder per row, so that a rung longer than one sitting (the 5K hat:
 # hours) goes on where it stopped when the script is run again with the same binary
 # (seconds_sides then adds up the time over all the runs; seconds is the last run's).
+# STRAIGHTSTRIP_LADDER="5000 10000 20000 40000" replaces the double kernel's rungs (default
+# 1K…20K) to fit the exponent further out; max_faces_double still trims them.
 #   bench/tile_table.sh [max_faces_double] [max_faces_exact]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +20,10 @@ cd "$(dirname "$0")/.."
 bin=${STRAIGHTSTRIP_BIN:-build/straightstrip}
 max_double=${1:-20000}
 max_exact=${2:-2000}
+ladder=${STRAIGHTSTRIP_LADDER:-1000 2000 5000 10000 20000}
+for faces in $ladder; do
+  [[ "$faces" =~ ^[1-9][0-9]*$ ]] || { echo "STRAIGHTSTRIP_LADDER: '$faces' is not a face count" >&2; exit 2; }
+done
 mkdir -p bench/results
 out="bench/results/tile_table-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
@@ -57,7 +63,7 @@ PY
   fi
   echo "$label $faces $kernel: $(tail -1 "$out" | cut -f4-8)" >&2
 }
-for faces in 1000 2000 5000 10000 20000; do
+for faces in $ladder; do
   [ "$faces" -gt "$max_double" ] && continue
   run "roof (domes 0.1)" "$faces" double roof --undulation 0.1
   run "roof (domes 0.03)" "$faces" double roof --undulation 0.03
