@@ -8,7 +8,9 @@
 #include "mesh/topology.h"
 
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace straightstrip::test {
@@ -104,15 +106,16 @@ inline RawMesh vertex_star(int n, double apex_height, double saddle_amplitude) {
 }
 
 // The 10×10 grid of spacing 0.1 with its diagonals mirrored about the column x = 0.5 (so that
-// the mesh is symmetric under x ↦ 1 − x) and vertex (i, j) raised by `height`.
-inline RawMesh mirrored_grid(int raised_i, int raised_j, const std::string& height) {
+// the mesh is symmetric under x ↦ 1 − x) and vertex (i, j) at height `heights[{i, j}]` (0 elsewhere).
+inline RawMesh mirrored_grid(const std::map<std::pair<int, int>, std::string>& heights) {
   const int m = 10;
   const mpq_class h(1, 10);
   std::vector<std::array<InputNumber, 3>> points;
   for (int j = 0; j <= m; ++j)
-    for (int i = 0; i <= m; ++i)
-      points.push_back({rational(h * i), rational(h * j),
-                        i == raised_i && j == raised_j ? exact(height) : rational(mpq_class(0))});
+    for (int i = 0; i <= m; ++i) {
+      const auto z = heights.find({i, j});
+      points.push_back({rational(h * i), rational(h * j), z != heights.end() ? exact(z->second) : rational(mpq_class(0))});
+    }
   std::vector<std::vector<int>> faces;
   auto id = [&](int i, int j) { return j * (m + 1) + i; };
   for (int j = 0; j < m; ++j)
@@ -126,6 +129,10 @@ inline RawMesh mirrored_grid(int raised_i, int raised_j, const std::string& heig
       }
     }
   return raw_from(std::move(points), std::move(faces), "test:mirrored_grid");
+}
+// ... with vertex (i, j) alone raised by `height`.
+inline RawMesh mirrored_grid(int raised_i, int raised_j, const std::string& height) {
+  return mirrored_grid({{{raised_i, raised_j}, height}});
 }
 
 // The id of vertex (i, j) of mirrored_grid.

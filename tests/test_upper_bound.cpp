@@ -439,3 +439,47 @@ TEMPLATE_TEST_CASE("a bump off S on a mirrored grid: U is one curve, mirror-symm
     CHECK(a[1] == Approx(b[1]).margin(1e-12));
   }
 }
+
+TEST_CASE("a saddle reached from both sides at one distance: U takes the arcs its two pseudo-sources share once",
+          "[upper_bound]") {
+  // Double only: under the exact kernel this U takes minutes (over 100 s, stopped), in an arc
+  // sort of a face right of the mirror where points that coincide by the symmetry are told
+  // apart by CORE's zero proofs; that cost is not what this test is about.
+  using K = DoubleKernel;
+  // The mirrored grid with (0.4, 0.8) and (0.6, 0.8) raised 0.1 and (0.5, 0.7) and (0.5, 0.9)
+  // lowered 0.1: a saddle at (0.5, 0.8), on the mirror line x = 0.5, like S along y = 0.5. At
+  // δ = 0.35 U passes just beyond it, where paths from S on its left and on its right arrive
+  // at one distance. Each arrival emits a pseudo-source; beyond the saddle their cones overlap,
+  // and there their windows (one unfolded point, one distance) traced every arc twice: U came
+  // out as two components overlapping across the mirror edge, with a gap between them.
+  const auto id = mirrored_grid_vertex;
+  const auto mesh = make_mesh<K>(mirrored_grid({{{4, 8}, "0.1"}, {{6, 8}, "0.1"}, {{5, 7}, "-0.1"}, {{5, 9}, "-0.1"}}));
+  REQUIRE(mesh.kind(id(5, 8)) == VertexKind::saddle);
+  DegeneracyLog log;
+  const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
+  const typename K::FT delta = num<K>("0.35");
+  WindowStats stats;
+  const auto W = propagate_from_source(mesh, walk.curve, +1, delta, log, stats);
+  std::vector<double> arrivals;
+  for (const auto& ps : W.pseudo_sources())
+    if (ps.vertex == id(5, 8)) arrivals.push_back(ps.sigma);
+  REQUIRE(arrivals.size() == 2);
+  CHECK(arrivals[0] == Approx(arrivals[1]).epsilon(1e-14));
+  CHECK(arrivals[0] < 0.35);
+  const UpperBound<K> U = trace_upper_bound(mesh, W, walk.curve, +1, delta, log);
+  REQUIRE(U.status == UpperBoundStatus::found);
+  CHECK(U.stats.gaps == 0);
+  REQUIRE(U.polylines.size() == 1);
+  // One curve, mirror-symmetric (x ↦ 1 − x) like the mesh and S, crossing x = 0.5 once
+  // (1e-12: far above the rounding of points computed in two sides' unfoldings, far below 0.1).
+  const auto& P = U.polylines[0];
+  int on_mirror = 0;
+  for (size_t k = 0; k < P.size(); ++k) {
+    const auto a = P[k].point.xyz.to_double(), b = P[P.size() - 1 - k].point.xyz.to_double();
+    INFO("point " << k << " of " << P.size());
+    CHECK(a[0] + b[0] == Approx(1.0).margin(1e-12));
+    CHECK(a[1] == Approx(b[1]).margin(1e-12));
+    if (std::abs(a[0] - 0.5) < 1e-12) ++on_mirror;
+  }
+  CHECK(on_mirror == 1);
+}

@@ -118,10 +118,23 @@ class Tracer {
       stage_ = "own region";
       other_ = -1;
       std::vector<const Window<K>*> others;
+      twins_.clear();
+      bool covered = false;  // by an earlier twin's whole corner of this face
       for (int id : wp_.windows_in_face(w.face)) {
         const Window<K>& o = wp_.windows()[id];
-        if (o.id != w.id && !o.dominated && !same_function(o, w) && may_overlap(w, o)) others.push_back(&o);
+        if (o.id == w.id || o.dominated || same_function(o, w) || !may_overlap(w, o)) continue;
+        stage_ = "twin pseudo-sources";
+        other_ = o.id;
+        if (twin(w, o)) {
+          if (!(o.order < w.order)) continue;  // w is the earlier twin: the overlap is its own
+          if (whole_corner(o)) covered = true;
+          twins_.push_back(o.id);
+        }
+        others.push_back(&o);
       }
+      stage_ = "own region";
+      other_ = -1;
+      if (covered) continue;
       // Functions of w's neighbours here: their level curves touch w's own where the two
       // meet (a line tangent to a fan's circle at a saddle, two fans' circles at a shared ray),
       // so any window of theirs only touches w's level curve: no crossing to compute.
@@ -206,9 +219,49 @@ class Tracer {
   FT value(const Line2<K>& l, const V& x) const { return dot<K>(x, l.m) - l.c; }
   Sign side_of(const Line2<K>& l, const V& x) const { return sg(value(l, x), l.scale); }
 
-  // The set where another window w' is closer than δ: its region (closed) and d_w' < δ.
+  // One vertex reached along two paths at one distance (a saddle on a mirror line, reached
+  // from either side) emits a pseudo-source per arrival. Where their cones overlap, windows of
+  // the two in one face, with one unfolded image of the vertex, have one distance function;
+  // both would trace the same arcs there. The earlier twin (in the left-to-right order) keeps
+  // the overlap: the later one's arcs are cut by its region alone.
+  bool twin(const Window<K>& w, const Window<K>& o) const {
+    if (w.kind != WindowKind::vertex || o.kind != WindowKind::vertex || w.pseudo_source != o.pseudo_source ||
+        w.source_event == o.source_event)
+      return false;
+    const double sigma_scale = delta_d_ + std::abs(K::to_double(w.sigma));
+    if (const auto s = K::sign_if_apart(w.sigma - o.sigma, sigma_scale); s && *s != Sign::zero) return false;
+    try {
+      if (sg(w.sigma - o.sigma, sigma_scale) != Sign::zero) return false;
+      if (same_point(w.source_point, o.source_point)) return true;
+      const double scale = w.source_point.approx_norm() + diagonal_ + 1.0;
+      const V d = w.source_point - o.source_point;
+      return sg(d.x, scale) == Sign::zero && sg(d.y, scale) == Sign::zero && sg(d.z, scale) == Sign::zero;
+    } catch (const UndecidableSign&) {
+      return false;  // not known to be one function: the two are cut against each other as before
+    }
+  }
+  // A fan sector spanning its face's whole corner at the pseudo-source: both rays run along
+  // the corner's edges (as decided in propagation). Every window of the face whose source is
+  // that corner lies inside it, so a later twin there has nothing of its own; cutting it
+  // would compare points of one line found twice (deep exact zeros).
+  bool whole_corner(const Window<K>& o) const {
+    if (o.origin != WindowOrigin::fan_sector) return false;
+    int along = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * o.face + i;
+      if (mesh_.source(h) != o.pseudo_source && mesh_.target(h) != o.pseudo_source) continue;
+      const int r = along_ray(o, h);
+      if (r >= 0) along |= 1 << r;
+    }
+    return along == 3;
+  }
+  bool is_twin(const Window<K>& o) const { return std::find(twins_.begin(), twins_.end(), o.id) != twins_.end(); }
+
+  // The set where another window w' is closer than δ: its region (closed) and d_w' < δ; for
+  // an earlier twin of w, its region alone (there the two are one function).
   bool closer(const Window<K>& o, const V& x) const {
     if (side_of(ray_line(o, 0), x) == Sign::negative || side_of(ray_line(o, 1), x) == Sign::negative) return false;
+    if (is_twin(o)) return true;
     if (o.kind == WindowKind::linear) {
       if (side_of(through(o.source_point, o.axis), x) == Sign::negative) return false;
       const FT d = dot<K>(x - o.source_point, o.axis) * o.inv_norm - delta_;
@@ -547,7 +600,7 @@ class Tracer {
                level_class(*o));
       } else {
         const FT room = delta_ - o->sigma;
-        if (sg(room, delta_d_) != Sign::positive || touches(*o)) continue;
+        if (is_twin(*o) || sg(room, delta_d_) != Sign::positive || touches(*o)) continue;  // a twin: one circle
         // The radical line of the two circles.
         const V m = FT(2) * (o->source_point - p);
         const FT c = rho2 - room * room + dot<K>(o->source_point, o->source_point) - dot<K>(p, p);
@@ -627,6 +680,7 @@ class Tracer {
   std::vector<int> function_;  // per window: a representative of its function in its face
   std::vector<int> class_;     // per window: its function across faces (find_functions)
   std::vector<int> tangent_;   // the current window's neighbours
+  std::vector<int> twins_;     // the current window's earlier twins here (twin())
   bool touches(const Window<K>& o) const {
     for (int n : tangent_)
       if (same_function(wp_.windows()[static_cast<size_t>(n)], o)) return true;
