@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <new>
 #include <numbers>
 #include <queue>
 
@@ -554,6 +555,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
     DegeneracyLog quiet;
     try {
       caps.emplace_back(mesh, ps, delta, quiet, ws);
+    } catch (const std::bad_alloc&) {
+      throw;  // out of memory is no degenerate cone: it must not drop a cap unsaid
     } catch (const std::exception&) {  // a degenerate cone (edge along the perpendicular): no cap
     }
   }
@@ -1372,6 +1375,8 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
         stats.butterfly_windows += ws.windows_created;
       }
       if (fly[k]) bitangents_from(k);
+    } catch (const std::bad_alloc&) {
+      throw;  // out of memory is no refused tie: it must not drop a butterfly unsaid
     } catch (const std::exception&) {  // a refused exact tie or a degenerate cone: no bitangents here
     }
     if (k + 1 < apexes.size() && apexes[k + 1].group == A.group) continue;

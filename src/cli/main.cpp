@@ -30,6 +30,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <set>
 #include <string>
@@ -414,6 +415,9 @@ int report_failure(const std::exception_ptr& failure) {
     return error(e, 1);
   } catch (const ss::UnsupportedVertex& e) {
     return error(e, 1);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "straightstrip: error: out of memory; no file written (memory per process: README, \"Long runs\")\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "straightstrip: internal error: " << e.what() << "\n";
     return 3;
