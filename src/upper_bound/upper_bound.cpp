@@ -229,8 +229,7 @@ class Tracer {
         w.source_event == o.source_event)
       return false;
     const double sigma_scale = delta_d_ + std::abs(K::to_double(w.sigma));
-    if (const auto s = K::sign_if_apart(w.sigma - o.sigma, sigma_scale); s && *s != Sign::zero) return false;
-    try {
+    try {  // (sign() itself settles values apart from zero before any zero proof)
       if (sg(w.sigma - o.sigma, sigma_scale) != Sign::zero) return false;
       if (same_point(w.source_point, o.source_point)) return true;
       const double scale = w.source_point.approx_norm() + diagonal_ + 1.0;
