@@ -32,6 +32,7 @@ struct DoubleKernel {
   static double rational_to_double(Rational q) { return q; }
   static FT from_input(const InputNumber& in) { return in.nearest; }
   static FT from_rational(Rational q) { return q; }
+  static FT from_double(double d) { return d; }  // its round-trip decimal reads back as d
   static FT from_int(long i) { return static_cast<double>(i); }
   static double to_double(FT a) { return a; }
   static double approx(FT a) { return a; }

@@ -24,6 +24,12 @@ Radicals& radicals() {
 
 ExactKernel::FT ExactKernel::from_rational(const mpq_class& q) { return FT(q); }
 
+ExactKernel::FT ExactKernel::from_double(double d) {
+  const auto in = parse_decimal(round_trip_text(d));
+  if (!in) throw std::domain_error("from_double: " + round_trip_text(d) + " is not a finite number");
+  return from_input(*in);
+}
+
 ExactKernel::FT ExactKernel::sqrt_of_rational(const mpq_class& q) {
   if (q < 0) throw std::domain_error("square root of a negative rational");
   if (q == 0) return FT(0);

@@ -35,6 +35,7 @@ struct ExactKernel {
   static double rational_to_double(const Rational& q) { return ExactReal::nearest(q); }
   static FT from_input(const InputNumber& in) { return from_rational(in.exact); }
   static FT from_rational(const mpq_class& q);
+  static FT from_double(double d);
   static FT from_int(long i) { return FT(mpq_class(i)); }
   static double to_double(const FT& a) { return a.to_double(); }
   static double approx(const FT& a) { return a.approx(); }

@@ -17,6 +17,10 @@
 //   K::name, K::is_exact           "double" / "exact"; whether sign() is exact
 //   K::from_input(InputNumber)     an input coordinate (exact rational or nearest double)
 //   K::from_rational(Rational)     a Rational as an FT
+//   K::from_double(double)         a double computed by the algorithm (a sampled direction's
+//                                  scale, a reach) as an FT: the rational of its shortest
+//                                  round-trip decimal, so that both kernels start from the
+//                                  same number and the exact one from a short rational
 //   K::from_int(long)
 //   K::to_double(FT)               for output (a few ulps from the value)
 //   K::approx(FT)                  for tolerance scales only (cheap, possibly coarse)
@@ -75,6 +79,7 @@ concept Kernel = requires(const typename K::FT& a, const typename K::FT& b,
   { K::is_exact } -> std::convertible_to<bool>;
   { K::from_input(in) } -> std::same_as<typename K::FT>;
   { K::from_rational(q) } -> std::same_as<typename K::FT>;
+  { K::from_double(scale) } -> std::same_as<typename K::FT>;
   { K::from_int(i) } -> std::same_as<typename K::FT>;
   { K::to_double(a) } -> std::same_as<double>;
   { K::approx(a) } -> std::same_as<double>;

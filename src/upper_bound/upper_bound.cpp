@@ -1,6 +1,7 @@
 #include "upper_bound/upper_bound.h"
 
 #include "mesh/incidence.h"
+#include "kernel/predicates.h"
 #include "walk/walk.h"
 
 #include <algorithm>
@@ -728,7 +729,7 @@ bool on_edge_line(const Mesh<K>& mesh, int h, const Vec3<K>& x) {
   const Vec3<K> e = mesh.edge_vector(h);
   const Vec3<K> r0 = x - mesh.point(mesh.source(h)), r1 = x - mesh.point(mesh.target(h));
   const Vec3<K>& r = r0.approx_norm() >= r1.approx_norm() ? r0 : r1;
-  return K::sign(dot<K>(cross<K>(e, r), n), e.approx_norm() * r.approx_norm() * n.approx_norm()) == Sign::zero;
+  return turn_sign<K>(e, r, n) == Sign::zero;
 }
 
 }  // namespace
@@ -885,8 +886,7 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
       if (p.face != q.face) continue;  // an envelope switch lies inside one face
       const V in = p.b - p.a, out = q.b - q.a;
       const V& n = mesh.normal(p.face);
-      const double scale = in.approx_norm() * out.approx_norm() * n.approx_norm();
-      const Sign turn = K::sign(dot<K>(cross<K>(in, out), n), scale);
+      const Sign turn = turn_sign<K>(in, out, n);
       if (turn == Sign::zero) {
         log.record({DegeneracyKind::candidate_tangent, {}, {p.face},
                     "the upper bound is straight exactly where the envelope switches windows: no convex corner"});

@@ -2,6 +2,7 @@
 
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
+#include "kernel/predicates.h"
 
 #include <algorithm>
 #include <limits>
@@ -175,9 +176,7 @@ class SelfIntersectionGuard {
   };
 
   Sign orient(int face, const Vec3<K>& p, const Vec3<K>& q, const Vec3<K>& r) const {
-    const Vec3<K>& n = mesh_.normal(face);
-    const double scale = (q - p).approx_norm() * (r - p).approx_norm() * n.approx_norm();
-    return K::sign(orientation_value<K>(p, q, r, n), scale);
+    return orientation<K>(p, q, r, mesh_.normal(face));
   }
 
   // Closed segments ab and cd of one face: do they share a point?
@@ -245,8 +244,8 @@ Ray<K> straight_through_side(const Mesh<K>& mesh, int v, int h0, const Ray<K>& b
     const Vec3<K> e1 = mesh.edge_vector(h);
     const Vec3<K> e2 = mesh.point(mesh.source(Mesh<K>::prev(h))) - mesh.point(v);
     const double dn = d.approx_norm() * n.approx_norm();
-    const Sign s1 = K::sign(dot<K>(cross<K>(e1, d), n), e1.approx_norm() * dn);
-    const Sign s2 = K::sign(dot<K>(cross<K>(d, e2), n), e2.approx_norm() * dn);
+    const Sign s1 = turn_sign<K>(e1, d, n, e1.approx_norm() * dn);
+    const Sign s2 = turn_sign<K>(d, e2, n, e2.approx_norm() * dn);
     if (s1 != Sign::negative && s2 != Sign::negative) {  // enough: corners are below π
       if (s1 == Sign::zero || s2 == Sign::zero) {
         log.record({DegeneracyKind::walk_along_edge, {v}, {f}, "left the flat vertex along an edge"});
@@ -628,8 +627,7 @@ SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<In
       const int across = mesh.twin(h_here);
       const Vec3<K> u = mesh.edge_vector(h_here);
       const Vec3<K>& n = mesh.normal(forward.face);
-      const Sign into = K::sign(dot<K>(cross<K>(u, -forward.direction), n),
-                                u.approx_norm() * n.approx_norm());
+      const Sign into = turn_sign<K>(u, -forward.direction, n, u.approx_norm() * n.approx_norm());
       if (into == Sign::zero) {
         backward = Ray<K>{forward.face, -forward.direction};
       } else if (across >= 0) {
