@@ -18,9 +18,9 @@
 //   K::from_input(InputNumber)     an input coordinate (exact rational or nearest double)
 //   K::from_rational(Rational)     a Rational as an FT
 //   K::from_double(double)         a double computed by the algorithm (a sampled direction's
-//                                  scale, a reach) as an FT: the rational of its shortest
-//                                  round-trip decimal, so that both kernels start from the
-//                                  same number and the exact one from a short rational
+//                                  scale, a reach) as an FT: the rational of its 17-digit
+//                                  decimal (round_trip_text), which reads back as the same
+//                                  double, so both kernels start from one number
 //   K::from_int(long)
 //   K::to_double(FT)               for output (a few ulps from the value)
 //   K::approx(FT)                  for tolerance scales only (cheap, possibly coarse)
