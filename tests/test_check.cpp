@@ -1,7 +1,7 @@
-// Tests of `straightstrip check`, the independent tiling verifier (issue 4; ALGORITHM.md §1,
+// Tests of `straightstrip check`, the independent tiling verifier (docs/algorithm.md §1,
 // §6; thesis Fig. 3.1).
 //
-// Tilings are written here by hand in FORMAT.md's shape on meshes with closed-form geometry:
+// Tilings are written here by hand in docs/format.md's shape on meshes with closed-form geometry:
 // a flat grid with exact decimal coordinates and a cylinder patch (r = 1, 90°), whose
 // polyhedral surface unrolls isometrically onto a rectangle (each grid cell is a planar
 // rectangle, chord × height). Curves are straight lines of the unrolled rectangle, traced
@@ -210,7 +210,7 @@ struct StripSpec {
   double area;
 };
 
-// A FORMAT.md tiling with every length and usage figure computed from the polylines.
+// A docs/format.md tiling with every length and usage figure computed from the polylines.
 json tiling_json(const Grid& g, double width, const std::vector<CurveSpec>& curves,
                  const std::vector<StripSpec>& strips, bool severing = false) {
   json t;

@@ -1,4 +1,4 @@
-// The kernels (ALGORITHM.md §7): exact input, canonical radicals, exact signs through every
+// The kernels (docs/exactness.md): exact input, canonical radicals, exact signs through every
 // stage of ExactReal (rational, double interval, MPFR, CORE), and the Turn arithmetic.
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"

@@ -1,4 +1,4 @@
-// The straightest-geodesic walk (thesis 3.1; ALGORITHM.md §2) against closed forms: planes,
+// The straightest-geodesic walk (thesis 3.1; docs/algorithm.md §2) against closed forms: planes,
 // prisms (unrolled cylinders), cone patches (unrolled sectors), hemisphere caps (great
 // circles), and the Polthier–Schmies rule at spherical and saddle vertices.
 #include "mesh_builders.h"

@@ -1,17 +1,17 @@
-// `straightstrip check`: an independent verifier for any tiling file (issue 4).
+// `straightstrip check`: an independent verifier for any tiling file.
 //
-// Checks a tiling file (FORMAT.md) against its mesh without trusting the code that made it:
+// Checks a tiling file (docs/format.md) against its mesh without trusting the code that made it:
 // it shares nothing with the construction path beyond mesh loading (raw_mesh.h,
 // topology.h). The five checks and what they measure:
 //   1. structure — point shapes, `xyz` against the exact point, consecutive points on a
 //      common face, polylines ending on the boundary (or, severed, on another curve);
-//   2. geodesic  — every polyline is a quasi-geodesic (ALGORITHM.md §1): straightness at
+//   2. geodesic  — every polyline is a quasi-geodesic (docs/algorithm.md §1): straightness at
 //      edge crossings (unfolded) and the cone condition at interior vertices, in radians;
 //   3. crossings — no two curves cross, no curve crosses itself; touching only with severing;
 //   4. width     — every point of every curve within δ of the neighbouring curve or the
-//      boundary on each side (ALGORITHM.md §6, thesis Fig. 3.1), distances from CGAL's
-//      Surface_mesh_shortest_path (ORACLES.md), never from the construction's windows;
-//   5. usage     — material usage recomputed from the geometry (ALGORITHM.md §6).
+//      boundary on each side (docs/algorithm.md §6, thesis Fig. 3.1), distances from CGAL's
+//      Surface_mesh_shortest_path (docs/algorithm.md §14), never from the construction's windows;
+//   5. usage     — material usage recomputed from the geometry (docs/algorithm.md §6).
 #pragma once
 
 #include "mesh/raw_mesh.h"
@@ -129,7 +129,7 @@ struct CheckReport {
   }
 };
 
-// Runs the five checks. Throws InputError when the tiling does not follow FORMAT.md well
+// Runs the five checks. Throws InputError when the tiling does not follow docs/format.md well
 // enough to be checked at all (missing fields, wrong types, ids out of range, an edge that
 // is not an edge of the mesh, a mesh of another size), naming the JSON path:
 // "curves[3].segments[0][7]: edge (4, 9) is not an edge of the mesh".

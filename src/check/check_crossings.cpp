@@ -1,4 +1,4 @@
-// Crossing check of the tiling verifier (issue 4; ALGORITHM.md §1, §4–5): no two curves
+// Crossing check of the tiling verifier (docs/algorithm.md §1, §4–5): no two curves
 // cross, no curve crosses itself, and curves touch in the interior only with severing.
 //
 // Decided combinatorially where the file allows it, so that no construction's rounding can

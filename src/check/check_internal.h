@@ -1,5 +1,5 @@
-// Internals of the tiling verifier (issue 4): its own mesh geometry, the tiling file as read,
-// and the five checks (ALGORITHM.md §1, §6; thesis Fig. 3.1). Independent of the
+// Internals of the tiling verifier: its own mesh geometry, the tiling file as read,
+// and the five checks (docs/algorithm.md §1, §6; thesis Fig. 3.1). Independent of the
 // construction path on purpose: plain double geometry, written for checking only.
 #pragma once
 
@@ -40,7 +40,7 @@ inline constexpr double kBarycentricTolerance = 1e-9;
 // rounding and far below any difference in usage worth reporting (a millionth of the figure).
 inline constexpr double kUsageRelativeTolerance = 1e-6;
 
-// Samples handed to CGAL's shortest-path oracle are moved strictly inside a face (ORACLES.md:
+// Samples handed to CGAL's shortest-path oracle are moved strictly inside a face (docs/algorithm.md §14:
 // points exactly on an edge or vertex were sometimes rooted wrongly) until every barycentric
 // coordinate is at least this. The largest resulting displacement ν is measured and enters
 // the width tolerance (4ν), so the value only has to be small against δ and large against
@@ -180,7 +180,7 @@ struct Tiling {
   double mesh_area = 0;
 };
 
-// Reads `tiling` (FORMAT.md v1) against `mesh`; throws InputError naming the JSON path.
+// Reads `tiling` (docs/format.md v1) against `mesh`; throws InputError naming the JSON path.
 Tiling read_tiling(const CheckMesh& mesh, const nlohmann::json& tiling);
 
 // "curves[3].segments[0][7]" — how failures name a point.

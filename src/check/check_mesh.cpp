@@ -1,5 +1,5 @@
-// The verifier's own view of the mesh (issue 4): double positions, fans, corner and total
-// angles (ALGORITHM.md §0), the boundary loop, areas. Built from Topology::faces and
+// The verifier's own view of the mesh: double positions, fans, corner and total
+// angles (docs/algorithm.md §0), the boundary loop, areas. Built from Topology::faces and
 // Topology::twin alone, so that the checks depend on nothing else of the construction path.
 #include "check/check_internal.h"
 

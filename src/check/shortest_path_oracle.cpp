@@ -1,5 +1,5 @@
 // CGAL's Surface_mesh_shortest_path (Epick) on a face subset, one source per tree
-// (issue 4; ORACLES.md: several sources in one tree overestimated distances, points exactly on
+// (docs/algorithm.md §14: several sources in one tree overestimated distances, points exactly on
 // edges or vertices were sometimes rooted wrongly, and whole-mesh trees are slow).
 //
 // The only file of the verifier that includes CGAL's shortest-path headers.

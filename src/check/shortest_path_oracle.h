@@ -1,4 +1,4 @@
-// The verifier's distance oracle (issue 4; ORACLES.md): CGAL's Surface_mesh_shortest_path on
+// The verifier's distance oracle (docs/algorithm.md §14): CGAL's Surface_mesh_shortest_path on
 // a subset of the mesh's faces, one source per tree.
 //
 // Kept behind this plain interface so that CGAL's heavy headers are compiled in one file.

@@ -1,9 +1,9 @@
-// Reading a tiling file (FORMAT.md, version 1) for the verifier (issue 4).
+// Reading a tiling file (docs/format.md, version 1) for the verifier.
 //
 // Everything needed to interpret the file is validated here and refused with an InputError
 // that names the JSON path ("curves[3].segments[0][7]: edge (4, 9) is not an edge of the
 // mesh"): missing fields, wrong types, ids out of range, a mesh of another size. What can be
-// interpreted but breaks FORMAT.md's rules (t outside (0, 1), xyz off the point, ends off the
+// interpreted but breaks docs/format.md's rules (t outside (0, 1), xyz off the point, ends off the
 // boundary, ...) is left to the structure check, which reports it as a failure instead.
 #include "check/check_internal.h"
 

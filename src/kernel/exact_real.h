@@ -1,6 +1,6 @@
 // ExactReal: the exact kernel's number — a GMP rational while the value is rational, and
-// otherwise an expression DAG over rationals with +, −, ×, ÷ and √ (design card;
-// ALGORITHM.md §7; thesis appendix A).
+// otherwise an expression DAG over rationals with +, −, ×, ÷ and √ (docs/exactness.md;
+// thesis appendix A).
 //
 // How a sign is decided, cheapest first:
 //  1. a rational: GMP, exactly;

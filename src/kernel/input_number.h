@@ -1,4 +1,4 @@
-// Input numbers, read exactly (design card; ALGORITHM.md §7).
+// Input numbers, read exactly (docs/exactness.md).
 //
 // A coordinate written `0.1` in a mesh file is the rational 1/10, not the double nearest
 // to it: the exact kernel sees 1/10, the double kernel sees the correctly rounded double.

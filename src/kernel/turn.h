@@ -1,7 +1,7 @@
 // Exact angles without trigonometry: an angle φ ≥ 0 is kept as a count of half turns and a
 // unit complex number z with arg z in [0, π), φ = half_turns·π + arg z. Sums, differences,
 // halving and comparison then need only field operations, signs and square roots, so total
-// angles Θ(v), the exit cones of quasi-geodesics (ALGORITHM.md §1; thesis Fig. 3.3) and the
+// angles Θ(v), the exit cones of quasi-geodesics (docs/algorithm.md §1; thesis Fig. 3.3) and the
 // Polthier–Schmies rule θl = θr are decided exactly by the exact kernel.
 #pragma once
 

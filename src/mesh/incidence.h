@@ -1,4 +1,4 @@
-// Which faces hold a point of the mesh (FORMAT.md's three shapes): the face itself, the one
+// Which faces hold a point of the mesh (docs/format.md's three shapes): the face itself, the one
 // or two faces of an edge, or every face round a vertex. Curves of the pipeline are
 // polylines whose consecutive points share a face; these say which.
 #pragma once
@@ -56,7 +56,7 @@ SurfacePoint<K> point_of_face(const Mesh<K>& mesh, int f, const Vec3<K>& x) {
   return p;
 }
 
-// x, a point of face f, in its FORMAT.md shape: a vertex of f or a point of one of its edges
+// x, a point of face f, in its docs/format.md shape: a vertex of f or a point of one of its edges
 // when its barycentric coordinates say so, else a point inside f. Consecutive points of a
 // curve share every face they both touch only when each has its true shape: a point on an
 // edge labelled as inside one face shares nothing with the face across the edge, and a

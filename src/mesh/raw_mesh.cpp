@@ -1,4 +1,4 @@
-// Mesh file readers and the exact OFF writer (ALGORITHM.md §0: bad input is refused with a
+// Mesh file readers and the exact OFF writer (docs/algorithm.md §0: bad input is refused with a
 // message naming the element and the file line; §7: coordinates are read exactly).
 //
 // The readers only parse: they check what the file format itself requires (counts, index

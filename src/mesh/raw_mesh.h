@@ -1,4 +1,4 @@
-// Mesh input as read from a file, before any checking (ALGORITHM.md §0).
+// Mesh input as read from a file, before any checking (docs/algorithm.md §0).
 //
 // A RawMesh keeps what a precise error message needs: the file name and the line each
 // vertex and face came from. Every reader and generator produces one; topology.h checks it

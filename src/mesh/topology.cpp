@@ -1,5 +1,5 @@
 // Validation of the input as a disk-like triangle mesh and its halfedge connectivity
-// (ALGORITHM.md §0; thesis 5.4 for why closed surfaces and holes are refused).
+// (docs/algorithm.md §0; thesis 5.4 for why closed surfaces and holes are refused).
 //
 // Each check runs over the whole mesh before the next starts, so the error reported is the
 // first failing check in the order topology.h lists, and within it the lowest element ids.

@@ -1,4 +1,4 @@
-// Validation and halfedge connectivity of a disk-like triangle mesh (ALGORITHM.md §0).
+// Validation and halfedge connectivity of a disk-like triangle mesh (docs/algorithm.md §0).
 //
 // The straight strip tiling needs a connected, oriented 2-manifold triangle mesh with
 // exactly one boundary loop (thesis 5.4: closed surfaces and holes are out of scope). Every
