@@ -1,4 +1,4 @@
-// The tiling (thesis 3.2–3.4; ALGORITHM.md §4, §6) where its answer is known in closed form:
+// The tiling (thesis 3.2–3.4; docs/algorithm.md §4, §6) where its answer is known in closed form:
 // a plane tiled by parallel lines exactly δ apart with usage area / (δ Σ lengths), and a
 // cylinder prism tiled along its axis by generators δ apart.
 #include "mesh_builders.h"
@@ -440,4 +440,56 @@ TEST_CASE("the exact kernel tiles a hat whose severed sources pass through U's c
   REQUIRE(X.strips.size() == D.strips.size());
   CHECK(X.material_usage == Approx(D.material_usage).epsilon(1e-4));
   for (const TilingStrip& s : X.strips) CHECK(s.max_width <= 0.3 * (1 + 1e-9));
+}
+
+TEST_CASE("a severed chain keeps its joints and level points, and its windows are given them",
+          "[tiling][severing]") {
+  // The 50-face hat at δ 0.3 (as above), under the double kernel: its severed curves are chains
+  // (thesis 3.5) whose joints the next windows turn at and whose level points lie exactly δ
+  // from the line of the kept segment they name, developed across their crossings.
+  using K = DoubleKernel;
+  const auto mesh = make_mesh<K>(generate("hat", 50));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), log);
+  const double delta = 0.3;
+  const Tiling<K> T = tile(mesh, S, delta, log);
+  long chains = 0, level_points = 0, on_strip = 0;
+  for (const auto& c : T.curves) {
+    const SeveredChain<K>& chain = c.curve;
+    if (chain.joints.empty()) {
+      CHECK(chain.level_points.empty());  // a geodesic has no level points
+      continue;
+    }
+    ++chains;
+    INFO("curve " << c.id << " (" << c.origin << ")");
+    CHECK(std::is_sorted(chain.joints.begin(), chain.joints.end()));
+    CHECK(chain.joints.front() > 0);
+    CHECK(chain.joints.back() + 1 < chain.points.size());
+    WindowStats ws;
+    const auto W = propagate_from_source(mesh, chain, c.side, delta, log, ws, chain.joints);
+    CHECK(W.joints() == chain.joints);
+    for (const LevelPoint& lp : chain.level_points) {
+      ++level_points;
+      REQUIRE(lp.segment + 1 < chain.points.size());
+      REQUIRE(lp.index < chain.points.size());
+      const Vec3<K>& x = chain.points[lp.index].xyz;
+      // The chain's own strip of that segment, where it reaches the face the crossings lead to
+      // (other strips may cover that face first), is at distance δ there.
+      const int face = lp.crossings.empty() ? lp.face : Mesh<K>::face_of(lp.crossings.back());
+      for (const int id : W.windows_in_face(face)) {
+        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+        const Window<K>* root = &w;
+        if (w.kind != WindowKind::linear) continue;
+        while (root->parent >= 0) root = &W.windows()[static_cast<size_t>(root->parent)];
+        if (root->origin != WindowOrigin::source_segment || root->segment != static_cast<int>(lp.segment) ||
+            root->face != lp.face)
+          continue;
+        ++on_strip;
+        CHECK(W.window_distance(w, x) == Approx(delta).margin(1e-9));
+      }
+    }
+  }
+  CHECK(chains >= 4);
+  CHECK(level_points > 0);
+  CHECK(on_strip > 0);
 }

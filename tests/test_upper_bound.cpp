@@ -1,4 +1,4 @@
-// The upper bound U (thesis 3.2, Fig. 3.2, ch. 4; ALGORITHM.md §3–4): the exact offset line on a
+// The upper bound U (thesis 3.2, Fig. 3.2, ch. 4; docs/algorithm.md §3–4): the exact offset line on a
 // plane, the boundary completion, the "R reaches the boundary everywhere" failure mode, every
 // point of U at distance δ from S (window distance exactly δ under the exact kernel; CGAL's
 // shortest paths within the sampling slack), chords inside R, points beyond U beyond δ,
@@ -116,12 +116,13 @@ TEMPLATE_TEST_CASE("a severed chain's U is one curve, with a convex corner where
   REQUIRE(along.curve.points[along.user_index].kind == PointKind::face);
   Polyline<K> chain;
   chain.points.assign(along.curve.points.begin(), along.curve.points.begin() + static_cast<long>(along.user_index) + 1);
-  chain.joints.push_back(chain.points.size() - 1);
+  const std::vector<std::size_t> joints{chain.points.size() - 1};
   chain.points.insert(chain.points.end(), turned.curve.points.begin() + static_cast<long>(turned.user_index) + 1,
                       turned.curve.points.end());
   const typename K::FT delta = num<K>("0.01");
   WindowStats stats;
-  const auto W = propagate_from_source(mesh, chain, +1, delta, log, stats);
+  const auto W = propagate_from_source(mesh, chain, +1, delta, log, stats, joints);
+  CHECK(W.joints() == joints);
   const UpperBound<K> U = trace_upper_bound(mesh, W, chain, +1, delta, log);
   REQUIRE(U.status == UpperBoundStatus::found);
   CHECK(U.polylines.size() == 1);
@@ -208,19 +209,19 @@ void check_distances(const RawMesh& raw, const std::array<InputNumber, 3>& p, co
       // compare the equal distances of the windows meeting there: exact-zero tests).
       const Window<K>& own = b->windows->windows()[static_cast<size_t>(piece.window)];
       for (const Vec3<K>* x : {&piece.a, &piece.b}) {
-        const std::optional<typename K::FT> dist = b->windows->window_distance(own, *x);
+        const typename K::FT dist = b->windows->window_distance(own, *x);
         // (Proving it exactly δ on a curved mesh is an exact-zero test of a deep expression,
         // beyond the exact kernel's budget; the plane test above checks exact equality.)
-        CHECK(K::to_double(*dist) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
+        CHECK(K::to_double(dist) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
         ++at_delta;
       }
       const Vec3<K> mid = typename K::FT(1) / typename K::FT(2) * (piece.a + piece.b);
-      const std::optional<typename K::FT> dm = b->windows->window_distance(own, mid);
+      const typename K::FT dm = b->windows->window_distance(own, mid);
       if (piece.chord) {
-        CHECK(K::sign(*dm - delta, delta_d) != Sign::positive);
+        CHECK(K::sign(dm - delta, delta_d) != Sign::positive);
         ++chords;
       } else {
-        CHECK(K::to_double(*dm) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
+        CHECK(K::to_double(dm) == Approx(delta_d).margin(K::is_exact ? 1e-12 : 1e-9));
       }
       // A step outward (away from R: to the left of U's direction) from the middle.
       const Vec3<K> along = piece.b - piece.a;

@@ -1,5 +1,7 @@
 #include "candidates/candidates.h"
 
+#include "candidates/degeneracy_kinds.h"
+
 #include "mesh/incidence.h"
 #include "walk/walk.h"
 

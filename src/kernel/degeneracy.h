@@ -1,11 +1,17 @@
-// The degeneracy hook (thesis appendix A; Liu, Zhou & Hu 2007; ALGORITHM.md §8).
+// The degeneracy hook (thesis appendix A; Liu, Zhou & Hu 2007; docs/algorithm.md §8).
 //
 // Every predicate whose answer can be "exactly on" reports its degenerate outcome here with
 // the mesh elements involved and the decision the algorithm took. The catalogue of
 // window-on-vertex degeneracies and the double/exact divergence report are built on these
 // records; algorithms never print.
+//
+// The log knows no stage: each stage declares the kinds it records beside its own predicates
+// (walk.h, windows.h, upper_bound.h, candidates/degeneracy_kinds.h), as constants in the
+// namespace DegeneracyKind, which every one of those headers extends (a namespace, unlike an
+// enum, is open), so that a call site reads DegeneracyKind::walk_through_vertex.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -13,24 +19,24 @@
 
 namespace straightstrip {
 
-enum class DegeneracyKind : std::uint8_t {
-  user_point_on_vertex,    // the snapped user point is a mesh vertex
-  user_point_on_edge,      // the snapped user point lies on an edge
-  walk_through_vertex,     // a walk meets a vertex exactly
-  walk_along_edge,         // a walk leaves a vertex along one of its edges
-  flat_vertex,             // a vertex's total angle is exactly 2*pi
-  window_edge_through_vertex,
-  zero_width_window,
-  upper_bound_corner_on_vertex,
-  upper_bound_corner_on_edge,
-  candidate_tangent,
-  equal_area_tie,
+// A kind of degenerate event: a code, unique over all stages, which a checkpoint stores
+// (tiling/checkpoint.cpp lists every stage's kinds by it), and the name reports and the
+// tiling file write. Code 4 is retired (a flat vertex, Θ exactly 2π, was never recorded:
+// the mesh classifies it, and the stages branch on the class).
+struct DegeneracyKindValue {
+  std::uint8_t code = 0;
+  std::string_view name;
+  friend constexpr bool operator==(const DegeneracyKindValue& a, const DegeneracyKindValue& b) {
+    return a.code == b.code;
+  }
 };
 
-std::string_view to_string(DegeneracyKind kind);
+namespace DegeneracyKind {}  // extended by each stage's header
+
+inline std::string_view to_string(const DegeneracyKindValue& kind) { return kind.name; }
 
 struct DegeneracyEvent {
-  DegeneracyKind kind;
+  DegeneracyKindValue kind;
   std::vector<int> vertices;  // mesh vertex ids involved
   std::vector<int> faces;     // mesh face ids involved
   std::string decision;       // what the algorithm did with it, in words
@@ -40,7 +46,7 @@ class DegeneracyLog {
  public:
   void record(DegeneracyEvent event) { events_.push_back(std::move(event)); }
   const std::vector<DegeneracyEvent>& events() const { return events_; }
-  std::size_t count(DegeneracyKind kind) const;
+  std::size_t count(const DegeneracyKindValue& kind) const;
   std::size_t size() const { return events_.size(); }
 
  private:

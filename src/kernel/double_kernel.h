@@ -1,7 +1,8 @@
 // The double kernel: IEEE doubles, fast, with every tolerance named and justified here and
-// nowhere else (STYLE.md §3; ALGORITHM.md §7).
+// nowhere else (docs/exactness.md).
 #pragma once
 
+#include "kernel/input_number.h"
 #include "kernel/kernel.h"
 
 #include <cmath>

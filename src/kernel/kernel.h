@@ -1,5 +1,5 @@
-// The Kernel concept: the one parameter of every geometric template (design card;
-// ALGORITHM.md §7; thesis appendix A on why the arithmetic matters).
+// The Kernel concept: the one parameter of every geometric template (docs/exactness.md;
+// thesis appendix A on why the arithmetic matters).
 //
 // A kernel supplies a field number type `FT` with a square root, conversions from the exact
 // input rationals, and a three-way sign. Algorithms never compare numbers directly: they ask
@@ -40,16 +40,16 @@
 //                                  one radical per square-free part (see exact_kernel.h)
 #pragma once
 
-#include "kernel/input_number.h"
-
-#include <gmpxx.h>
-
 #include <concepts>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
 
 namespace straightstrip {
+
+// An input coordinate (input_number.h). Only named here: the concept takes it by reference, and
+// the kernels that read it include its header, so that generic code does not pull in GMP.
+struct InputNumber;
 
 enum class Sign : int { negative = -1, zero = 0, positive = 1 };
 

@@ -8,11 +8,25 @@
 
 namespace straightstrip {
 
+namespace predicates_detail {
+// K::sign(value, scale()), the scale computed only for a kernel that uses it: an exact kernel
+// decides without one, and the norms cost it an enclosure each.
+template <Kernel K, class Scale>
+Sign sign_at(const typename K::FT& value, Scale&& scale) {
+  if constexpr (K::is_exact) {
+    return K::sign(value, 0.0);
+  } else {
+    return K::sign(value, scale());
+  }
+}
+}  // namespace predicates_detail
+
 // Sign of the turn from direction a to direction b seen from the tip of the normal n:
 // positive when b is counter-clockwise of a. The scale is |a| |b| |n|.
 template <Kernel K>
 Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n) {
-  return K::sign(dot<K>(cross<K>(a, b), n), a.approx_norm() * b.approx_norm() * n.approx_norm());
+  return predicates_detail::sign_at<K>(dot<K>(cross<K>(a, b), n),
+                                       [&] { return a.approx_norm() * b.approx_norm() * n.approx_norm(); });
 }
 
 // turn_sign with the scale the caller has already (the same |a| |b| |n|, or a bound of it
@@ -27,7 +41,9 @@ Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n, double scal
 // |b - a| |c - a| |n|.
 template <Kernel K>
 Sign orientation(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c, const Vec3<K>& n) {
-  return K::sign(orientation_value<K>(a, b, c, n), (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm());
+  return predicates_detail::sign_at<K>(orientation_value<K>(a, b, c, n), [&] {
+    return (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm();
+  });
 }
 
 }  // namespace straightstrip

@@ -1,7 +1,6 @@
 #include "mesh/mesh.h"
 
-#include "kernel/double_kernel.h"
-#include "kernel/exact_kernel.h"
+#include "mesh/mesh_instantiations.h"
 
 #include <algorithm>
 #include <cmath>

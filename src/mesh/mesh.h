@@ -1,4 +1,4 @@
-// The mesh M with exact geometry (ALGORITHM.md §0; thesis 2.3 and ch. 4 on unfoldings).
+// The mesh M with exact geometry (docs/algorithm.md §0; thesis 2.3 and ch. 4 on unfoldings).
 //
 // Mesh<K> is a validated disk (topology.h) plus, for kernel K, everything the geodesic
 // stages ask of the polyhedral metric: vertex positions, face normals, the exact per-halfedge
@@ -16,6 +16,8 @@
 // (`unfold_factor`); on a planar mesh it is rational, so walks on flat meshes stay in Q.
 #pragma once
 
+// The two kernels are not this header's: they stay included only while the candidate search,
+// the output and the command line get them from here (mesh_instantiations.h is their place).
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "kernel/kernel.h"
@@ -137,8 +139,5 @@ class Mesh {
   double area_ = 0;
   double diagonal_ = 0;
 };
-
-extern template class Mesh<DoubleKernel>;
-extern template class Mesh<ExactKernel>;
 
 }  // namespace straightstrip

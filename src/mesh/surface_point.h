@@ -1,4 +1,4 @@
-// Points on the mesh and polylines through them, in FORMAT.md's three shapes: a vertex, a
+// Points on the mesh and polylines through them, in docs/format.md's three shapes: a vertex, a
 // point on an edge, a point inside a face. Every curve of the pipeline (source geodesic S,
 // upper bound U, candidates N) is a sequence of these with exact coordinates.
 #pragma once
@@ -26,30 +26,12 @@ struct SurfacePoint {
   Vec3<K> xyz;        // exact position
 };
 
-// A point of a severed chain that lies, by construction, exactly δ (the strip width) from
-// the line of one of its own segments, as developed into some face: it was a point of the
-// upper bound of the curve the chain was severed from, on the level line of a window of a
-// segment the chain keeps (or of one on the same straight run). The development is the one
-// the window engine makes: from `face` (where the segment lies) across `crossings` (entry
-// halfedges, in order), so a window of the chain's propagation reached that way has a level
-// line through the point, which the upper bound need not prove (upper_bound.cpp).
-struct LevelPoint {
-  std::size_t index = 0;    // in Polyline::points
-  std::size_t segment = 0;  // points[segment] to points[segment + 1]
-  int face = -1;            // the segment's face
-  std::vector<int> crossings;
-};
-
+// Geometry only: what a stage knows about a curve beyond its points (where a severed source
+// bends, which of its points lie on its strips' level lines) is that stage's, and is passed to
+// the next explicitly (tiling/severed_chain.h).
 template <Kernel K>
 struct Polyline {
   std::vector<SurfacePoint<K>> points;
-  // A severed source (thesis 3.5; ALGORITHM.md §5) is a chain of geodesic segments: the
-  // indices of the points where two of them join (where the chain bends: inside a face, on
-  // an edge the parent ran along, or at one of the parent's vertices).
-  // Empty for a geodesic. Kept in increasing order.
-  std::vector<size_t> joints;
-  // A severed source's points on its own strips' level lines. Empty for a geodesic.
-  std::vector<LevelPoint> level_points;
 
   // Euclidean length of the polyline (each segment lies in one face, so this is its length
   // on the mesh), in double.

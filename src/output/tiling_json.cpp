@@ -52,17 +52,18 @@ nlohmann::json point_json(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
   return j;
 }
 
+namespace {
+// A severed curve's chain is written as its geodesic segments, split at the joints (each
+// joint ends one segment and starts the next).
 template <Kernel K>
-nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
-                          const Polyline<K>& polyline) {
-  // A severed curve's chain is written as its geodesic segments, split at the joints (each
-  // joint ends one segment and starts the next).
+nlohmann::json chain_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
+                          const Polyline<K>& polyline, const std::vector<std::size_t>& joints) {
   nlohmann::json segments = nlohmann::json::array();
   nlohmann::json points = nlohmann::json::array();
   size_t next_joint = 0;
   for (size_t i = 0; i < polyline.points.size(); ++i) {
     points.push_back(point_json(mesh, polyline.points[i]));
-    if (next_joint < polyline.joints.size() && polyline.joints[next_joint] == i) {
+    if (next_joint < joints.size() && joints[next_joint] == i) {
       ++next_joint;
       segments.push_back(std::move(points));
       points = nlohmann::json::array();
@@ -71,6 +72,13 @@ nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& par
   }
   segments.push_back(std::move(points));
   return {{"id", id}, {"parent", parent}, {"side", side}, {"segments", segments}, {"length", polyline.length()}};
+}
+}  // namespace
+
+template <Kernel K>
+nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
+                          const Polyline<K>& polyline) {
+  return chain_json(mesh, id, parent, side, polyline, {});
 }
 
 template <Kernel K>
@@ -116,8 +124,8 @@ template <Kernel K>
 nlohmann::json tiling_curves_json(const Mesh<K>& mesh, const Tiling<K>& tiling) {
   nlohmann::json curves = nlohmann::json::array();
   for (const auto& c : tiling.curves) {
-    nlohmann::json j = curve_json(mesh, c.id, c.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.parent),
-                                  c.side, c.curve);
+    nlohmann::json j = chain_json(mesh, c.id, c.parent < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.parent),
+                                  c.side, c.curve, c.curve.joints);
     j["origin"] = c.origin;
     curves.push_back(std::move(j));
   }

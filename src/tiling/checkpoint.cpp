@@ -1,7 +1,10 @@
 #include "tiling/checkpoint.h"
 
+#include "candidates/degeneracy_kinds.h"
 #include "kernel/exact_kernel.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +15,15 @@ namespace straightstrip {
 namespace {
 
 constexpr const char* kMagic = "straightstrip checkpoint 3";
+
+// Every stage's degeneracy kinds, which a checkpoint names by code.
+constexpr std::array kDegeneracyKinds{
+    DegeneracyKind::user_point_on_vertex,         DegeneracyKind::user_point_on_edge,
+    DegeneracyKind::walk_through_vertex,          DegeneracyKind::walk_along_edge,
+    DegeneracyKind::window_edge_through_vertex,   DegeneracyKind::zero_width_window,
+    DegeneracyKind::upper_bound_corner_on_vertex, DegeneracyKind::upper_bound_corner_on_edge,
+    DegeneracyKind::candidate_tangent,            DegeneracyKind::equal_area_tie,
+};
 
 std::string bits(double x) {  // every bit of a double, and read back by strtod
   char buf[40];
@@ -136,7 +148,7 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
   }
   body << "events " << side.log.events().size() << "\n";
   for (const DegeneracyEvent& e : side.log.events()) {
-    body << "e " << static_cast<int>(e.kind) << " " << e.vertices.size();
+    body << "e " << static_cast<int>(e.kind.code) << " " << e.vertices.size();
     for (int v : e.vertices) body << " " << v;
     body << " " << e.faces.size();
     for (int f : e.faces) body << " " << f;
@@ -311,8 +323,10 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       auto e = r.expect("e");
       DegeneracyEvent event;
       const int kind = r.take<int>(e, "the kind");
-      if (kind < 0 || kind > static_cast<int>(DegeneracyKind::equal_area_tie)) r.fail("unknown degeneracy kind");
-      event.kind = static_cast<DegeneracyKind>(kind);
+      const auto known = std::find_if(kDegeneracyKinds.begin(), kDegeneracyKinds.end(),
+                                      [kind](const DegeneracyKindValue& k) { return k.code == kind; });
+      if (known == kDegeneracyKinds.end()) r.fail("unknown degeneracy kind");
+      event.kind = *known;
       for (auto n_v = r.take<std::size_t>(e, "the vertex count"); n_v > 0; --n_v)
         event.vertices.push_back(r.take<int>(e, "a vertex"));
       for (auto n_f = r.take<std::size_t>(e, "the face count"); n_f > 0; --n_f)

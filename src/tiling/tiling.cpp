@@ -1,12 +1,14 @@
 #include "tiling/tiling.h"
 
 #include "mesh/incidence.h"
+#include "windows/windows_instantiations.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <span>
 
 namespace straightstrip {
 namespace {
@@ -82,11 +84,12 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
 // cut[0] and cut[1], −1 for an end on the boundary): S up to N's first end, N, then S on
 // from N's last end. N's ends become joints, and S's own joints on the parts kept stay.
 template <Kernel K>
-Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std::array<long, 2>& cut) {
-  Polyline<K> chain;
+SeveredChain<K> severed_chain(const Polyline<K>& S, std::span<const std::size_t> S_joints, const Polyline<K>& N,
+                              const std::array<long, 2>& cut) {
+  SeveredChain<K> chain;
   if (cut[0] >= 0) {
     chain.points.assign(S.points.begin(), S.points.begin() + cut[0] + 1);
-    for (size_t j : S.joints)
+    for (size_t j : S_joints)
       if (j <= static_cast<size_t>(cut[0])) chain.joints.push_back(j);
     chain.joints.push_back(chain.points.size());
   }
@@ -95,7 +98,7 @@ Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std:
     chain.joints.push_back(chain.points.size() - 1);
     const size_t base = chain.points.size(), from = static_cast<size_t>(cut[1]) + 1;
     chain.points.insert(chain.points.end(), S.points.begin() + static_cast<long>(from), S.points.end());
-    for (size_t j : S.joints)
+    for (size_t j : S_joints)
       if (j >= from) chain.joints.push_back(base + (j - from));
   }
   return chain;
@@ -104,7 +107,7 @@ Polyline<K> severed_chain(const Polyline<K>& S, const Polyline<K>& N, const std:
 // The points of a severed chain that are points of U (N passes through a corner of U, or ends
 // at an end of it) on level lines of windows of S's segments the chain keeps, or of segments
 // on one straight run with a kept one: the chain's own strips have those level lines again
-// (Polyline::level_points, upper_bound.cpp). The points are U's own (candidates.cpp puts them
+// (SeveredChain::level_points, upper_bound.cpp). The points are U's own (candidates.cpp puts them
 // into N), so they are found by identity. `kept[i]`: the segment of S that the chain's segment
 // i lies on (all of it or, at a cut, part of it), −1 for N's segments.
 template <Kernel K>
@@ -126,7 +129,7 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
       const size_t next = static_cast<size_t>(static_cast<long>(m) + step);
       const size_t at = step > 0 ? next : m;  // the point between segments m and next
       const SurfacePoint<K>& X = S.points[at];
-      if (X.kind != PointKind::edge || source_bends_at(mesh, S, at) || face[m] < 0 || face[next] < 0)
+      if (X.kind != PointKind::edge || source_bends_at(mesh, S, std::span<const std::size_t>(W.joints()), at) || face[m] < 0 || face[next] < 0)
         return std::nullopt;
       const int h = Mesh<K>::face_of(X.halfedge) == face[next] ? X.halfedge : mesh.twin(X.halfedge);
       if (h < 0 || Mesh<K>::face_of(h) != face[next]) return std::nullopt;
@@ -196,7 +199,14 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       throw TilingError("more than " + std::to_string(options.max_strips_per_side) + " strips on side " +
                         std::to_string(side) + ": the tiling does not converge");
     }
-    const Polyline<K>& inner = cur == 0 ? source.curve : state.curves.back().curve;
+    // S is a geodesic; a later curve may be a severed chain, whose joints the windows and whose
+    // level points the upper bound are given.
+    const SeveredChain<K>* chain = cur == 0 ? nullptr : &state.curves.back().curve;
+    const Polyline<K>& inner = chain ? *chain : source.curve;
+    const std::span<const std::size_t> inner_joints = chain ? std::span<const std::size_t>(chain->joints)
+                                                            : std::span<const std::size_t>();
+    const std::span<const LevelPoint> inner_levels = chain ? std::span<const LevelPoint>(chain->level_points)
+                                                           : std::span<const LevelPoint>();
     const double inner_length = cur == 0 ? source_length : state.curves.back().length;
     // An exact tie the exact kernel refuses is reported with the stage, side and curve.
     auto at_stage = [&](const char* stage, auto&& run) {
@@ -216,10 +226,10 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     TilingStats& stats = state.stats;
     WindowStats ws;
     const WindowPropagation<K> W =
-        at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws); });
+        at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws, inner_joints); });
     stats.windows += ws.windows_created;
     stats.pseudo_sources += ws.pseudo_sources;
-    const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log); });
+    const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log, inner_levels); });
     TilingStrip strip;
     strip.inner = cur;
     strip.side = side;
@@ -287,7 +297,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     next.id = cur + 1;
     next.parent = cur;
     next.side = side;
-    next.curve = best->curve;
+    static_cast<Polyline<K>&>(next.curve) = best->curve;
     std::array<long, 2> cut = best->on_source;  // segments of `inner` holding N's ends, along U
     if (side < 0) {  // along S
       std::reverse(next.curve.points.begin(), next.curve.points.end());
@@ -295,7 +305,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     }
     next.origin = best->origin;
     if (cut[0] >= 0 || cut[1] >= 0) {
-      next.curve = severed_chain(inner, next.curve, cut);
+      next.curve = severed_chain(inner, inner_joints, next.curve, cut);
       next.origin += ", severed on curve " + std::to_string(cur);  // join_sides renumbers it
       ++stats.severed_curves;
       // Which segment of `inner` each segment of the chain lies on (severed_chain's layout).
@@ -324,7 +334,14 @@ template <Kernel K>
 Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
                      const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log) {
   Tiling<K> T;
-  T.curves.push_back({0, -1, 0, source.curve, source.curve.length(), "source geodesic"});
+  TilingCurve<K> S;
+  S.id = 0;
+  S.parent = -1;
+  S.side = 0;
+  static_cast<Polyline<K>&>(S.curve) = source.curve;
+  S.length = source.curve.length();
+  S.origin = "source geodesic";
+  T.curves.push_back(std::move(S));
   for (const TilingSide<K>* s : {&left, &right}) {
     if (!s->finished) throw std::logic_error("join_sides: side " + std::to_string(s->side) + " is not finished");
     // Side-local numbers (0 = S, i = the i-th curve out) to the tiling's: S stays 0, the

@@ -1,10 +1,10 @@
-// The straight strip tiling (thesis 3.2–3.4; ALGORITHM.md §4 and §6): from the source geodesic
+// The straight strip tiling (thesis 3.2–3.4; docs/algorithm.md §4 and §6): from the source geodesic
 // S, on each side in turn, propagate windows, trace the upper bound U, choose the valid
 // candidate neighbour of largest enclosed area (candidates.h), make it the next source, and go
 // on until R reaches the boundary everywhere on that side; the last strip is bounded by the
 // boundary. Then the other side.
 //
-// Strips (ALGORITHM.md §6): one between each curve and the next one outward, or the boundary.
+// Strips (docs/algorithm.md §6): one between each curve and the next one outward, or the boundary.
 // A strip consumes δ · length(inner curve); usage = area / (δ · inner length); the material
 // usage of the tiling is area(M) / (δ · Σ inner lengths) (S counts twice, once per side). The
 // width profile samples, along the inner curve, the distance across the strip: at each point y
@@ -12,11 +12,11 @@
 // its foot on the inner curve (linear windows; vertex windows' samples are placed at their
 // pseudo-source's foot).
 //
-// Severing (thesis 3.5; ALGORITHM.md §5), on unless switched off: when no valid candidate
+// Severing (thesis 3.5; docs/algorithm.md §5), on unless switched off: when no valid candidate
 // exists, the search is repeated admitting geodesic segments with one or both ends on the
 // source. The chosen segment N, with the parts of the source it does not cut off, is the
-// next source: a chain from boundary to boundary (Polyline::joints marks where N meets the
-// source), written as that curve's several segments (FORMAT.md). Its upper bound is the
+// next source: a chain from boundary to boundary (SeveredChain::joints marks where N meets the
+// source), written as that curve's several segments (docs/format.md). Its upper bound is the
 // union of its segments' (windows.h: the strips of the segments meeting at a joint overlap).
 // A strip's inner curve is the whole chain, so the parts shared with the previous curve
 // count again in the material used, as a panel laid along them would.
@@ -28,6 +28,7 @@
 #include "candidates/candidates.h"
 #include "kernel/degeneracy.h"
 #include "mesh/mesh.h"
+#include "tiling/severed_chain.h"
 #include "upper_bound/upper_bound.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
@@ -50,7 +51,7 @@ struct TilingCurve {
   int id = 0;
   int parent = -1;  // −1: the initial source
   int side = 0;     // 0 for S, else ±1
-  Polyline<K> curve;  // oriented along S; a severed curve is a chain (Polyline::joints)
+  SeveredChain<K> curve;  // oriented along S; joints and level points only when severed
   double length = 0;
   std::string origin;  // how it was chosen (candidates.h)
 };

@@ -1,6 +1,7 @@
 #include "upper_bound/upper_bound.h"
 
 #include "mesh/incidence.h"
+#include "windows/windows_instantiations.h"
 #include "kernel/predicates.h"
 #include "walk/walk.h"
 
@@ -45,10 +46,11 @@ class Tracer {
   using FT = typename K::FT;
   using V = Vec3<K>;
 
-  Tracer(const Mesh<K>& mesh, const WindowPropagation<K>& wp, const Polyline<K>& S, int side, const FT& delta,
-         DegeneracyLog& log, UpperBoundStats& stats)
-      : mesh_(mesh), wp_(wp), S_(S), side_(side), delta_(delta), delta_d_(K::to_double(delta)), log_(log),
-        stats_(stats), diagonal_(mesh.diagonal()) {}
+  Tracer(const Mesh<K>& mesh, const WindowPropagation<K>& wp, const Polyline<K>& S,
+         std::span<const LevelPoint> level_points, int side, const FT& delta, DegeneracyLog& log,
+         UpperBoundStats& stats)
+      : mesh_(mesh), wp_(wp), S_(S), level_points_(level_points), side_(side), delta_(delta),
+        delta_d_(K::to_double(delta)), log_(log), stats_(stats), diagonal_(mesh.diagonal()) {}
 
   // Windows of one face with one distance function (the same one, not merely equal values):
   // neighbours there (a shared ray, on opposite sides) of the same kind and, for vertex
@@ -89,7 +91,7 @@ class Tracer {
     const auto& P = S_.points;
     std::vector<int> run(P.size() + 1, 0);
     for (size_t m = 1; m < P.size(); ++m) {
-      run[m] = run[m - 1] + (source_bends_at(mesh_, S_, m) ? 1 : 0);
+      run[m] = run[m - 1] + (source_bends_at(mesh_, S_, std::span<const std::size_t>(wp_.joints()), m) ? 1 : 0);
     }
     const auto& keys = wp_.non_flat_keys();
     std::map<std::tuple<int, int, long>, int> ids;
@@ -276,12 +278,12 @@ class Tracer {
 
   // --- zeros known by construction: a severed source's points on its own strips' δ-lines -----
   // A severed source S keeps part of its parent and passes through points of the parent's U
-  // (Polyline::level_points): such a point X lies exactly δ from a kept segment, so the level
-  // line of that segment's window passes through X, as do the lines of the windows of S's
-  // segments at X (their source line, the perpendicular at X). Two bounds on w's level line
-  // from two of those lines are then one point; proving it from the numbers would take the
-  // exact kernel through every unfolding since the parent's start (thesis 3.5; the 288- and
-  // 968-face hats were refused there). It is known here instead, when all three lines carry X
+  // (its level points, LevelPoint in upper_bound.h): such a point X lies exactly δ from a kept
+  // segment, so the level line of that segment's window passes through X, as do the lines of the
+  // windows of S's segments at X (their source line, the perpendicular at X). Two bounds on w's
+  // level line from two of those lines are then one point; proving it from the numbers would
+  // take the exact kernel through every unfolding since the parent's start (thesis 3.5; an
+  // exact-zero test that grows with every face crossed). It is known here instead, when all three lines carry X
   // by the same development: from one face holding X across the same edges into w's face.
   struct Development {
     int from = -1;               // the face where the line passes through X itself
@@ -330,7 +332,7 @@ class Tracer {
       // x's level line is its segment's developed along d; a level point lies on that
       // segment's level line developed along its own crossings: carried back across those
       // and on along d, it lies on x's.
-      for (const LevelPoint& lp : S_.level_points) {
+      for (const LevelPoint& lp : level_points_) {
         if (lp.segment != static_cast<size_t>(root.segment) || lp.face != root.face) continue;
         Development back{lp.crossings.empty() ? lp.face : Mesh<K>::face_of(lp.crossings.back()), {}};
         for (auto h = lp.crossings.rbegin(); h != lp.crossings.rend(); ++h) back.crossings.push_back(mesh_.twin(*h));
@@ -353,7 +355,7 @@ class Tracer {
   // Whether the lines of bounds a and b and w's own level line all pass through one point of
   // the source, developed alike (then the two bounds on w's level line are that point).
   bool meet_at_a_level_point(const LineTag& a, const LineTag& b) const {
-    if (current_ < 0 || S_.level_points.empty()) return false;
+    if (current_ < 0 || level_points_.empty()) return false;
     const auto on_w = source_points_on({current_, LineRole::level});
     if (on_w.empty()) return false;
     const auto on_a = source_points_on(a), on_b = source_points_on(b);
@@ -612,8 +614,7 @@ class Tracer {
     auto before = [&](const ArcPoint& a, const ArcPoint& b) {
       if (a.same(b)) return false;
       const V ra = a.x - p, rb = b.x - p;
-      return sg(dot<K>(cross<K>(ra, rb), n), ra.approx_norm() * rb.approx_norm() * n.approx_norm()) ==
-             Sign::negative;
+      return turn_sign<K>(ra, rb, n) == Sign::negative;
     };
     stage_ = "arc sort";
     std::sort(pts.begin(), pts.end(), before);
@@ -672,6 +673,7 @@ class Tracer {
   const Mesh<K>& mesh_;
   const WindowPropagation<K>& wp_;
   const Polyline<K>& S_;
+  std::span<const LevelPoint> level_points_;  // the caller's: S's points on its strips' level lines
   int side_;
   FT delta_;
   double delta_d_;
@@ -693,7 +695,7 @@ class Tracer {
   int other_ = -1;
 };
 
-// x of face f as a FORMAT.md point: on edge h when the piece ended there, else where it lies
+// x of face f as a docs/format.md point: on edge h when the piece ended there, else where it lies
 // in the face (pieces of U meet inside a face, but that can be at a vertex or on an edge: U
 // along a grid row at δ commensurate with the spacing).
 template <Kernel K>
@@ -736,10 +738,11 @@ bool on_edge_line(const Mesh<K>& mesh, int h, const Vec3<K>& x) {
 
 template <Kernel K>
 UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>& windows, const Polyline<K>& source,
-                                int side, const typename K::FT& delta, DegeneracyLog& log) {
+                                int side, const typename K::FT& delta, DegeneracyLog& log,
+                                std::span<const LevelPoint> level_points) {
   using V = Vec3<K>;
   UpperBound<K> result;
-  Tracer<K> tracer(mesh, windows, source, side, delta, log, result.stats);
+  Tracer<K> tracer(mesh, windows, source, level_points, side, delta, log, result.stats);
   std::vector<UpperBoundPiece<K>> pieces = tracer.pieces();
   std::stable_sort(pieces.begin(), pieces.end(),
                    [](const UpperBoundPiece<K>& a, const UpperBoundPiece<K>& b) { return a.key < b.key; });
@@ -920,10 +923,12 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
 template UpperBound<DoubleKernel> trace_upper_bound<DoubleKernel>(const Mesh<DoubleKernel>&,
                                                                   const WindowPropagation<DoubleKernel>&,
                                                                   const Polyline<DoubleKernel>&, int,
-                                                                  const DoubleKernel::FT&, DegeneracyLog&);
+                                                                  const DoubleKernel::FT&, DegeneracyLog&,
+                                                                  std::span<const LevelPoint>);
 template UpperBound<ExactKernel> trace_upper_bound<ExactKernel>(const Mesh<ExactKernel>&,
                                                                 const WindowPropagation<ExactKernel>&,
                                                                 const Polyline<ExactKernel>&, int,
-                                                                const ExactKernel::FT&, DegeneracyLog&);
+                                                                const ExactKernel::FT&, DegeneracyLog&,
+                                                                std::span<const LevelPoint>);
 
 }  // namespace straightstrip

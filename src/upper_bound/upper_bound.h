@@ -1,4 +1,4 @@
-// The upper bound U (thesis 3.2, Fig. 3.2, and ch. 4; ALGORITHM.md §3 and, for the convex
+// The upper bound U (thesis 3.2, Fig. 3.2, and ch. 4; docs/algorithm.md §3 and, for the convex
 // corners, §4): the boundary, away from S, of R = {x on one side : d(x, S) ≤ δ}, traced from
 // the windows of window propagation (windows.h).
 //
@@ -13,14 +13,14 @@
 //  - the windows in a spherical pseudo-source's cone are skipped: for a point x of that cone
 //    the path S → v → x is a broken line in the unfolding of the windows beside it, never
 //    shorter than their straight path to x (Window::dominated; this is the pruning of
-//    windows that are provably not shortest that ALGORITHM.md §3 allows for U alone);
+//    windows that are provably not shortest that docs/algorithm.md §3 allows for U alone);
 //  - each curve piece is clipped only by the windows of its face that can overlap its own
 //    window (Window::overlap_splits; across segments of S, a spherical vertex of S or a joint
 //    of a severed S between them), never by its neighbours, so no two structurally equal quantities are ever
 //    compared (under the exact kernel such a comparison is an exact-zero test that a deep
 //    expression can make unaffordable).
 // Straight pieces are exact. Arcs are clipped exactly (their end points are exact
-// intersections) and then replaced by their chords, which lie inside R (ALGORITHM.md §3).
+// intersections) and then replaced by their chords, which lie inside R (docs/algorithm.md §3).
 //
 // Order and connection. Windows are ordered along S (windows.h) in pre-order: a window
 // before its children. A piece of window w is placed between w's children by where it starts:
@@ -35,7 +35,7 @@
 // line at distance δ from the line supporting S's end, until the boundary: the first
 // boundary point at distance δ from that line. Completion points are flagged.
 //
-// Convex corners (ALGORITHM.md §4, thesis Fig. 3.2 red dots): points of U where R's interior
+// Convex corners (docs/algorithm.md §4, thesis Fig. 3.2 red dots): points of U where R's interior
 // angle exceeds π, i.e. where U, walked with R on its right, turns left. At a shared ray
 // U is straight (two linear windows: one line) or turns towards R (a chord), so convex
 // corners are where the envelope switches from one window to an overlapping one; their
@@ -52,10 +52,24 @@
 #include "windows/windows.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace straightstrip {
+
+// What the tracer records (degeneracy.h).
+namespace DegeneracyKind {
+// A convex corner of U exactly on a mesh vertex, or exactly on an edge.
+inline constexpr DegeneracyKindValue upper_bound_corner_on_vertex{7, "upper_bound_corner_on_vertex"};
+inline constexpr DegeneracyKindValue upper_bound_corner_on_edge{8, "upper_bound_corner_on_edge"};
+// A line through a point of U tangent to U, so that no cone of candidates opens there. The
+// tracer meets it first (U exactly straight where the envelope switches windows: no convex
+// corner, so no apex) and the candidate search again (a candidate touching S or U exactly);
+// declared with the lower of the two stages, under the name the files have always carried.
+inline constexpr DegeneracyKindValue candidate_tangent{9, "candidate_tangent"};
+}  // namespace DegeneracyKind
 
 enum class PieceEnd : std::uint8_t {
   window_ray,     // a boundary ray of the piece's window
@@ -87,7 +101,7 @@ struct UpperBoundPoint {
   // Linear windows whose level lines hold the point by construction (its piece's window, and
   // the one whose level line ended that piece there), −1 for none: exactly δ from their
   // segments, developed as those windows are (the tiling carries this into a severed source's
-  // Polyline::level_points).
+  // level points, LevelPoint below).
   std::array<int, 2> level_windows{-1, -1};
 };
 
@@ -122,17 +136,28 @@ struct UpperBound {
   UpperBoundStats stats;
 };
 
-// Traces U for the windows of `windows` (propagated from `source` to `side` up to `delta`).
+// A point of a severed source that lies, by construction, exactly δ (the strip width) from
+// the line of one of the source's own segments, as developed into some face (thesis 3.5): it
+// was a point of the upper bound of the curve the source was severed from, on the level line
+// of a window of a segment the source keeps (or of one on the same straight run). The
+// development is the one the window engine makes: from `face` (where the segment lies) across
+// `crossings` (entry halfedges, in order), so a window of the source's propagation reached
+// that way has a level line through the point, which the tracer need not prove
+// (upper_bound.cpp). The tiling finds these points (tiling/severed_chain.h); a geodesic source
+// has none.
+struct LevelPoint {
+  std::size_t index = 0;    // in the source's points
+  std::size_t segment = 0;  // points[segment] to points[segment + 1]
+  int face = -1;            // the segment's face
+  std::vector<int> crossings;
+};
+
+// Traces U for the windows of `windows` (propagated from `source` to `side` up to `delta`;
+// the source's joints, if it is severed, are the windows' own: WindowPropagation::joints).
+// `level_points`: the source's points known to lie on its strips' level lines.
 template <Kernel K>
 UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>& windows,
                                 const Polyline<K>& source, int side, const typename K::FT& delta,
-                                DegeneracyLog& log);
-
-extern template UpperBound<DoubleKernel> trace_upper_bound<DoubleKernel>(
-    const Mesh<DoubleKernel>&, const WindowPropagation<DoubleKernel>&, const Polyline<DoubleKernel>&, int,
-    const DoubleKernel::FT&, DegeneracyLog&);
-extern template UpperBound<ExactKernel> trace_upper_bound<ExactKernel>(
-    const Mesh<ExactKernel>&, const WindowPropagation<ExactKernel>&, const Polyline<ExactKernel>&, int,
-    const ExactKernel::FT&, DegeneracyLog&);
+                                DegeneracyLog& log, std::span<const LevelPoint> level_points = {});
 
 }  // namespace straightstrip

@@ -1,7 +1,6 @@
 #include "walk/walk.h"
 
-#include "kernel/double_kernel.h"
-#include "kernel/exact_kernel.h"
+#include "mesh/mesh_instantiations.h"
 #include "kernel/predicates.h"
 
 #include <algorithm>
@@ -231,7 +230,7 @@ SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v, int face) {
 // carry −b round the vertex by hinge maps, counter-clockwise (turn = +1: through the faces on
 // the curve's right, so θr = π) or clockwise (−1: θl = π), until a face's closed corner holds
 // it. At a flat vertex both are the straightest exit, θl = θr = π; at a non-flat one they are
-// the two edges of the quasi-geodesic exit cone (ALGORITHM.md §1). No angle, no root: on a
+// the two edges of the quasi-geodesic exit cone (docs/algorithm.md §1). No angle, no root: on a
 // planar mesh this stays rational.
 template <Kernel K>
 Ray<K> straight_through_side(const Mesh<K>& mesh, int v, int h0, const Ray<K>& back, DegeneracyLog& log,

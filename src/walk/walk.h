@@ -1,4 +1,4 @@
-// The straightest-geodesic walk: the source geodesic S (thesis 3.1; ALGORITHM.md §2), with
+// The straightest-geodesic walk: the source geodesic S (thesis 3.1; docs/algorithm.md §2), with
 // Polthier & Schmies' rule at vertices ("Straightest geodesics on polyhedral surfaces",
 // 1998: leave a vertex so that the angles on the left and on the right are equal, θl = θr
 // = Θ(v)/2) and straight unfolding across edges (angles to the edge are preserved).
@@ -21,6 +21,18 @@
 
 namespace straightstrip {
 
+// What the walk records (degeneracy.h).
+namespace DegeneracyKind {
+// The snapped user point is a mesh vertex: the walk starts at the vertex.
+inline constexpr DegeneracyKindValue user_point_on_vertex{0, "user_point_on_vertex"};
+// The snapped user point lies on an edge.
+inline constexpr DegeneracyKindValue user_point_on_edge{1, "user_point_on_edge"};
+// A walk meets a vertex exactly.
+inline constexpr DegeneracyKindValue walk_through_vertex{2, "walk_through_vertex"};
+// A walk leaves a vertex along one of its edges.
+inline constexpr DegeneracyKindValue walk_along_edge{3, "walk_along_edge"};
+}  // namespace DegeneracyKind
+
 // The walk cannot produce a source geodesic for these inputs (it crosses itself, or it
 // does not reach the boundary within the step bound). The message says where.
 class WalkError : public std::runtime_error {
@@ -29,7 +41,7 @@ class WalkError : public std::runtime_error {
 };
 
 // How a walk leaves an interior non-flat vertex it meets: by Polthier–Schmies' straightest
-// rule, or along the edge of the quasi-geodesic exit cone (ALGORITHM.md §1) that turns it
+// rule, or along the edge of the quasi-geodesic exit cone (docs/algorithm.md §1) that turns it
 // most to the right or to the left (candidates that must bend towards S).
 enum class VertexRule { straightest, rightmost, leftmost };
 

@@ -1,9 +1,9 @@
 #include "windows/windows.h"
 
+#include "kernel/predicates.h"
 #include "mesh/incidence.h"
 
-#include "kernel/double_kernel.h"
-#include "kernel/exact_kernel.h"
+#include "windows/windows_instantiations.h"
 
 #include <algorithm>
 #include <map>
@@ -64,7 +64,7 @@ struct WindowPropagation<K>::Impl {
   std::vector<VertexEvent> events;
   std::vector<std::vector<Emitted>> emitted;
   const std::vector<SurfacePoint<K>>* source = nullptr;
-  const Polyline<K>* source_curve = nullptr;  // S itself (its joints, for source_bends_at)
+  const Polyline<K>* source_curve = nullptr;  // S itself (with out.joints_, for source_bends_at)
   std::vector<int> source_vertices;  // the mesh vertices S passes through, sorted
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
@@ -84,9 +84,7 @@ struct WindowPropagation<K>::Impl {
     }
   }
   FT orient(int f, const V& r, const V& y) const { return dot<K>(cross<K>(r, y), mesh.normal(f)); }
-  Sign orient_sign(int f, const V& r, const V& y) const {
-    return sg(orient(f, r, y), [&] { return r.approx_norm() * y.approx_norm() * mesh.normal(f).approx_norm(); });
-  }
+  Sign orient_sign(int f, const V& r, const V& y) const { return turn_sign<K>(r, y, mesh.normal(f)); }
   V point_on(int h, const FT& t) const {
     const V& a = mesh.point(mesh.source(h));
     return a + t * (mesh.point(mesh.target(h)) - a);
@@ -304,7 +302,8 @@ struct WindowPropagation<K>::Impl {
   // The perpendicular to S at its point j, as a boundary of segment `segment`'s strip: one line
   // for both segments unless S bends there (a non-flat vertex, or a joint of a severed S).
   std::int64_t perpendicular_ray(int j, int segment) {
-    const bool bends = source_bends_at(mesh, *source_curve, static_cast<size_t>(j));
+    const bool bends = source_bends_at(mesh, *source_curve, std::span<const std::size_t>(out.joints_),
+                                       static_cast<size_t>(j));
     return ray_id({2, j, bends ? segment : -1, 0});
   }
   // A ray from vertex x, beside it on side `lr` (0 left of x, 1 right), given where the
@@ -960,13 +959,12 @@ struct WindowPropagation<K>::Impl {
     // (its segments join at angles convex towards the strip it bounds), so the strips of the
     // two segments overlap beyond the joint as beyond a spherical vertex of S, with no
     // pseudo-source: the joint's own disc of radius δ lies inside their union.
-    for (const size_t j : S.joints) {
+    for (const size_t j : out.joints_) {
       if (j == 0 || static_cast<int>(j) >= n || seg_face[j - 1] < 0 || seg_face[j] < 0) continue;
       const V d_in = P[j].xyz - P[j - 1].xyz, d_out = P[j + 1].xyz - P[j].xyz;
       const int f = seg_face[j];
       const V& nf = mesh.normal(f);
-      const Sign turn = sg(dot<K>(cross<K>(d_in, d_out), nf),
-                           [&] { return d_in.approx_norm() * d_out.approx_norm() * nf.approx_norm(); });
+      const Sign turn = turn_sign<K>(d_in, d_out, nf);
       if (turn != (side > 0 ? Sign::positive : Sign::negative))
         throw std::logic_error("window propagation: joint " + std::to_string(j) + " of a severed source (face " +
                                std::to_string(f) + ") does not turn towards side " + std::to_string(side));
@@ -978,8 +976,8 @@ struct WindowPropagation<K>::Impl {
 
 template <Kernel K>
 WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
-                                        DegeneracyLog& log, WindowStats& stats)
-    : mesh_(&mesh), by_face_(mesh.num_faces()) {
+                                        DegeneracyLog& log, WindowStats& stats, std::span<const std::size_t> joints)
+    : mesh_(&mesh), by_face_(mesh.num_faces()), joints_(joints.begin(), joints.end()) {
   if (side != 1 && side != -1) throw std::invalid_argument("window propagation: side must be +1 or -1");
   if (K::sign(delta, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: δ must be positive");
   Impl impl(*this, mesh, side, delta, log, stats);

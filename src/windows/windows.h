@@ -1,5 +1,5 @@
 // Window propagation from a source curve S to one side, up to distance δ (thesis 3.2 and
-// ch. 4; ALGORITHM.md §3), after Surazhsky, Surazhsky, Kirsanov, Gortler & Hoppe, "Fast exact
+// ch. 4; docs/algorithm.md §3), after Surazhsky, Surazhsky, Kirsanov, Gortler & Hoppe, "Fast exact
 // and approximate geodesics on meshes" (2005) and Bommes & Kobbelt, "Accurate computation of
 // geodesic distance fields for polygonal curves on triangle meshes" (2007), with the thesis'
 // changes:
@@ -8,14 +8,14 @@
 //    from a pseudo-source at distance σ from S);
 //  - EVERY interior vertex that a window reaches (inside its closed cone, within δ) splits
 //    it, and, unless it is flat, emits a pseudo-source whose window covers the exit cone of
-//    quasi-geodesics through it (ALGORITHM.md §1, thesis Fig. 3.3): the directions between
+//    quasi-geodesics through it (docs/algorithm.md §1, thesis Fig. 3.3): the directions between
 //    the two rays at angle π from the incoming ray. For a saddle that is the gap of width
 //    Θ − 2π between the two halves of the split window, for a spherical vertex the overlap
 //    of width 2π − Θ. A vertex of S itself emits, on the chosen side, the gap (saddle) or
 //    overlap (spherical) between the perpendiculars of its two segments (S is a
 //    quasi-geodesic, so θ ≥ π at saddles and θ ≤ π at spherical vertices on both sides);
-//  - a severed source (thesis 3.5) turns towards the chosen side at its joints
-//    (Polyline::joints): there its two segments' strips overlap, as beyond a spherical vertex,
+//  - a severed source (thesis 3.5) turns towards the chosen side at its joints (the indices
+//    of its points where two of its geodesic segments meet, given to the propagation): there its two segments' strips overlap, as beyond a spherical vertex,
 //    their perpendiculars are two rays, and no pseudo-source is needed (the joint's disc of
 //    radius δ lies in their union);
 //  - no merging, no discarding for length; a window goes on into the next face while the
@@ -36,7 +36,7 @@
 //  - fan_sector: the part, inside one face around a pseudo-source vertex, of its cone;
 //  - point_sector: a point source's cone inside the point's face (point-source mode).
 //
-// Exactness (design card; ALGORITHM.md §7). Interval ends are exact edge parameters and the
+// Exactness (docs/exactness.md). Interval ends are exact edge parameters and the
 // boundary rays are rebuilt from them in each face, so ray geometry never chains. What
 // must be carried from face to face is the source: the source line (a point on it and its
 // normal `axis`) or the pseudo-source point, kept in 3D in the plane of the current face
@@ -51,7 +51,7 @@
 // distances it reports are exact real numbers (σ + sqrt(...)), and on a flat mesh with an
 // axis-rational S they stay rational. The double kernel uses DoubleKernel's tolerance.
 //
-// Degeneracies (appendix A, ALGORITHM.md §8), all to the DegeneracyLog:
+// Degeneracies (appendix A, docs/algorithm.md §8), all to the DegeneracyLog:
 //  - window_edge_through_vertex: a vertex exactly on a boundary ray of a window (or a
 //    pseudo-source cone boundary exactly along a mesh edge). Decision: the vertex is taken
 //    as reached (closed cones); the two windows sharing that ray then both reach it, and the
@@ -79,13 +79,21 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace straightstrip {
+
+// What the window propagation records (the file comment says when and what is decided).
+namespace DegeneracyKind {
+inline constexpr DegeneracyKindValue window_edge_through_vertex{5, "window_edge_through_vertex"};
+inline constexpr DegeneracyKindValue zero_width_window{6, "zero_width_window"};
+}  // namespace DegeneracyKind
 
 // A vertex this implementation does not handle (the known limits above: a spherical vertex of
 // total angle at most π, a cone wrapping more than once round a vertex), named by id: a limit
@@ -154,7 +162,7 @@ struct WindowStats {
 // The point-source mode (thesis 3.2, Fig. 3.4: the butterfly search): every geodesic leaving
 // `point` (inside `face`, or inside one of its edges: `on_edge`) in a direction of the cone from `left` clockwise to
 // `right` (tangent vectors of `face`, the cone narrower than π), followed as quasi-geodesics
-// through interior vertices (ALGORITHM.md §1) and ended at the boundary. Its windows are
+// through interior vertices (docs/algorithm.md §1) and ended at the boundary. Its windows are
 // vertex windows with σ = 0 at the point; in each the geodesics are straight lines from the
 // (unfolded) point, so a later stage can ask which of them cross an edge or touch a point.
 template <Kernel K>
@@ -196,8 +204,10 @@ class WindowPropagation {
   // Propagates from S to `side` (+1 = left of S's direction, −1 = right) up to distance
   // `delta`. S is a polyline of the mesh whose consecutive points share a face (as
   // trace_source_geodesic makes it) and which is a quasi-geodesic at its interior vertices.
+  // `joints`: for a severed S (thesis 3.5), the indices of its points where two of its
+  // geodesic segments meet, increasing; empty for a geodesic.
   WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
-                    DegeneracyLog& log, WindowStats& stats);
+                    DegeneracyLog& log, WindowStats& stats, std::span<const std::size_t> joints = {});
   // Point-source mode: geodesics of the cone up to length `reach` (they end at the boundary
   // sooner on any mesh whose diameter is below it).
   WindowPropagation(const Mesh<K>& mesh, const PointSource<K>& source, const FT& reach, DegeneracyLog& log,
@@ -206,6 +216,9 @@ class WindowPropagation {
   const std::vector<Window<K>>& windows() const { return windows_; }
   const std::vector<int>& windows_in_face(int f) const { return by_face_[f]; }
   const std::vector<PseudoSource<K>>& pseudo_sources() const { return pseudo_sources_; }
+  // The joints of the source the windows were propagated from (empty for a geodesic or a
+  // point source): later stages ask source_bends_at with them.
+  const std::vector<std::size_t>& joints() const { return joints_; }
   // Window ids sorted by order key.
   std::vector<int> ordered() const;
   // The order keys of the spherical vertices reached (and of S's spherical vertices), sorted.
@@ -232,30 +245,28 @@ class WindowPropagation {
   std::vector<Window<K>> windows_;
   std::vector<std::vector<int>> by_face_;
   std::vector<PseudoSource<K>> pseudo_sources_;
+  std::vector<std::size_t> joints_;
   std::vector<std::vector<std::int32_t>> spherical_keys_;
   std::vector<std::vector<std::int32_t>> non_flat_keys_;
 };
 
 // Whether source S turns at its interior point j, so that its two segments there lie on two
-// lines: at a non-flat interior vertex, or at a joint of a severed S (Polyline::joints).
+// lines: at a non-flat interior vertex, or at one of the `joints` of a severed S.
 // Straight runs of S (the stretches between such points) share one source line.
 template <Kernel K>
-bool source_bends_at(const Mesh<K>& mesh, const Polyline<K>& S, size_t j) {
+bool source_bends_at(const Mesh<K>& mesh, const Polyline<K>& S, std::span<const std::size_t> joints, size_t j) {
   if (j == 0 || j + 1 >= S.points.size()) return false;
   const SurfacePoint<K>& X = S.points[j];
   if (X.kind == PointKind::vertex && !mesh.is_boundary_vertex(X.vertex) && mesh.kind(X.vertex) != VertexKind::flat)
     return true;
-  return std::binary_search(S.joints.begin(), S.joints.end(), j);
+  return std::binary_search(joints.begin(), joints.end(), j);
 }
 
 template <Kernel K>
 WindowPropagation<K> propagate_from_source(const Mesh<K>& mesh, const Polyline<K>& source, int side,
                                            const typename K::FT& delta, DegeneracyLog& log,
-                                           WindowStats& stats) {
-  return WindowPropagation<K>(mesh, source, side, delta, log, stats);
+                                           WindowStats& stats, std::span<const std::size_t> joints = {}) {
+  return WindowPropagation<K>(mesh, source, side, delta, log, stats, joints);
 }
-
-extern template class WindowPropagation<DoubleKernel>;
-extern template class WindowPropagation<ExactKernel>;
 
 }  // namespace straightstrip
