@@ -3,6 +3,7 @@
 // cylinder prism tiled along its axis by generators δ apart.
 #include "mesh_builders.h"
 
+#include "candidates/degeneracy_kinds.h"
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
@@ -492,4 +493,66 @@ TEST_CASE("a severed chain keeps its joints and level points, and its windows ar
   CHECK(chains >= 4);
   CHECK(level_points > 0);
   CHECK(on_strip > 0);
+}
+
+TEST_CASE("a checkpoint names every stage's degeneracy kinds by their codes and reads them back",
+          "[tiling][checkpoint][degeneracy]") {
+  // Each stage declares its own kinds (walk.h, windows.h, upper_bound.h,
+  // candidates/degeneracy_kinds.h); the codes are the checkpoint's, so they are distinct, and
+  // the names are what the tiling file writes.
+  const std::vector<DegeneracyKindValue> kinds{
+      DegeneracyKind::user_point_on_vertex,         DegeneracyKind::user_point_on_edge,
+      DegeneracyKind::walk_through_vertex,          DegeneracyKind::walk_along_edge,
+      DegeneracyKind::window_edge_through_vertex,   DegeneracyKind::zero_width_window,
+      DegeneracyKind::upper_bound_corner_on_vertex, DegeneracyKind::upper_bound_corner_on_edge,
+      DegeneracyKind::candidate_tangent,            DegeneracyKind::equal_area_tie};
+  std::set<int> codes;
+  for (const auto& k : kinds) codes.insert(k.code);
+  CHECK(codes.size() == kinds.size());
+  CHECK(to_string(DegeneracyKind::walk_along_edge) == "walk_along_edge");
+  CHECK(to_string(DegeneracyKind::equal_area_tie) == "equal_area_tie");
+  CHECK_FALSE(DegeneracyKind::candidate_tangent == DegeneracyKind::equal_area_tie);
+
+  // A finished side with no curve (R reached the boundary at once) and one event of each kind.
+  TilingSide<DoubleKernel> side;
+  side.side = 1;
+  side.finished = true;
+  side.strips.push_back(TilingStrip{0, -1, 1, 0.5, 1.0, 5.0, 0, {}});
+  for (size_t i = 0; i < kinds.size(); ++i)
+    side.log.record({kinds[i], {static_cast<int>(i)}, {static_cast<int>(2 * i)}, "decided " + std::to_string(i)});
+  const auto folder = std::filesystem::temp_directory_path() / "straightstrip_checkpoint_kinds";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "side.ckpt").string();
+  write_checkpoint(path, "fp", side);
+  const auto back = read_checkpoint<DoubleKernel>(path, "fp");
+  REQUIRE(back);
+  REQUIRE(back->log.size() == kinds.size());
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    const DegeneracyEvent& e = back->log.events()[i];
+    CHECK(e.kind == kinds[i]);
+    CHECK(e.kind.name == kinds[i].name);
+    CHECK(e.vertices == std::vector<int>{static_cast<int>(i)});
+    CHECK(e.decision == "decided " + std::to_string(i));
+  }
+  // A code no stage declares (4, retired) is refused.
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  const auto e = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("e 0 ", 0) == 0; });
+  REQUIRE(e != lines.end());
+  e->replace(0, 4, "e 4 ");
+  {
+    std::ofstream out(path);
+    for (const auto& l : lines) out << l << "\n";
+  }
+  std::string refusal = "accepted";
+  try {
+    read_checkpoint<DoubleKernel>(path, "fp");
+  } catch (const CheckpointError& x) {
+    refusal = x.what();
+  }
+  CHECK_THAT(refusal, Catch::Contains("unknown degeneracy kind"));
+  std::filesystem::remove_all(folder);
 }

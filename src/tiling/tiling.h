@@ -1,16 +1,16 @@
-// The straight strip tiling (thesis 3.2–3.4; docs/algorithm.md §4 and §6): from the source geodesic
-// S, on each side in turn, propagate windows, trace the upper bound U, choose the valid
+// The straight strip tiling (thesis 3.2–3.4; docs/algorithm.md §4 and §6): from the source
+// geodesic S, on each side in turn, propagate windows, trace the upper bound U, choose the valid
 // candidate neighbour of largest enclosed area (candidates.h), make it the next source, and go
 // on until R reaches the boundary everywhere on that side; the last strip is bounded by the
 // boundary. Then the other side.
 //
-// Strips (docs/algorithm.md §6): one between each curve and the next one outward, or the boundary.
-// A strip consumes δ · length(inner curve); usage = area / (δ · inner length); the material
-// usage of the tiling is area(M) / (δ · Σ inner lengths) (S counts twice, once per side). The
-// width profile samples, along the inner curve, the distance across the strip: at each point y
-// of the outer curve, d(y, inner) from the inner curve's windows, placed at the arclength of
-// its foot on the inner curve (linear windows; vertex windows' samples are placed at their
-// pseudo-source's foot).
+// Strips (docs/algorithm.md §6): one between each curve and the next one outward, or the
+// boundary. A strip consumes δ · length(inner curve); usage = area / (δ · inner length); the
+// material usage of the tiling is area(M) / (δ · Σ inner lengths) (S counts twice, once per
+// side). The width profile samples, along the inner curve, the distance across the strip: at
+// each point y of the outer curve, d(y, inner) from the inner curve's windows, placed at the
+// arclength of its foot on the inner curve (linear windows; vertex windows' samples are placed
+// at their pseudo-source's foot).
 //
 // Severing (thesis 3.5; docs/algorithm.md §5), on unless switched off: when no valid candidate
 // exists, the search is repeated admitting geodesic segments with one or both ends on the

@@ -283,8 +283,9 @@ class Tracer {
   // windows of S's segments at X (their source line, the perpendicular at X). Two bounds on w's
   // level line from two of those lines are then one point; proving it from the numbers would
   // take the exact kernel through every unfolding since the parent's start (thesis 3.5; an
-  // exact-zero test that grows with every face crossed). It is known here instead, when all three lines carry X
-  // by the same development: from one face holding X across the same edges into w's face.
+  // exact-zero test that grows with every face crossed). It is known here instead, when all
+  // three lines carry X by the same development: from one face holding X across the same edges
+  // into w's face.
   struct Development {
     int from = -1;               // the face where the line passes through X itself
     std::vector<int> crossings;  // the entry halfedges from there to the window's face

@@ -15,9 +15,10 @@
 //    overlap (spherical) between the perpendiculars of its two segments (S is a
 //    quasi-geodesic, so θ ≥ π at saddles and θ ≤ π at spherical vertices on both sides);
 //  - a severed source (thesis 3.5) turns towards the chosen side at its joints (the indices
-//    of its points where two of its geodesic segments meet, given to the propagation): there its two segments' strips overlap, as beyond a spherical vertex,
-//    their perpendiculars are two rays, and no pseudo-source is needed (the joint's disc of
-//    radius δ lies in their union);
+//    of its points where two of its geodesic segments meet, given to the propagation): there
+//    its two segments' strips overlap, as beyond a spherical vertex, their perpendiculars are
+//    two rays, and no pseudo-source is needed (the joint's disc of radius δ lies in their
+//    union);
 //  - no merging, no discarding for length; a window goes on into the next face while the
 //    smallest distance on its exit interval is ≤ δ;
 //  - windows carry an order key: sorted by it they run left to right seen from S looking
