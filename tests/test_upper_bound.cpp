@@ -78,6 +78,7 @@ TEMPLATE_TEST_CASE("on a plane U is the offset line at exactly δ, ending on the
     CHECK(U.stats.gaps == 0);
     CHECK(U.convex_corners.empty());
     CHECK(U.stats.chords == 0);
+    REQUIRE(b->windows);
     for (const auto& w : b->windows->windows()) CHECK(w.kind == WindowKind::linear);
     const typename K::FT y = side > 0 ? num<K>("0.34") : num<K>("0.08");
     for (const auto& p : U.polylines[0]) {
@@ -196,6 +197,7 @@ void check_distances(const RawMesh& raw, const std::array<InputNumber, 3>& p, co
                      const std::string& delta_text, int side, bool with_cgal) {
   const auto b = bounded<K>(raw, p, d, delta_text, side);
   const auto& U = b->bound;
+  REQUIRE(b->windows);
   REQUIRE(U.status == UpperBoundStatus::found);
   CHECK(U.stats.gaps == 0);
   CHECK(U.polylines.size() == 1);
