@@ -129,7 +129,7 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
       const size_t next = static_cast<size_t>(static_cast<long>(m) + step);
       const size_t at = step > 0 ? next : m;  // the point between segments m and next
       const SurfacePoint<K>& X = S.points[at];
-      if (X.kind != PointKind::edge || source_bends_at(mesh, S, std::span<const std::size_t>(W.joints()), at) || face[m] < 0 || face[next] < 0)
+      if (X.kind != PointKind::edge || source_bends_at(mesh, S, W.joints(), at) || face[m] < 0 || face[next] < 0)
         return std::nullopt;
       const int h = Mesh<K>::face_of(X.halfedge) == face[next] ? X.halfedge : mesh.twin(X.halfedge);
       if (h < 0 || Mesh<K>::face_of(h) != face[next]) return std::nullopt;
@@ -229,7 +229,8 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
         at_stage("windows", [&] { return propagate_from_source(mesh, inner, side, delta, log, ws, inner_joints); });
     stats.windows += ws.windows_created;
     stats.pseudo_sources += ws.pseudo_sources;
-    const UpperBound<K> U = at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log, inner_levels); });
+    const UpperBound<K> U =
+        at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log, inner_levels); });
     TilingStrip strip;
     strip.inner = cur;
     strip.side = side;

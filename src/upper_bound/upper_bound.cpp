@@ -91,7 +91,7 @@ class Tracer {
     const auto& P = S_.points;
     std::vector<int> run(P.size() + 1, 0);
     for (size_t m = 1; m < P.size(); ++m) {
-      run[m] = run[m - 1] + (source_bends_at(mesh_, S_, std::span<const std::size_t>(wp_.joints()), m) ? 1 : 0);
+      run[m] = run[m - 1] + (source_bends_at(mesh_, S_, wp_.joints(), m) ? 1 : 0);
     }
     const auto& keys = wp_.non_flat_keys();
     std::map<std::tuple<int, int, long>, int> ids;

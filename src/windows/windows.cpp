@@ -302,8 +302,7 @@ struct WindowPropagation<K>::Impl {
   // The perpendicular to S at its point j, as a boundary of segment `segment`'s strip: one line
   // for both segments unless S bends there (a non-flat vertex, or a joint of a severed S).
   std::int64_t perpendicular_ray(int j, int segment) {
-    const bool bends = source_bends_at(mesh, *source_curve, std::span<const std::size_t>(out.joints_),
-                                       static_cast<size_t>(j));
+    const bool bends = source_bends_at(mesh, *source_curve, out.joints_, static_cast<size_t>(j));
     return ray_id({2, j, bends ? segment : -1, 0});
   }
   // A ray from vertex x, beside it on side `lr` (0 left of x, 1 right), given where the
