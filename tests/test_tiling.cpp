@@ -1,8 +1,9 @@
-// The tiling (thesis 3.2–3.4; ALGORITHM.md §4, §6) where its answer is known in closed form:
+// The tiling (thesis 3.2–3.4; docs/algorithm.md §4, §6) where its answer is known in closed form:
 // a plane tiled by parallel lines exactly δ apart with usage area / (δ Σ lengths), and a
 // cylinder prism tiled along its axis by generators δ apart.
 #include "mesh_builders.h"
 
+#include "candidates/degeneracy_kinds.h"
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
@@ -440,4 +441,118 @@ TEST_CASE("the exact kernel tiles a hat whose severed sources pass through U's c
   REQUIRE(X.strips.size() == D.strips.size());
   CHECK(X.material_usage == Approx(D.material_usage).epsilon(1e-4));
   for (const TilingStrip& s : X.strips) CHECK(s.max_width <= 0.3 * (1 + 1e-9));
+}
+
+TEST_CASE("a severed chain keeps its joints and level points, and its windows are given them",
+          "[tiling][severing]") {
+  // The 50-face hat at δ 0.3 (as above), under the double kernel: its severed curves are chains
+  // (thesis 3.5) whose joints the next windows turn at and whose level points lie exactly δ
+  // from the line of the kept segment they name, developed across their crossings.
+  using K = DoubleKernel;
+  const auto mesh = make_mesh<K>(generate("hat", 50));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), log);
+  const double delta = 0.3;
+  const Tiling<K> T = tile(mesh, S, delta, log);
+  long chains = 0, level_points = 0, on_strip = 0;
+  for (const auto& c : T.curves) {
+    const SeveredChain<K>& chain = c.curve;
+    if (chain.joints.empty()) {
+      CHECK(chain.level_points.empty());  // a geodesic has no level points
+      continue;
+    }
+    ++chains;
+    INFO("curve " << c.id << " (" << c.origin << ")");
+    CHECK(std::is_sorted(chain.joints.begin(), chain.joints.end()));
+    CHECK(chain.joints.front() > 0);
+    CHECK(chain.joints.back() + 1 < chain.points.size());
+    WindowStats ws;
+    const auto W = propagate_from_source(mesh, chain, c.side, delta, log, ws, chain.joints);
+    CHECK(W.joints() == chain.joints);
+    for (const LevelPoint& lp : chain.level_points) {
+      ++level_points;
+      REQUIRE(lp.segment + 1 < chain.points.size());
+      REQUIRE(lp.index < chain.points.size());
+      const Vec3<K>& x = chain.points[lp.index].xyz;
+      // The chain's own strip of that segment, where it reaches the face the crossings lead to
+      // (other strips may cover that face first), is at distance δ there.
+      const int face = lp.crossings.empty() ? lp.face : Mesh<K>::face_of(lp.crossings.back());
+      for (const int id : W.windows_in_face(face)) {
+        const Window<K>& w = W.windows()[static_cast<size_t>(id)];
+        const Window<K>* root = &w;
+        if (w.kind != WindowKind::linear) continue;
+        while (root->parent >= 0) root = &W.windows()[static_cast<size_t>(root->parent)];
+        if (root->origin != WindowOrigin::source_segment || root->segment != static_cast<int>(lp.segment) ||
+            root->face != lp.face)
+          continue;
+        ++on_strip;
+        CHECK(W.window_distance(w, x) == Approx(delta).margin(1e-9));
+      }
+    }
+  }
+  CHECK(chains >= 4);
+  CHECK(level_points > 0);
+  CHECK(on_strip > 0);
+}
+
+TEST_CASE("a checkpoint names every stage's degeneracy kinds by their codes and reads them back",
+          "[tiling][checkpoint][degeneracy]") {
+  // Each stage declares its own kinds (walk.h, windows.h, upper_bound.h,
+  // candidates/degeneracy_kinds.h); the codes are the checkpoint's, so they are distinct, and
+  // the names are what the tiling file writes.
+  const std::vector<DegeneracyKindValue> kinds{
+      DegeneracyKind::user_point_on_vertex,         DegeneracyKind::user_point_on_edge,
+      DegeneracyKind::walk_through_vertex,          DegeneracyKind::walk_along_edge,
+      DegeneracyKind::window_edge_through_vertex,   DegeneracyKind::zero_width_window,
+      DegeneracyKind::upper_bound_corner_on_vertex, DegeneracyKind::upper_bound_corner_on_edge,
+      DegeneracyKind::candidate_tangent,            DegeneracyKind::equal_area_tie};
+  std::set<int> codes;
+  for (const auto& k : kinds) codes.insert(k.code);
+  CHECK(codes.size() == kinds.size());
+  CHECK(to_string(DegeneracyKind::walk_along_edge) == "walk_along_edge");
+  CHECK(to_string(DegeneracyKind::equal_area_tie) == "equal_area_tie");
+  CHECK_FALSE(DegeneracyKind::candidate_tangent == DegeneracyKind::equal_area_tie);
+
+  // A finished side with no curve (R reached the boundary at once) and one event of each kind.
+  TilingSide<DoubleKernel> side;
+  side.side = 1;
+  side.finished = true;
+  side.strips.push_back(TilingStrip{0, -1, 1, 0.5, 1.0, 5.0, 0, {}});
+  for (size_t i = 0; i < kinds.size(); ++i)
+    side.log.record({kinds[i], {static_cast<int>(i)}, {static_cast<int>(2 * i)}, "decided " + std::to_string(i)});
+  const auto folder = std::filesystem::temp_directory_path() / "straightstrip_checkpoint_kinds";
+  std::filesystem::create_directories(folder);
+  const std::string path = (folder / "side.ckpt").string();
+  write_checkpoint(path, "fp", side);
+  const auto back = read_checkpoint<DoubleKernel>(path, "fp");
+  REQUIRE(back);
+  REQUIRE(back->log.size() == kinds.size());
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    const DegeneracyEvent& e = back->log.events()[i];
+    CHECK(e.kind == kinds[i]);
+    CHECK(e.kind.name == kinds[i].name);
+    CHECK(e.vertices == std::vector<int>{static_cast<int>(i)});
+    CHECK(e.decision == "decided " + std::to_string(i));
+  }
+  // A code no stage declares (4, retired) is refused.
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(path);
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+  }
+  const auto e = std::find_if(lines.begin(), lines.end(), [](const std::string& l) { return l.rfind("e 0 ", 0) == 0; });
+  REQUIRE(e != lines.end());
+  e->replace(0, 4, "e 4 ");
+  {
+    std::ofstream out(path);
+    for (const auto& l : lines) out << l << "\n";
+  }
+  std::string refusal = "accepted";
+  try {
+    read_checkpoint<DoubleKernel>(path, "fp");
+  } catch (const CheckpointError& x) {
+    refusal = x.what();
+  }
+  CHECK_THAT(refusal, Catch::Contains("unknown degeneracy kind"));
+  std::filesystem::remove_all(folder);
 }
