@@ -1,35 +1,36 @@
-// Candidate neighbours N of a source S (thesis 3.2–3.3, Fig. 3.4; ALGORITHM.md §4): geodesics
-// from boundary to boundary that touch the upper bound U and cross neither S nor U.
+// Candidate neighbours N of a source S (thesis 3.2–3.3, Fig. 3.4; docs/algorithm.md §4):
+// geodesics from boundary to boundary that touch the upper bound U and cross neither S nor U.
 //
-// What is here: candidates through *apexes*, the points a neighbour can pass through or end
+// Candidates pass through *apexes* (apexes.h), the points a neighbour can pass through or end
 // at: U's convex corners (both halves of the butterfly, Fig. 3.4), U's ends on the boundary
 // (where surfaces spreading geodesics apart leave the best neighbour touching U only there)
 // and S's ends (on a hemisphere neighbours share S's poles, Fig. 2.2). At each apex its cone
-// is sampled, then zoomed in on the best direction; its point-source windows (windows.h,
-// restricted to the faces near R, bending at most `max_bends` times at vertices within their
-// exit cones) give the bitangents, the curves through another apex. Along straight runs of
-// U a candidate runs along U (on a plane N is U itself).
-// Each is validated exactly: no segment of N crosses a segment of S, of U (completion
-// included) or of N itself, where "crosses" is a proper crossing inside a common face
-// decided by exact orientations (touching is allowed: N must touch U), every point of N
-// but the touching one lies in R (some window of S, or of S's end caps, holds it within δ),
-// and N's ends lie on the boundary between S's ends and U's ends. The enclosed area between
-// S and N: for an apex's sampled directions, carried within its butterfly's windows (thesis
-// 3.3, Fig. 3.5: two curves in one window differ by the triangle between their ends and the
+// is sampled, then zoomed in on the best direction (sampling.h); its point-source windows
+// (butterfly.h: restricted to the faces near R, bending at most `max_bends` times at vertices
+// within their exit cones) give the bitangents, the curves through another apex. Along
+// straight runs of U a candidate runs along U (on a plane N is U itself).
+// Each is validated exactly (validity.h; docs/algorithm.md §11): no segment of N crosses a
+// segment of S, of U (completion included) or of N itself, where "crosses" is a proper
+// crossing inside a common face decided by exact orientations (crossings.h; touching is
+// allowed: N must touch U), every point of N but the touching one lies in R (region.h: some
+// window of S, or of S's end caps, holds it within δ), and N's ends lie on the boundary
+// between S's ends and U's ends. The enclosed area between S and N (area.h; docs/algorithm.md
+// §12): for an apex's sampled directions, carried within its butterfly's windows (thesis 3.3,
+// Fig. 3.5: two curves in one window differ by the triangle between their ends and the
 // unfolded apex), and otherwise measured face by face (`area_between`, the slow reference:
 // faces between the curves are summed whole, the faces the curves cut are clipped by the
 // curves' segments, in double). The valid candidate of largest area wins; ties go to the
 // earlier candidate in the search order (apexes: corners in U's order, then U's ends, then
 // S's ends; for each, bitangents, then its samples; straight runs of U last).
 //
-// Severing (thesis 3.5), when asked for: a candidate crossing S is cut at its first crossing
-// with S on each side of where it touches U; the piece kept must still touch U, lie in R,
-// cross neither U nor itself, and end on S or on the boundary beyond U's end on that side.
-// Its area (between it and the part of S it cuts off) is summed face by face.
+// Severing (thesis 3.5; severing.h), when asked for: a candidate crossing S is cut at its
+// first crossing with S on each side of where it touches U; the piece kept must still touch
+// U, lie in R, cross neither U nor itself, and end on S or on the boundary beyond U's end on
+// that side. Its area (between it and the part of S it cuts off) is summed face by face.
 //
-// Open (issue 5): areas carried for the bitangents too and across adjacent windows and
-// butterflies (each window's first candidate is still summed), and the butterfly's
-// quasi-geodesics through any number of vertices.
+// Open: areas carried for the bitangents too and across adjacent windows and butterflies
+// (each window's first candidate is still summed), and the butterfly's quasi-geodesics
+// through any number of vertices.
 #pragma once
 
 #include "kernel/degeneracy.h"
@@ -57,7 +58,7 @@ struct CandidateOptions {
   int refinement_steps = 12;
   // Also sum every carried area face by face and record the difference (tests).
   bool verify_carried_areas = false;
-  // Severing (thesis 3.5; ALGORITHM.md §5): also admit geodesic segments with one or both
+  // Severing (thesis 3.5; docs/algorithm.md §5): also admit geodesic segments with one or both
   // ends on S. A candidate that crosses S is cut where it first crosses S on each side of its
   // touching point; the tiling asks for these only when a search without them found nothing.
   bool sever = false;
@@ -107,8 +108,8 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
 
 // The butterflies of one search (one per apex, in the search's apex order; nullopt where the
 // propagation was refused), kept for a second search on the same S, W and U: the severed
-// search (tiling.h) asks for the same butterflies. Propagating them again was 14 % of the
-// 288-face hat's time under the exact kernel (251 s against 216 s).
+// search (tiling.h) asks for the same butterflies, whose propagation is a large part of a
+// search under the exact kernel.
 template <Kernel K>
 struct ButterflyCache {
   bool filled = false;

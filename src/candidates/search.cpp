@@ -1,0 +1,210 @@
+// One candidate search's state and the path of every candidate through it (thesis 3.2–3.3):
+// traced both ways from a point, validated (validity.h), measured (area.h) and kept when it
+// encloses the most area so far.
+#include "candidates/search.h"
+
+#include "candidates/crossings.h"
+#include "candidates/validity.h"
+#include "mesh/incidence.h"
+#include "walk/walk.h"
+
+#include <algorithm>
+#include <numbers>
+#include <utility>
+
+namespace straightstrip::search {
+namespace {
+
+// R's area on one side (δ·length(S) plus two end caps of πδ²/2 on a developable surface) is
+// exceeded by this factor only by a face-by-face sum that escaped the region between the
+// curves (see SearchContext::region_area_bound); 1 + O(κδ) on curved meshes stays below it.
+constexpr double kAreaBoundFactor = 2;
+
+// Two curves through the same vertices, edges and faces in the same order, tying in area,
+// are one curve found twice (a bitangent reached from either of its apexes), not a tie.
+template <Kernel K>
+bool same_elements(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>& b) {
+  auto same_element = [&mesh](const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
+    if (p.kind != q.kind) return false;
+    switch (p.kind) {
+      case PointKind::vertex: return p.vertex == q.vertex;
+      case PointKind::edge: return mesh.edge_key(p.halfedge) == mesh.edge_key(q.halfedge);
+      default: return p.face == q.face;
+    }
+  };
+  if (a.points.size() != b.points.size()) return false;
+  for (size_t i = 0; i < a.points.size(); ++i)
+    if (!same_element(a.points[i], b.points[i])) return false;
+  return true;
+}
+
+// Keeps c when it beats the best by more than kAreaTie; counts a tie otherwise.
+template <Kernel K>
+void keep_if_best(SearchContext<K>& ctx, Candidate<K>&& c) {
+  auto& best = ctx.best;
+  if (!best || c.area > best->area * (1 + kAreaTie)) {
+    best = std::move(c);
+    ctx.tie = {};
+  } else if (c.area >= best->area * (1 - kAreaTie) && !same_elements(ctx.mesh, c.curve, best->curve)) {
+    if (ctx.tie.count++ == 0) ctx.tie.first_origin = c.origin;
+  }
+}
+
+// Puts the pass-through target into the curve: on the segment in its face whose ends lie on
+// either side of it along the segment (the curve's line holds it by construction). Returns
+// its index, or nullopt when no one segment does (it is then left out).
+template <Kernel K>
+std::optional<size_t> pass_through(const Mesh<K>& mesh, Polyline<K>& curve, const EndTarget<K>& T) {
+  std::optional<size_t> at;
+  for (size_t i = 0; i + 1 < curve.points.size(); ++i) {
+    const auto faces = common_faces(mesh, curve.points[i], curve.points[i + 1]);
+    if (std::find(faces.begin(), faces.end(), T.point.face) == faces.end()) continue;
+    const Vec3<K> a = T.point.xyz - curve.points[i].xyz, b = curve.points[i + 1].xyz - T.point.xyz;
+    if (K::sign(dot<K>(a, b), a.approx_norm() * b.approx_norm()) != Sign::positive) continue;
+    if (at) return std::nullopt;
+    at = i + 1;
+  }
+  if (at) curve.points.insert(curve.points.begin() + static_cast<long>(*at), T.point);
+  return at;
+}
+
+// The two walks from `at` joined into one candidate (behind reversed, then ahead), its
+// target put in or snapped to, and offered.
+template <Kernel K>
+double join_and_offer(SearchContext<K>& ctx, Polyline<K> ahead, Polyline<K> behind, const std::string& origin,
+                      int skip_component, int skip_index, const EndTarget<K>* target, bool target_ahead) {
+  Candidate<K> c;
+  c.origin = origin;
+  SharedEnd end;
+  const bool snapped = target && !target->through && snap_to(target_ahead ? ahead : behind, *target);
+  for (auto it = behind.points.rbegin(); it != behind.points.rend(); ++it) c.curve.points.push_back(*it);
+  for (size_t i = 1; i < ahead.points.size(); ++i) c.curve.points.push_back(ahead.points[i]);
+  if (snapped) end = {target_ahead ? c.curve.points.size() - 1 : 0, target->component, target->u_index, target->s_index};
+  size_t touch = behind.points.size() - 1;  // index of `at` in the candidate
+  if (target && target->through) share_through(ctx.mesh, c.curve, *target, touch, end);
+  return offer(ctx, std::move(c), touch, skip_component, skip_index, end);
+}
+
+template <Kernel K>
+double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
+                     const std::string& origin0, int skip_component, int skip_index, int ways, int variant,
+                     const EndTarget<K>* target, bool target_ahead) {
+  ++ctx.stats.traced;
+  const std::string origin = variant == 0 ? origin0 : origin0 + ", bending towards S at vertices";
+  WalkOptions ahead_rule, behind_rule;
+  if (variant == 1) {
+    ahead_rule.at_vertices = VertexRule::rightmost;
+    behind_rule.at_vertices = VertexRule::leftmost;
+  }
+  Polyline<K> ahead, behind;
+  ahead.points.push_back(at);
+  behind.points.push_back(at);
+  try {
+    if (ways >= 0) ahead = walk_to_boundary(ctx.mesh, at, face, d, ctx.log, ahead_rule);
+    if (ways <= 0) behind = walk_to_boundary(ctx.mesh, at, face, Vec3<K>(-d), ctx.log, behind_rule);
+  } catch (const WalkError&) {  // crosses itself, or leaves the mesh at once from U's end
+    tally(ctx.stats, RefusalAt{Refusal::not_traceable});
+    return -1.0;
+  } catch (const UndecidableSign&) {
+    tally(ctx.stats, RefusalAt{Refusal::not_traceable});
+    return -1.0;
+  }
+  try {
+    return join_and_offer(ctx, std::move(ahead), std::move(behind), origin, skip_component, skip_index, target,
+                          target_ahead);
+  } catch (const UndecidableSign&) {
+    // An exact tie the kernel cannot afford to prove: the candidate is not taken.
+    ctx.log.record({DegeneracyKind::candidate_tangent, {}, {face},
+                    "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
+    tally(ctx.stats, RefusalAt{Refusal::not_traceable});
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+template <Kernel K>
+SearchContext<K>::SearchContext(const Mesh<K>& mesh_, const Polyline<K>& S_, const WindowPropagation<K>& W_,
+                                const typename K::FT& delta_, const UpperBound<K>& U_, int side_,
+                                const CandidateOptions& options_, DegeneracyLog& log_, CandidateStats& stats_)
+    : mesh(mesh_), S(S_), W(W_), delta(delta_), U(U_), side(side_), options(options_), log(log_), stats(stats_),
+      region(frame_region(mesh_, S_, W_, delta_, U_, side_)) {
+  for (const auto& comp : U.polylines) {
+    Polyline<K> p;
+    for (const auto& q : comp) p.points.push_back(q.point);
+    components_by_face.push_back(segments_by_face(mesh, p));
+    components.push_back(std::move(p));
+  }
+  s_by_face = segments_by_face(mesh, S);
+  s_passages = source_passages(mesh, S);
+  region_area_bound = kAreaBoundFactor * (K::to_double(delta) * S.length() +
+                                          std::numbers::pi * K::to_double(delta) * K::to_double(delta));
+}
+
+template <Kernel K>
+double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_component, int skip_index, SharedEnd end) {
+  if (const Verdict r = validate(ctx, c, touch, skip_component, skip_index, end)) {
+    tally(ctx.stats, *r);
+    return -1.0;
+  }
+  ++ctx.stats.valid;
+  if (c.on_source[0] >= 0 || c.on_source[1] >= 0) {
+    // Between the severed piece and the part of S it cuts off.
+    ++ctx.stats.areas_summed;
+    c.area = area_between(ctx.mesh, cut_off_source(ctx.S, c, ctx.side), c.curve, ctx.side);
+  } else {
+    c.area = measure_area(ctx.mesh, ctx.S, ctx.side, ctx.area_carry, c, touch, ctx.options.verify_carried_areas,
+                          ctx.stats);
+  }
+  if (const Verdict r = area_escapes(ctx, c.area)) {
+    --ctx.stats.valid;
+    tally(ctx.stats, *r);
+    return -1.0;
+  }
+  const double area = c.area;
+  keep_if_best(ctx, std::move(c));
+  return area;
+}
+
+template <Kernel K>
+void share_through(const Mesh<K>& mesh, Polyline<K>& curve, const EndTarget<K>& T, size_t& touch, SharedEnd& end) {
+  if (const auto via = pass_through(mesh, curve, T)) {
+    if (*via <= touch) ++touch;
+    end = {*via, T.component, T.u_index, -1};
+  }
+}
+
+template <Kernel K>
+bool snap_to(Polyline<K>& walked, const EndTarget<K>& T) {
+  SurfacePoint<K>& last = walked.points.back();
+  if (walked.points.size() < 2 || last.kind != PointKind::edge || T.point.kind != PointKind::edge ||
+      last.halfedge != T.point.halfedge)
+    return false;
+  const int face = last.face;
+  last = T.point;
+  last.face = face;
+  return true;
+}
+
+template <Kernel K>
+double consider(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d, const std::string& origin,
+                int skip_component, int skip_index, int ways, const EndTarget<K>* target, bool target_ahead) {
+  double area = -1;
+  for (int variant = 0; variant < 2; ++variant)
+    area = std::max(area, consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, variant, target,
+                                        target_ahead));
+  return area;
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_SEARCH(K)                                                                           \
+  template struct SearchContext<K>;                                                                                  \
+  template double offer<K>(SearchContext<K>&, Candidate<K>, size_t, int, int, SharedEnd);                            \
+  template void share_through<K>(const Mesh<K>&, Polyline<K>&, const EndTarget<K>&, size_t&, SharedEnd&);            \
+  template bool snap_to<K>(Polyline<K>&, const EndTarget<K>&);                                                       \
+  template double consider<K>(SearchContext<K>&, const SurfacePoint<K>&, int, const Vec3<K>&, const std::string&,    \
+                              int, int, int, const EndTarget<K>*, bool);
+STRAIGHTSTRIP_INSTANTIATE_SEARCH(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_SEARCH(ExactKernel)
+#undef STRAIGHTSTRIP_INSTANTIATE_SEARCH
+
+}  // namespace straightstrip::search

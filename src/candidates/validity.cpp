@@ -1,0 +1,216 @@
+// Validity of a candidate neighbour (thesis 3.2, Fig. 3.4; thesis 3.5 for severing): one
+// function per rule, each saying why and where it refuses, and the driver applying them in
+// the search's order.
+#include "candidates/validity.h"
+
+#include "candidates/crossings.h"
+
+#include <utility>
+
+namespace straightstrip::search {
+namespace {
+
+// Double kernel only: consecutive points of a candidate closer than this (relative to the
+// mesh's diagonal) mean a curve grazing a vertex. It is ten times DoubleKernel::kRelativeZero,
+// the resolution of the walk's side tests, and below the checker's "one location" η (1e-9 of
+// the diagonal) times ten, so a curve the checker would call repeated is refused here first.
+constexpr double kGrazingDistance = 1e-8;
+
+}  // namespace
+
+template <Kernel K>
+Verdict grazes_vertex(const SearchContext<K>& ctx, const Polyline<K>& curve) {
+  // A curve grazing a vertex closer than the double kernel's tolerance has edge points that
+  // round to one location (the checker reports them as repeated points): such a curve is a
+  // vertex passage the double kernel cannot decide, and is not taken. (The exact kernel puts
+  // such a curve through the vertex or decides which side it passes.)
+  if constexpr (!K::is_exact) {
+    const double apart = kGrazingDistance * ctx.mesh.diagonal();
+    for (size_t i = 0; i + 1 < curve.points.size(); ++i)
+      if ((curve.points[i + 1].xyz - curve.points[i].xyz).approx_norm() <= apart)
+        return RefusalAt{Refusal::grazing, static_cast<long>(i)};
+  }
+  return std::nullopt;
+}
+
+// Each end on the boundary lies on the arc between S's ends that holds U's ends, between S's
+// end and U's end on its side (U's end included): the boundary between an end of U and a
+// neighbour's end past it lies beyond U, farther than δ from S, so it must not fall inside
+// the strip (a curve from U's end to a nearby boundary point would cut a corner off instead
+// of bounding a strip). An unsevered
+// neighbour's ends also come in U's order; a severed one's end on S (`on_source`) is not
+// placed. Positions are in double under both kernels (docs/exactness.md): kLoopRounding
+// decides where an end and U's end are one point.
+template <Kernel K>
+Verdict spans_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source) {
+  const Region<K>& R = ctx.region;
+  if (!R.s0 || !R.s1) return std::nullopt;  // not decidable here: the checker decides
+  // U's ends off the boundary: U closes on itself (round a pocket that a severed chain nearly
+  // encloses), so only a piece with both ends on S can bound the next strip.
+  if (!R.frame) {
+    if (on_source[0] >= 0 && on_source[1] >= 0) return std::nullopt;
+    return RefusalAt{Refusal::bound_closed};
+  }
+  const SpanFrame& F = *R.frame;
+  const long last = static_cast<long>(curve.points.size()) - 1;
+  std::array<double, 2> at{0, 0};
+  for (int e = 0; e < 2; ++e) {
+    if (on_source[static_cast<size_t>(e)] >= 0) continue;
+    const auto n = loop_position(ctx.mesh, R, e == 0 ? curve.points.front() : curve.points.back());
+    if (!n) return RefusalAt{Refusal::end_off_boundary, e == 0 ? 0 : last};
+    at[static_cast<size_t>(e)] = forward_along_loop(R.loop_length, F.from, *n);
+    if (at[static_cast<size_t>(e)] > F.span) return RefusalAt{Refusal::beyond_source_ends, e == 0 ? 0 : last};
+  }
+  if (on_source[0] < 0 && on_source[1] < 0 && (at[0] < at[1]) != F.u_order)
+    return RefusalAt{Refusal::against_bound_order};
+  for (int e = 0; e < 2; ++e) {
+    if (on_source[static_cast<size_t>(e)] >= 0) continue;
+    const double u = e == 0 ? F.u0 : F.u1;
+    const bool towards_from = (e == 0) == F.u_order;  // S's end on this side is towards `from`
+    if (towards_from ? at[static_cast<size_t>(e)] > u + kLoopRounding : at[static_cast<size_t>(e)] < u - kLoopRounding)
+      return RefusalAt{Refusal::past_bound_end, e == 0 ? 0 : last};
+  }
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict lies_in_region(const SearchContext<K>& ctx, const Candidate<K>& c, size_t touch, size_t shared) {
+  const size_t last = c.curve.points.size() - 1;
+  for (size_t i = 0; i < c.curve.points.size(); ++i) {
+    if (i == touch || i == shared || (i == 0 && c.on_source[0] >= 0) || (i == last && c.on_source[1] >= 0)) continue;
+    // How near the miss came, for the failure message, is read at the point found outside R
+    // only (measuring every point of every such candidate would be exact window tests for a
+    // diagnostic).
+    double beyond = 0;
+    if (!in_region(ctx.mesh, ctx.region, c.curve.points[i], &beyond))
+      return RefusalAt{Refusal::outside_region, static_cast<long>(i), -1, beyond};
+  }
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict crosses_source(const SearchContext<K>& ctx, const Polyline<K>& curve,
+                       const std::vector<std::array<long, 2>>& on_s) {
+  if (const auto x = first_crossing(ctx.mesh, curve, ctx.S, ctx.s_by_face, false, on_s))
+    return RefusalAt{Refusal::crosses_source, x->segment, x->face};
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict crosses_itself(const SearchContext<K>& ctx, const Polyline<K>& curve) {
+  if (const auto x = first_crossing(ctx.mesh, curve, curve, segments_by_face(ctx.mesh, curve), true, {}))
+    return RefusalAt{Refusal::crosses_itself, x->segment, x->face};
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict crosses_bound(const SearchContext<K>& ctx, const Polyline<K>& curve, size_t touch, int skip_component,
+                      int skip_index, const SharedEnd& end) {
+  for (size_t k = 0; k < ctx.components.size(); ++k) {
+    std::vector<std::array<long, 2>> shared;
+    if (static_cast<int>(k) == skip_component) shared.push_back({static_cast<long>(touch), skip_index});
+    if (static_cast<int>(k) == end.component) shared.push_back({static_cast<long>(end.index), end.u_index});
+    if (const auto x = first_crossing(ctx.mesh, curve, ctx.components[k], ctx.components_by_face[k], false, shared))
+      return RefusalAt{Refusal::crosses_bound, x->segment, x->face};
+  }
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict area_escapes(const SearchContext<K>& ctx, double area) {
+  if (!(area <= ctx.region_area_bound)) return RefusalAt{Refusal::area_escaped};
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict sever_at_source(SearchContext<K>& ctx, Candidate<K>& c, size_t& touch, SharedEnd& end,
+                        std::vector<std::array<long, 2>>& on_s) {
+  if (touch >= c.curve.points.size()) return RefusalAt{Refusal::no_touching_point};
+  const auto ahead = first_source_crossing(ctx.mesh, c.curve, touch, +1, ctx.S, ctx.s_by_face, ctx.s_passages, ctx.side);
+  const auto behind = first_source_crossing(ctx.mesh, c.curve, touch, -1, ctx.S, ctx.s_by_face, ctx.s_passages, ctx.side);
+  // Not severed: the search without severing saw it.
+  if (!ahead && !behind) return RefusalAt{Refusal::not_severed};
+  ++ctx.stats.cut_at_source;
+  const size_t lo = behind ? behind->segment + 1 : 0;
+  const size_t hi = ahead ? ahead->segment : c.curve.points.size() - 1;  // kept: lo..hi
+  Polyline<K> kept;
+  if (behind) kept.points.push_back(behind->point);
+  for (size_t i = lo; i <= hi; ++i) kept.points.push_back(c.curve.points[i]);
+  if (ahead) kept.points.push_back(ahead->point);
+  const size_t shift = behind ? 1 : 0;
+  touch = touch - lo + shift;
+  on_s.clear();
+  if (end.index != kNoPoint) {
+    if (end.index < lo || end.index > hi) {
+      end = SharedEnd{};
+    } else {
+      end.index = end.index - lo + shift;
+      if (end.s_index >= 0) on_s.push_back({static_cast<long>(end.index), end.s_index});
+    }
+  }
+  if (behind) {
+    c.on_source[0] = behind->s_segment;
+    on_s.push_back({0, behind->s_point});
+  }
+  if (ahead) {
+    c.on_source[1] = ahead->s_segment;
+    on_s.push_back({static_cast<long>(kept.points.size()) - 1, ahead->s_point});
+  }
+  c.curve = std::move(kept);
+  return std::nullopt;
+}
+
+template <Kernel K>
+Verdict validate(SearchContext<K>& ctx, Candidate<K>& c, size_t& touch, int skip_component, int skip_index,
+                 SharedEnd& end) {
+  if (auto r = grazes_vertex(ctx, c.curve)) return r;
+  std::vector<std::array<long, 2>> on_s;  // (index in the candidate, a point of S's segment there)
+  if (end.s_index >= 0) on_s.push_back({static_cast<long>(end.index), end.s_index});
+  if (ctx.options.sever)
+    if (auto r = sever_at_source(ctx, c, touch, end, on_s)) return r;
+  if (auto r = spans_side(ctx, c.curve, c.on_source)) return r;
+  if (auto r = lies_in_region(ctx, c, touch, end.index)) return r;
+  if (auto r = crosses_source(ctx, c.curve, on_s)) return r;
+  if (auto r = crosses_itself(ctx, c.curve)) return r;
+  return crosses_bound(ctx, c.curve, touch, skip_component, skip_index, end);
+}
+
+void tally(CandidateStats& stats, const RefusalAt& r) {
+  switch (r.why) {
+    case Refusal::grazing:
+    case Refusal::not_traceable: ++stats.rejected_walk; break;
+    case Refusal::no_touching_point:
+    case Refusal::not_severed: break;  // severing's search sees only the curves that cross S
+    case Refusal::bound_closed:
+    case Refusal::end_off_boundary:
+    case Refusal::beyond_source_ends:
+    case Refusal::against_bound_order:
+    case Refusal::past_bound_end: ++stats.not_spanning; break;
+    case Refusal::outside_region:
+      ++stats.outside_region;
+      if (stats.least_excess < 0 || r.excess < stats.least_excess) stats.least_excess = r.excess;
+      break;
+    case Refusal::crosses_source: ++stats.crossing_source; break;
+    case Refusal::crosses_itself: ++stats.crossing_self; break;
+    case Refusal::crosses_bound: ++stats.crossing_bound; break;
+    case Refusal::area_escaped: ++stats.area_escaped; break;
+  }
+}
+
+#define STRAIGHTSTRIP_INSTANTIATE_VALIDITY(K)                                                                        \
+  template Verdict grazes_vertex<K>(const SearchContext<K>&, const Polyline<K>&);                                    \
+  template Verdict spans_side<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&);           \
+  template Verdict lies_in_region<K>(const SearchContext<K>&, const Candidate<K>&, size_t, size_t);                  \
+  template Verdict crosses_source<K>(const SearchContext<K>&, const Polyline<K>&,                                    \
+                                     const std::vector<std::array<long, 2>>&);                                       \
+  template Verdict crosses_itself<K>(const SearchContext<K>&, const Polyline<K>&);                                   \
+  template Verdict crosses_bound<K>(const SearchContext<K>&, const Polyline<K>&, size_t, int, int, const SharedEnd&); \
+  template Verdict area_escapes<K>(const SearchContext<K>&, double);                                                 \
+  template Verdict sever_at_source<K>(SearchContext<K>&, Candidate<K>&, size_t&, SharedEnd&,                         \
+                                      std::vector<std::array<long, 2>>&);                                            \
+  template Verdict validate<K>(SearchContext<K>&, Candidate<K>&, size_t&, int, int, SharedEnd&);
+STRAIGHTSTRIP_INSTANTIATE_VALIDITY(DoubleKernel)
+STRAIGHTSTRIP_INSTANTIATE_VALIDITY(ExactKernel)
+#undef STRAIGHTSTRIP_INSTANTIATE_VALIDITY
+
+}  // namespace straightstrip::search
