@@ -1,6 +1,6 @@
-// Candidate neighbours (thesis 3.2–3.3; ALGORITHM.md §4): the reference area between two
+// Candidate neighbours (thesis 3.2–3.3; docs/algorithm.md §4): the reference area between two
 // curves against closed forms on flat meshes, and the butterfly search against a brute-force
-// sweep of directions (ORACLES.md "Brute force": the search must never lose to it).
+// sweep of directions (docs/algorithm.md §14, brute force: the search must never lose to it).
 #include "mesh_builders.h"
 
 #include "candidates/candidates.h"
@@ -92,7 +92,7 @@ TEST_CASE("the butterfly search never loses to a brute-force sweep of directions
     for (int side : {+1, -1}) {
       INFO(sc.shape << " side " << side);
       const auto b = bound_side(mesh, S.curve, side, sc.delta, log);
-      if (!b) continue;
+      REQUIRE(b);
       const auto& W = b->W;
       const auto& U = b->U;
       CandidateStats search_stats, sweep_stats;
@@ -108,12 +108,11 @@ TEST_CASE("the butterfly search never loses to a brute-force sweep of directions
       const auto swept = best_candidate(mesh, S.curve, W, sc.delta, U, side, log, sweep_stats, sweep);
       REQUIRE(chosen);
       CHECK(chosen->area > 0);
-      if (swept) {
-        // Both areas come from the same face-by-face sum; 1e-9 of the area is its rounding.
-        CHECK(swept->area <= chosen->area * (1 + 1e-9));
-        UNSCOPED_INFO(sc.shape << " side " << side << ": search " << chosen->area << " (" << chosen->origin
-                               << "), sweep " << swept->area << " (" << swept->origin << ")");
-      }
+      REQUIRE(swept);
+      // Both areas come from the same face-by-face sum; 1e-9 of the area is its rounding.
+      CHECK(swept->area <= chosen->area * (1 + 1e-9));
+      UNSCOPED_INFO(sc.shape << " side " << side << ": search " << chosen->area << " (" << chosen->origin
+                             << "), sweep " << swept->area << " (" << swept->origin << ")");
       CHECK(sweep_stats.traced > 1000);
     }
   }
@@ -164,7 +163,8 @@ TEST_CASE("with severing too, the butterfly search never loses to a brute-force 
   REQUIRE(chosen);
   CHECK((chosen->on_source[0] >= 0 || chosen->on_source[1] >= 0));
   CHECK(sweep_stats.cut_at_source > 100);
-  if (swept) CHECK(swept->area <= chosen->area * (1 + 1e-9));  // the face-by-face sum's rounding
+  REQUIRE(swept);
+  CHECK(swept->area <= chosen->area * (1 + 1e-9));  // the face-by-face sum's rounding
 }
 
 TEST_CASE("areas carried within butterfly windows equal the face-by-face reference", "[candidates]") {
@@ -180,8 +180,19 @@ TEST_CASE("areas carried within butterfly windows equal the face-by-face referen
     const auto S = trace_source_geodesic(mesh, triple(std::string(sc.shape) == "hat" ? "0.3" : "1.7", "0.23", "0.9"),
                                          triple("1", "0.05", "0"), log);
     for (int side : {+1, -1}) {
+      INFO(sc.shape << " side " << side);
       const auto b = bound_side(mesh, S.curve, side, sc.delta, log);
-      if (!b) continue;
+      // On the hull this S runs along the hull's side less than 0.01 below its deck edge (a
+      // boundary): on side −1, towards the deck, R reaches the boundary everywhere (the last
+      // strip), so there is no U and nothing to search. Every other side has its U.
+      if (std::string(sc.shape) == "hull" && side == -1) {
+        WindowStats ws;
+        const auto W = propagate_from_source(mesh, S.curve, side, sc.delta, log, ws);
+        CHECK(trace_upper_bound(mesh, W, S.curve, side, sc.delta, log).status ==
+              UpperBoundStatus::reaches_boundary_everywhere);
+        continue;
+      }
+      REQUIRE(b);
       CandidateOptions options;
       options.verify_carried_areas = true;
       CandidateStats stats;

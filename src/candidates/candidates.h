@@ -25,8 +25,8 @@
 //
 // Severing (thesis 3.5; severing.h), when asked for: a candidate crossing S is cut at its
 // first crossing with S on each side of where it touches U; the piece kept must still touch
-// U, lie in R, cross neither U nor itself, and end on S or on the boundary beyond U's end on
-// that side. Its area (between it and the part of S it cuts off) is summed face by face.
+// U, lie in R, cross neither U nor itself, and end on S or on the boundary between S's end
+// and U's end on that side. Its area (between it and the part of S it cuts off) is summed face by face.
 //
 // Open: areas carried for the bitangents too and across adjacent windows and butterflies
 // (each window's first candidate is still summed), and the butterfly's quasi-geodesics

@@ -45,7 +45,7 @@ template <Kernel K>
 void sample_apex(SearchContext<K>& ctx, const Apex<K>& A, AreaCarry<K>& carry) {
   ctx.area_carry = &carry;
   const int n = std::max(0, ctx.options.directions_per_corner);
-  std::vector<double> area(static_cast<size_t>(n) + 2, -1);
+  std::vector<double> area(static_cast<size_t>(n) + 2, kRefusedArea);
   for (int j = 0; j <= n + 1; ++j)
     area[static_cast<size_t>(j)] = at_fraction(ctx, A, static_cast<double>(j) / (n + 1), "direction " + std::to_string(j));
   // The best sample, by the tie rule of `best` (the earlier of equal areas).

@@ -104,10 +104,10 @@ double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face,
     if (ways <= 0) behind = walk_to_boundary(ctx.mesh, at, face, Vec3<K>(-d), ctx.log, behind_rule);
   } catch (const WalkError&) {  // crosses itself, or leaves the mesh at once from U's end
     tally(ctx.stats, RefusalAt{Refusal::not_traceable});
-    return -1.0;
+    return kRefusedArea;
   } catch (const UndecidableSign&) {
     tally(ctx.stats, RefusalAt{Refusal::not_traceable});
-    return -1.0;
+    return kRefusedArea;
   }
   try {
     return join_and_offer(ctx, std::move(ahead), std::move(behind), origin, skip_component, skip_index, target,
@@ -118,7 +118,7 @@ double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face,
                     "a candidate touches S or U exactly where the exact kernel cannot prove it: not taken"});
     tally(ctx.stats, RefusalAt{Refusal::not_traceable});
   }
-  return -1.0;
+  return kRefusedArea;
 }
 
 }  // namespace
@@ -145,7 +145,7 @@ template <Kernel K>
 double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_component, int skip_index, SharedEnd end) {
   if (const Verdict r = validate(ctx, c, touch, skip_component, skip_index, end)) {
     tally(ctx.stats, *r);
-    return -1.0;
+    return kRefusedArea;
   }
   ++ctx.stats.valid;
   if (c.on_source[0] >= 0 || c.on_source[1] >= 0) {
@@ -159,7 +159,7 @@ double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_compo
   if (const Verdict r = area_escapes(ctx, c.area)) {
     --ctx.stats.valid;
     tally(ctx.stats, *r);
-    return -1.0;
+    return kRefusedArea;
   }
   const double area = c.area;
   keep_if_best(ctx, std::move(c));
@@ -189,7 +189,7 @@ bool snap_to(Polyline<K>& walked, const EndTarget<K>& T) {
 template <Kernel K>
 double consider(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d, const std::string& origin,
                 int skip_component, int skip_index, int ways, const EndTarget<K>* target, bool target_ahead) {
-  double area = -1;
+  double area = kRefusedArea;
   for (int variant = 0; variant < 2; ++variant)
     area = std::max(area, consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, variant, target,
                                         target_ahead));

@@ -23,6 +23,9 @@ namespace straightstrip::search {
 // replace it, so ties go to the earlier candidate under both kernels alike.
 constexpr double kAreaTie = 1e-12;
 
+// The area `offer` and `consider` answer for a refused candidate (a valid one's is ≥ 0).
+constexpr double kRefusedArea = -1.0;
+
 // What "no index" reads as in a candidate's point indices (SharedEnd, the touching point).
 constexpr size_t kNoPoint = static_cast<size_t>(-1);
 
@@ -92,7 +95,7 @@ struct SearchContext {
 
 // Validates c (touching U at its point `touch`, on U's component `skip_component` at its
 // point `skip_index`; `end` a second shared point), measures it and keeps it when it is the
-// best so far. Returns its area, −1 when it is refused.
+// best so far. Returns its area, kRefusedArea when it is refused.
 template <Kernel K>
 double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_component, int skip_index,
              SharedEnd end = {});
@@ -111,7 +114,7 @@ bool snap_to(Polyline<K>& walked, const EndTarget<K>& T);
 // straightest through the vertices it meets, and bending towards S at each of them along the
 // edge of its exit cone (the candidate ahead of `at` runs along U with S on its right, the one
 // behind against it). `target_ahead`: the target ends the walk ahead of `at` (else the one
-// behind). Returns the larger area of the valid variants, −1 when neither is valid.
+// behind). Returns the larger area of the valid variants, kRefusedArea when neither is valid.
 template <Kernel K>
 double consider(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d, const std::string& origin,
                 int skip_component, int skip_index, int ways = 0, const EndTarget<K>* target = nullptr,
