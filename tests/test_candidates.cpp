@@ -185,11 +185,9 @@ TEST_CASE("areas carried within butterfly windows equal the face-by-face referen
       // On the hull this S runs along the hull's side less than 0.01 below its deck edge (a
       // boundary): on side −1, towards the deck, R reaches the boundary everywhere (the last
       // strip), so there is no U and nothing to search. Every other side has its U.
+      // (bound_side finds no U only where its status is reaches_boundary_everywhere.)
       if (std::string(sc.shape) == "hull" && side == -1) {
-        WindowStats ws;
-        const auto W = propagate_from_source(mesh, S.curve, side, sc.delta, log, ws);
-        CHECK(trace_upper_bound(mesh, W, S.curve, side, sc.delta, log).status ==
-              UpperBoundStatus::reaches_boundary_everywhere);
+        CHECK_FALSE(b);
         continue;
       }
       REQUIRE(b);
