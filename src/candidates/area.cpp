@@ -24,7 +24,6 @@ constexpr double kEdgeStretch = 1e-9;
 // area would divide by zero).
 constexpr double kTinyArea = 1e-300;
 
-// --- the reference area, in double -------------------------------------------------------------
 struct P2 {
   double x, y;
 };
@@ -142,7 +141,6 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
   }
   return area;
 }
-
 
 namespace search {
 
