@@ -38,7 +38,6 @@
 // τ = (h + h_N)/2 + 4ν. A side fails when W > δ + h_N/2 + 2ν: a failure is then certain
 // (sup d > δ), and a pass guarantees sup d ≤ δ + τ. CGAL's own rounding (relative ~1e-15)
 // is not counted.
-#include <cstdlib>
 #include "check/check_internal.h"
 #include "check/shortest_path_oracle.h"
 
@@ -606,7 +605,7 @@ void WidthChecker::run() {
         ++fig.samples;
         measure(x, slots[c], sides);
         // slots[1] is a curve's outward side (slots_of); the source has no joints.
-        const double joint_bound = getenv("SS_NOJOINT") ? delta_ : (joints.empty() ? delta_ : outward_bound(curve, joints, k, x.arclength));
+        const double joint_bound = joints.empty() ? delta_ : outward_bound(curve, joints, k, x.arclength);
         if (joint_bound > delta_) ++fig.samples_at_joints;
         for (int s = 0; s < 2; ++s) {
           const Result r{sides[s].d, sides[s].beyond, sides[s].group};
