@@ -1,9 +1,10 @@
-// `straightstrip check` (issue 4): the structure, geodesic (ALGORITHM.md §1) and usage
-// (ALGORITHM.md §6) checks, the report, and the command. The crossing and width checks
+// `straightstrip check`: the structure, geodesic (docs/algorithm.md §1) and usage
+// (docs/algorithm.md §6) checks, the report, and the command. The crossing and width checks
 // (thesis Fig. 3.1) live in check_crossings.cpp and check_width.cpp.
 #include "check/check.h"
 
 #include "check/check_internal.h"
+#include "output/atomic_file.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -50,7 +51,7 @@ std::string point_name(const TPoint& p) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
-// 1. Structure (FORMAT.md).
+// 1. Structure (docs/format.md).
 void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& report,
                      const CheckOptions& options) {
   FailureLog log{report.structure, options.max_failures_listed};
@@ -190,7 +191,7 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
   if (!tiling.curves.empty() && sources != 1)
     log.add(fmt("structure: %d curves have parent null; a tiling has one source", sources));
 
-  // Strips (ALGORITHM.md §6): each curve is the inner curve of one strip, the source of two;
+  // Strips (docs/algorithm.md §6): each curve is the inner curve of one strip, the source of two;
   // the outer curve is a child of the inner one.
   std::vector<int> inner_count(tiling.curves.size(), 0);
   for (size_t s = 0; s < tiling.strips.size(); ++s) {
@@ -212,7 +213,7 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
 }
 
 // ---------------------------------------------------------------------------------------
-// 2. Quasi-geodesics (ALGORITHM.md §1).
+// 2. Quasi-geodesics (docs/algorithm.md §1).
 namespace {
 
 double turn_angle(P2 in, P2 out) {
@@ -316,7 +317,7 @@ void check_geodesic(const CheckMesh& mesh, const Tiling& tiling, CheckReport& re
 }
 
 // ---------------------------------------------------------------------------------------
-// 5. Material usage (ALGORITHM.md §6).
+// 5. Material usage (docs/algorithm.md §6).
 void check_usage(const CheckMesh& mesh, const Tiling& tiling, CheckReport& report,
                  const CheckOptions& options) {
   FailureLog log{report.usage, options.max_failures_listed};
@@ -515,16 +516,9 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
     out << c->name << ": " << (c->skipped ? "SKIPPED" : c->passed ? "PASS" : "FAIL") << " — "
         << c->summary << "\n";
   if (!report_json_path.empty()) {
-    const std::string temp = report_json_path + ".tmp";
-    {
-      std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-      file << to_json(report).dump(2) << "\n";
-      if (!file) {
-        err << "straightstrip: error: cannot write report " << report_json_path << "\n";
-        return 2;
-      }
-    }
-    if (std::rename(temp.c_str(), report_json_path.c_str()) != 0) {
+    try {
+      write_file_atomically(report_json_path, to_json(report).dump(2) + "\n");
+    } catch (const FileWriteError&) {
       err << "straightstrip: error: cannot write report " << report_json_path << "\n";
       return 2;
     }

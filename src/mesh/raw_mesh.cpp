@@ -8,6 +8,8 @@
 // an OBJ message also quotes the index as written).
 #include "mesh/raw_mesh.h"
 
+#include "output/atomic_file.h"
+
 #include <mpfr.h>
 
 #include <algorithm>
@@ -709,25 +711,10 @@ void write_off(const RawMesh& mesh, std::ostream& out) {
 }
 
 void write_off_file(const RawMesh& mesh, const std::string& path) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot write the file: " + std::strerror(errno));
-    write_off(mesh, out);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw InputError(path + ": writing the file failed (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw InputError(path + ": cannot write the file: " + ec.message());
+  try {
+    write_file_atomically(path, [&mesh](std::ostream& out) { write_off(mesh, out); });
+  } catch (const FileWriteError& e) {
+    throw InputError(e.what());  // the generator's output path is the user's input
   }
 }
 

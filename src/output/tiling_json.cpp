@@ -1,5 +1,7 @@
 #include "output/tiling_json.h"
 
+#include "output/atomic_file.h"
+
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 
@@ -13,25 +15,6 @@ namespace straightstrip {
 namespace {
 nlohmann::json xyz_json(const std::array<double, 3>& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
 
-void atomic_write(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-  }
-}
 }  // namespace
 
 template <Kernel K>
@@ -78,7 +61,7 @@ nlohmann::json mesh_json(const Mesh<K>& mesh, const std::string& file) {
   return {{"file", file}, {"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}, {"area", mesh.area()}};
 }
 
-void write_json_file(const std::string& path, const nlohmann::json& doc) { atomic_write(path, doc.dump(1) + "\n"); }
+void write_json_file(const std::string& path, const nlohmann::json& doc) { write_file_atomically(path, doc.dump(1) + "\n"); }
 
 void write_polylines_obj(const std::string& path, const std::vector<std::vector<std::array<double, 3>>>& lines,
                          const std::vector<std::string>& names) {
@@ -109,7 +92,7 @@ void write_polylines_obj(const std::string& path, const std::vector<std::vector<
     }
     base += static_cast<long>(lines[i].size());
   }
-  atomic_write(path, text);
+  write_file_atomically(path, text);
 }
 
 template <Kernel K>

@@ -1,8 +1,8 @@
-// The tiling file (FORMAT.md, "straightstrip.tiling.v1") and the OBJ polylines beside it.
+// The tiling file (docs/format.md, "straightstrip.tiling.v1") and the OBJ polylines beside it.
 //
 // Every command that writes curves writes this one shape, so viewers, the checker and the
-// figure scripts read them all alike. Files are written to a temporary name and renamed, so a
-// failed run leaves no partial file.
+// figure scripts read them all alike. Files are written through atomic_file.h, so a failed run
+// leaves no partial file.
 #pragma once
 
 #include "kernel/kernel.h"
@@ -23,12 +23,12 @@ inline constexpr const char* kTilingFormat = "straightstrip.tiling.v1";
 template <Kernel K>
 nlohmann::json point_json(const Mesh<K>& mesh, const SurfacePoint<K>& p);
 
-// A FORMAT.md curve object holding one unsevered polyline.
+// A docs/format.md curve object holding one unsevered polyline.
 template <Kernel K>
 nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& parent, int side,
                           const Polyline<K>& polyline);
 
-// A tiling's FORMAT.md "curves" (each with its "origin") and "strips": the part of the file
+// A tiling's docs/format.md "curves" (each with its "origin") and "strips": the part of the file
 // that `check` measures against the mesh, written alike by `tile` and by the tests that check
 // tilings in-process.
 template <Kernel K>
@@ -39,7 +39,7 @@ nlohmann::json tiling_strips_json(const std::vector<TilingStrip>& strips);
 template <Kernel K>
 nlohmann::json mesh_json(const Mesh<K>& mesh, const std::string& file);
 
-// Writes `doc` (pretty-printed) to `path` atomically; throws std::runtime_error on failure.
+// Writes `doc` (pretty-printed) to `path` atomically; throws FileWriteError on failure.
 void write_json_file(const std::string& path, const nlohmann::json& doc);
 
 // An OBJ file of polylines (`v` and `l` records), one object per polyline, so that mesh and

@@ -1,5 +1,7 @@
 #include "output/width_profile_svg.h"
 
+#include "output/atomic_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -196,28 +198,13 @@ void write_width_profiles_svg(const std::string& path, const std::vector<StripPr
   }
   y += 8;
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  write_file_atomically(path, [&](std::ostream& out) {
     out << "<?xml version='1.0' encoding='UTF-8'?>\n"
         << "<svg xmlns='http://www.w3.org/2000/svg' width='" << num(width_px) << "' height='" << num(y)
         << "' viewBox='0 0 " << num(width_px) << " " << num(y) << "' font-family='sans-serif'>\n"
         << "<rect x='0' y='0' width='" << num(width_px) << "' height='" << num(y) << "' fill='white'/>\n"
         << body.str() << "</svg>\n";
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("write_width_profiles_svg: cannot write " + tmp);
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) {
-    std::filesystem::remove(tmp, error);
-    throw std::runtime_error("write_width_profiles_svg: cannot rename " + tmp + " to " + path);
-  }
+  });
 }
 
 }  // namespace straightstrip

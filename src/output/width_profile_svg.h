@@ -1,6 +1,6 @@
 // An SVG of every strip's width profile drawn over its δ-wide material rectangle, in the
 // manner of thesis Fig. 1.1(b) ("two resulting strip widths plotted over-top of rectangular
-// material pieces showing that the δ width constraint is satisfied"); ALGORITHM.md §6: the
+// material pieces showing that the δ width constraint is satisfied"); docs/algorithm.md §6: the
 // width profile of each strip is, for arclength s along its inner curve, w(s) = distance
 // across the strip; max w ≤ δ is the width guarantee.
 //
@@ -27,8 +27,8 @@ struct StripProfile {
   std::vector<std::array<double, 2>> profile;  // (s, w(s)) samples, s in [0, inner_length], sorted by s; may be empty
 };
 
-// Writes the SVG atomically (to path + ".tmp", then std::filesystem::rename); throws
-// std::runtime_error naming the path on failure (also when `width` is not positive).
+// Writes the SVG atomically (atomic_file.h); throws std::runtime_error naming the path on
+// failure (FileWriteError), also when `width` is not positive.
 void write_width_profiles_svg(const std::string& path, const std::vector<StripProfile>& strips, double width,
                               const std::string& title, double width_px = 1000);
 

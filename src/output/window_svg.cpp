@@ -1,5 +1,7 @@
 #include "output/window_svg.h"
 
+#include "output/atomic_file.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -299,9 +301,7 @@ void write_windows_svg(const std::string& path, const Mesh<K>& mesh, const Windo
            << "<text x=\"32\" y=\"5\" font-size=\"13\">" << items[i].label << "</text></g>\n";
   }
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  write_file_atomically(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << options.width_px << "\" height=\"" << height
         << "\" viewBox=\"0 0 " << options.width_px << " " << height << "\" font-family=\"sans-serif\">\n"
@@ -315,19 +315,7 @@ void write_windows_svg(const std::string& path, const Mesh<K>& mesh, const Windo
         << " linear, " << vertex << " vertex, " << dominated << " dominated) in " << charts.size()
         << " faces unfolded within " << options.rings << " rings</text>\n"
         << body.str() << legend.str() << "</svg>\n";
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("write_windows_svg: cannot write " + tmp);
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(tmp, path, error);
-  if (error) {
-    std::filesystem::remove(tmp, error);
-    throw std::runtime_error("write_windows_svg: cannot rename " + tmp + " to " + path);
-  }
+  });
 }
 
 template void write_windows_svg<DoubleKernel>(const std::string&, const Mesh<DoubleKernel>&,

@@ -29,7 +29,7 @@ struct WindowSvgOptions {
   double width_px = 900;
 };
 
-// Writes the picture to `path` (through path + ".tmp" and a rename); throws
+// Writes the picture to `path` atomically (atomic_file.h); throws
 // std::runtime_error naming the path when it cannot.
 template <Kernel K>
 void write_windows_svg(const std::string& path, const Mesh<K>& mesh, const WindowPropagation<K>& windows,

@@ -1,11 +1,13 @@
 #include "tiling/checkpoint.h"
 
 #include "kernel/exact_kernel.h"
+#include "output/atomic_file.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 namespace straightstrip {
@@ -144,31 +146,24 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
   }
   body << "end\n";
 
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw CheckpointError("cannot write checkpoint " + path);
-    const TilingStats& t = side.stats;
-    out << kMagic << "\nfingerprint " << fingerprint << "\nkernel " << K::name << "\nside " << side.side
-        << "\nfinished " << (side.finished ? 1 : 0) << "\nstats " << t.windows << " " << t.pseudo_sources << " "
-        << t.convex_corners << " " << t.candidates_traced << " " << t.candidates_valid << " " << t.areas_summed << " "
-        << t.areas_carried << " " << t.butterfly_windows << " " << t.severed_curves << " " << t.exact_refined_signs << " "
-        << t.exact_field_zeros << " " << t.exact_core_signs << " " << bits(t.seconds) << "\n";
-    const auto& lines = numbers.lines();
-    out << "numbers " << lines.size() << "\n";
-    for (const std::string& l : lines) out << l << "\n";
-    out << body.str();
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw CheckpointError("cannot write checkpoint " + path);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw CheckpointError("cannot write checkpoint " + path + ": " + ec.message());
+  try {
+    write_file_atomically(path, [&](std::ostream& out) {
+      out << kMagic << "\nfingerprint " << fingerprint << "\nkernel " << K::name << "\nside " << side.side
+          << "\nfinished " << (side.finished ? 1 : 0) << "\nstats";
+      TilingStats::fields([&](const char*, auto member) {
+        const auto& value = side.stats.*member;
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+          out << " " << bits(value);
+        else
+          out << " " << value;
+      });
+      const auto& lines = numbers.lines();
+      out << "\nnumbers " << lines.size() << "\n";
+      for (const std::string& l : lines) out << l << "\n";
+      out << body.str();
+    });
+  } catch (const FileWriteError& e) {
+    throw CheckpointError(std::string("cannot write checkpoint: ") + e.what());
   }
 }
 
@@ -203,12 +198,13 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
   }
   {
     auto s = r.expect("stats");
-    TilingStats& t = side.stats;
-    for (long* v : {&t.windows, &t.pseudo_sources, &t.convex_corners, &t.candidates_traced, &t.candidates_valid,
-                    &t.areas_summed, &t.areas_carried, &t.butterfly_windows, &t.severed_curves, &t.exact_refined_signs,
-                    &t.exact_field_zeros, &t.exact_core_signs})
-      *v = r.take<long>(s, "a count");
-    t.seconds = r.take_double(s, "seconds");
+    TilingStats::fields([&](const char* name, auto member) {
+      auto& value = side.stats.*member;
+      if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+        value = r.take_double(s, name);
+      else
+        value = r.take<long>(s, "a count");
+    });
   }
   NumberTable<K> numbers;
   {

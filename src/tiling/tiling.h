@@ -83,6 +83,32 @@ struct TilingStats {
   long exact_refined_signs = 0;
   long exact_field_zeros = 0;
   long exact_core_signs = 0;
+
+  // Every field once, as f(name, member pointer), in the order checkpoint.cpp writes and reads
+  // them; the tiling file's "stats" names them (docs/format.md, stats). A field added here is
+  // checkpointed, summed over the sides and written with nothing else to change (but the
+  // checkpoint's version: an older file has one number fewer).
+  template <class F>
+  static void fields(F&& f) {
+    f("windows", &TilingStats::windows);
+    f("pseudo_sources", &TilingStats::pseudo_sources);
+    f("convex_corners", &TilingStats::convex_corners);
+    f("candidates_traced", &TilingStats::candidates_traced);
+    f("candidates_valid", &TilingStats::candidates_valid);
+    f("areas_summed", &TilingStats::areas_summed);
+    f("areas_carried", &TilingStats::areas_carried);
+    f("butterfly_windows", &TilingStats::butterfly_windows);
+    f("severed_curves", &TilingStats::severed_curves);
+    f("exact_refined_signs", &TilingStats::exact_refined_signs);
+    f("exact_field_zeros", &TilingStats::exact_field_zeros);
+    f("exact_core_signs", &TilingStats::exact_core_signs);
+    f("seconds", &TilingStats::seconds);
+  }
+  // Field by field: one side's counts added to another's (the tiling's are its sides' sums).
+  TilingStats& operator+=(const TilingStats& other) {
+    fields([&](const char*, auto member) { this->*member += other.*member; });
+    return *this;
+  }
 };
 
 template <Kernel K>

@@ -48,6 +48,14 @@ struct WalkStats {
   long steps = 0;
   long edge_crossings = 0;
   long vertices_crossed = 0;
+
+  // Every field once, as f(name, member pointer): the walk file's "stats" (docs/format.md).
+  template <class F>
+  static void fields(F&& f) {
+    f("steps", &WalkStats::steps);
+    f("edge_crossings", &WalkStats::edge_crossings);
+    f("vertices_crossed", &WalkStats::vertices_crossed);
+  }
 };
 
 template <Kernel K>

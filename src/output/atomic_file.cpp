@@ -1,0 +1,48 @@
+// One temporary-and-rename writer for every output file (docs/format.md, output files): the
+// mesh the generator writes, tilings, OBJ and SVG pictures, checkpoints, check reports.
+#include "output/atomic_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace straightstrip {
+
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string temporary = path + ".tmp";
+  auto discard = [&temporary] {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+  };
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw FileWriteError("cannot write '" + path + "': " + std::strerror(errno));
+    try {
+      write(out);
+    } catch (...) {
+      out.close();
+      discard();
+      throw;
+    }
+    out.flush();
+    out.close();
+    if (!out) {
+      discard();
+      throw FileWriteError("cannot write '" + path + "': writing failed (disk full?)");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    discard();
+    throw FileWriteError("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  write_file_atomically(path, [&text](std::ostream& out) { out << text; });
+}
+
+}  // namespace straightstrip

@@ -1,0 +1,27 @@
+// Writing an output file whole or not at all: the text goes to a temporary beside the target
+// and is renamed over it, so a reader (a viewer, `check`, a resumed run reading its
+// checkpoint) sees the old file or the new one, never a part (docs/format.md, output files).
+#pragma once
+
+#include <functional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+namespace straightstrip {
+
+// A file that could not be written; what() names the path and the reason.
+class FileWriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes `text` to `path` through `path` + ".tmp": written, flushed, renamed. On failure the
+// temporary is removed and FileWriteError is thrown; `path` is then as it was.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+// The same for a writer that streams its text (`write` may throw: the temporary is removed
+// and the exception passes on).
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+}  // namespace straightstrip
