@@ -1,39 +1,41 @@
-// The `straightstrip` command: a thin front over the library (STYLE.md: a paper artifact is a
-// CLI over a library). Exit status: 0 success, 1 the computation failed for these inputs
-// (e.g. the source geodesic crosses itself), 2 bad input (unreadable or invalid files,
+// The `straightstrip` command: a thin front over the library (a paper artifact is a command
+// line over a library, its figures made by scripts). It parses options, calls the library,
+// prints, and maps failures to exit statuses: 0 success, 1 the computation failed for these
+// inputs (e.g. the source geodesic crosses itself), 2 bad input (unreadable or invalid files,
 // bad arguments), 3 an internal error (a bug: please report it).
 #include "check/check.h"
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "output/tiling_document.h"
 #include "output/tiling_json.h"
-#include "upper_bound/upper_bound.h"
-#include "walk/walk.h"
-#include "windows/windows.h"
 #include "output/width_profile_svg.h"
 #include "output/window_svg.h"
 #include "tiling/checkpoint.h"
+#include "tiling/side_runner.h"
 #include "tiling/tiling.h"
+#include "upper_bound/upper_bound.h"
+#include "walk/walk.h"
+#include "windows/windows.h"
 
 #include <CLI/CLI.hpp>
 
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <new>
-#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace ss = straightstrip;
 
@@ -44,6 +46,9 @@ constexpr long kDefaultFaces = 20000;
 // Domes of a tenth of a unit: as undulating as the roof gets before the tiling needs severing
 // (thesis 3.5, Fig. 5.1; at the generator's 0.15 no neighbour exists on the fourth curve).
 constexpr double kDefaultUndulation = 0.1;
+
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 std::array<ss::InputNumber, 3> parse_triple(const std::string& text, const std::string& option) {
   std::array<ss::InputNumber, 3> out;
@@ -65,10 +70,6 @@ std::array<ss::InputNumber, 3> parse_triple(const std::string& text, const std::
 
 std::string triple_text(const std::array<double, 3>& p) {
   return ss::round_trip_text(p[0]) + "," + ss::round_trip_text(p[1]) + "," + ss::round_trip_text(p[2]);
-}
-
-nlohmann::json triple_json(const std::array<ss::InputNumber, 3>& p) {
-  return nlohmann::json::array({p[0].nearest, p[1].nearest, p[2].nearest});
 }
 
 struct WalkArgs {
@@ -106,51 +107,26 @@ std::array<ss::InputNumber, 3> bounding_box_centre(const ss::RawMesh& raw) {
   return out;
 }
 
-nlohmann::json degeneracy_json(const ss::DegeneracyLog& log, std::map<std::string, long>& by_kind) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& e : log.events()) {
-    out.push_back({{"kind", std::string(ss::to_string(e.kind))},
-                   {"vertices", e.vertices},
-                   {"faces", e.faces},
-                   {"decision", e.decision}});
-    ++by_kind[std::string(ss::to_string(e.kind))];
-  }
-  return out;
-}
-
-// The counters every command reports: degenerate events, and how hard the exact kernel had
-// to work (signs its double filter could not decide, settled by MPFR intervals, and of
-// those the exact zeros proved by CORE).
-template <ss::Kernel K>
-void add_run_stats(nlohmann::json& stats, const ss::DegeneracyLog& log, const std::map<std::string, long>& by_kind) {
-  stats["degenerate_events"] = log.size();
-  stats["degenerate_events_by_kind"] = by_kind;
-  stats["exact_refined_signs"] = K::is_exact ? ss::ExactReal::refined_signs() : 0;
-  stats["exact_field_zeros"] = K::is_exact ? ss::ExactReal::field_zeros() : 0;
-  stats["exact_core_signs"] = K::is_exact ? ss::ExactReal::core_signs() : 0;
-}
-
 // What every geometric command reads first: the mesh (or the built-in default roof, written
 // beside the output), validated, and the user's point and direction.
 struct Input {
-  std::string mesh_file;
+  ss::RunInput run;
   ss::RawMesh raw;
   ss::Topology topology;
-  std::array<ss::InputNumber, 3> point, direction;
 };
 
 Input read_input(const std::string& mesh, const std::string& output, bool triangulate, const std::string& point,
                  const std::string& direction) {
   Input in;
-  in.mesh_file = mesh;
-  in.raw = mesh.empty() ? default_mesh(output, in.mesh_file) : ss::read_mesh(mesh);
+  in.run.mesh_file = mesh;
+  in.raw = mesh.empty() ? default_mesh(output, in.run.mesh_file) : ss::read_mesh(mesh);
   ss::ValidationOptions validation;
   validation.triangulate_polygons = triangulate;
   std::vector<std::string> notes;
   in.topology = ss::build_disk_topology(in.raw, validation, &notes);
   for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
-  in.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
-  in.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
+  in.run.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
+  in.run.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
   return in;
 }
 
@@ -158,71 +134,57 @@ Input read_input(const std::string& mesh, const std::string& output, bool triang
 // from and the user's point and direction.
 template <ss::Kernel K>
 struct Loaded {
-  std::string mesh_file;
-  std::array<ss::InputNumber, 3> point, direction;
+  ss::RunInput input;
   ss::Mesh<K> mesh;
 };
 template <ss::Kernel K>
 Loaded<K> load(Input in) {
-  return {in.mesh_file, in.point, in.direction, ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+  return {std::move(in.run), ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+}
+
+// The document, then the files drawn beside it; when one of those fails, `doc`'s file and the
+// files in `remove_on_failure` are removed: a failed run leaves no partial output.
+void write_outputs(const std::string& path, const nlohmann::json& doc, const std::vector<std::string>& remove_on_failure,
+                   const std::function<void()>& write_beside) {
+  ss::write_json_file(path, doc);
+  try {
+    write_beside();
+  } catch (...) {
+    std::filesystem::remove(path);
+    for (const std::string& p : remove_on_failure) std::filesystem::remove(p);
+    throw;
+  }
+}
+
+template <ss::Kernel K>
+std::ostream& print_mesh(const Loaded<K>& in) {
+  return std::cout << "mesh " << in.input.mesh_file << ": " << in.mesh.num_vertices() << " vertices, "
+                   << in.mesh.num_faces() << " faces\n";
 }
 
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
-  const auto& [mesh_file, point, direction, mesh] = in;
-
   ss::DegeneracyLog log;
   ss::WalkOptions options;
   options.max_steps = args.max_steps;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log, options);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const ss::SourceGeodesic<K> walk =
+      ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log, options);
+  const double seconds = seconds_between(t0, Clock::now());
 
-  std::map<std::string, long> by_kind;
-  const nlohmann::json degeneracies = degeneracy_json(log, by_kind);
-  const auto& user = walk.curve.points[walk.user_index];
-  nlohmann::json doc = {
-      {"format", ss::kTilingFormat},
-      {"mesh", ss::mesh_json(mesh, mesh_file)},
-      {"parameters",
-       {{"width", nullptr},
-        {"point", triple_json(point)},
-        {"direction", triple_json(direction)},
-        {"kernel", std::string(K::name)},
-        {"severing", false},
-        {"snapped_point", ss::point_json(mesh, user)},
-        {"snap_distance", walk.snap_distance},
-        {"tangent", walk.direction}}},
-      {"curves", nlohmann::json::array({ss::curve_json(mesh, 0, nullptr, 0, walk.curve)})},
-      {"strips", nlohmann::json::array()},
-      {"material_usage", nullptr},
-      {"stats",
-       {{"seconds", seconds},
-        {"steps", walk.stats.steps},
-        {"edge_crossings", walk.stats.edge_crossings},
-        {"vertices_crossed", walk.stats.vertices_crossed}}},
-      {"degeneracies", degeneracies}};
-  add_run_stats<K>(doc["stats"], log, by_kind);
-
+  const nlohmann::json doc = ss::walk_document(in.mesh, in.input, walk, log, seconds);
   const std::string obj = ss::sibling_path(args.output, ".obj");
-  ss::write_json_file(args.output, doc);
-  try {
-    ss::write_polylines_obj(obj, {ss::polyline_xyz(walk.curve)}, {"source_geodesic"});
-  } catch (...) {
-    std::filesystem::remove(args.output);  // no partial output
-    throw;
-  }
-  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces()
-            << " faces\n"
-            << "source geodesic (" << K::name << " kernel): " << walk.curve.points.size() << " points, length "
-            << walk.curve.length() << ", from " << triple_text(user.xyz.to_double()) << " (snapped "
-            << walk.snap_distance << ") along " << triple_text(walk.direction) << ", " << log.size()
-            << " degenerate events, " << seconds << " s\n"
-            << "wrote " << args.output << " and " << obj << "\n";
+  write_outputs(args.output, doc, {},
+                [&] { ss::write_polylines_obj(obj, {ss::polyline_xyz(walk.curve)}, {"source_geodesic"}); });
+  const auto& user = walk.curve.points[walk.user_index];
+  print_mesh(in) << "source geodesic (" << K::name << " kernel): " << walk.curve.points.size() << " points, length "
+                 << walk.curve.length() << ", from " << triple_text(user.xyz.to_double()) << " (snapped "
+                 << walk.snap_distance << ") along " << triple_text(walk.direction) << ", " << log.size()
+                 << " degenerate events, " << seconds << " s\n"
+                 << "wrote " << args.output << " and " << obj << "\n";
   return 0;
 }
-
 
 struct BoundArgs {
   std::string mesh;
@@ -244,113 +206,52 @@ ss::InputNumber parse_width(const std::string& text) {
 
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
-  const auto& [mesh_file, point, direction, mesh] = in;
+  const ss::Mesh<K>& mesh = in.mesh;
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
-  const auto t1 = std::chrono::steady_clock::now();
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, in.input.point, in.input.direction, log);
+  const auto t1 = Clock::now();
   ss::WindowStats wstats;
   const ss::WindowPropagation<K> windows = ss::propagate_from_source(mesh, walk.curve, args.side, delta, log, wstats);
-  const auto t2 = std::chrono::steady_clock::now();
+  const auto t2 = Clock::now();
   const ss::UpperBound<K> bound = ss::trace_upper_bound(mesh, windows, walk.curve, args.side, delta, log);
-  const auto t3 = std::chrono::steady_clock::now();
-  auto secs = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+  const auto t3 = Clock::now();
 
-  nlohmann::json upper = nlohmann::json::array();
-  std::vector<std::vector<std::array<double, 3>>> lines{ss::polyline_xyz(walk.curve)};
-  std::vector<std::string> names{"source_geodesic"};
-  for (size_t c = 0; c < bound.polylines.size(); ++c) {
-    std::vector<std::array<double, 3>> line;
-    for (const auto& p : bound.polylines[c]) {
-      nlohmann::json j = ss::point_json(mesh, p.point);
-      j["component"] = c;
-      j["completion"] = p.completion;
-      upper.push_back(std::move(j));
-      line.push_back(p.point.xyz.to_double());
-    }
-    lines.push_back(std::move(line));
-    names.push_back("upper_bound_" + std::to_string(c));
-  }
-  nlohmann::json corners = nlohmann::json::array();
-  auto unit = [](const ss::Vec3<K>& v) {
-    auto d = v.to_double();
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    return nlohmann::json::array({d[0] / n, d[1] / n, d[2] / n});
-  };
-  for (const auto& c : bound.convex_corners) {
-    corners.push_back({{"point", ss::point_json(mesh, c.point)},
-                       {"component", c.component},
-                       {"index", c.index},
-                       {"cone", nlohmann::json::array({unit(c.incoming), unit(c.outgoing)})},
-                       {"cone_angle", c.cone_angle}});
-  }
-  std::map<std::string, long> by_kind;
-  nlohmann::json degeneracies = degeneracy_json(log, by_kind);
-  const bool found = bound.status == ss::UpperBoundStatus::found;
-  nlohmann::json doc = {
-      {"format", "straightstrip.bound.v1"},
-      {"mesh", ss::mesh_json(mesh, mesh_file)},
-      {"parameters",
-       {{"width", width.nearest},
-        {"point", triple_json(point)},
-        {"direction", triple_json(direction)},
-        {"side", args.side},
-        {"kernel", std::string(K::name)}}},
-      {"source", ss::curve_json(mesh, 0, nullptr, 0, walk.curve)},
-      {"status", found ? "found" : "reaches_boundary_everywhere"},
-      {"upper_bound", upper},
-      {"convex_corners", corners},
-      {"stats",
-       {{"seconds", secs(t0, t3)},
-        {"seconds_walk", secs(t0, t1)},
-        {"seconds_windows", secs(t1, t2)},
-        {"seconds_upper_bound", secs(t2, t3)},
-        {"windows", wstats.windows_created},
-        {"splits", wstats.splits},
-        {"spherical_splits", wstats.spherical_splits},
-        {"pseudo_sources", wstats.pseudo_sources},
-        {"faces_visited", wstats.faces_visited},
-        {"peak_windows", wstats.peak_windows},
-        {"peak_window_bytes", wstats.peak_windows * sizeof(ss::Window<K>)},
-        {"upper_bound_pieces", bound.stats.pieces},
-        {"upper_bound_chords", bound.stats.chords},
-        {"upper_bound_envelope_switches", bound.stats.envelope_switches},
-        {"upper_bound_completion_points", bound.stats.completion_points},
-        {"upper_bound_components", bound.components.size()},
-        {"upper_bound_gaps", bound.stats.gaps},
-        {"convex_corners", bound.convex_corners.size()}}},
-      {"degeneracies", degeneracies}};
-  add_run_stats<K>(doc["stats"], log, by_kind);
-
+  const ss::NamedPolylines lines = ss::bound_polylines(walk, bound);
+  const ss::BoundRun<K> run{args.side,
+                            width,
+                            walk,
+                            wstats,
+                            bound,
+                            seconds_between(t0, t3),
+                            seconds_between(t0, t1),
+                            seconds_between(t1, t2),
+                            seconds_between(t2, t3)};
+  const nlohmann::json doc = ss::bound_document(mesh, in.input, run, log);
   const std::string obj = ss::sibling_path(args.output, ".obj");
   const std::string svg = ss::sibling_path(args.output, ".svg");
-  ss::write_json_file(args.output, doc);
-  try {
-    ss::write_polylines_obj(obj, lines, names);
+  write_outputs(args.output, doc, {obj}, [&] {
+    ss::write_polylines_obj(obj, lines.lines, lines.names);
     ss::WindowSvgOptions svg_options;
     svg_options.centre_face = args.svg_face;
     svg_options.rings = args.svg_rings;
     ss::write_windows_svg(svg, mesh, windows, walk.curve, bound, svg_options);
-  } catch (...) {
-    std::filesystem::remove(args.output);  // no partial output
-    std::filesystem::remove(obj);
-    throw;
-  }
-  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces\n"
-            << "upper bound (" << K::name << " kernel, width " << width.nearest << ", side " << args.side << "): ";
-  if (found) {
-    std::cout << bound.polylines.size() << " component(s), " << upper.size() << " points, "
+  });
+  print_mesh(in) << "upper bound (" << K::name << " kernel, width " << width.nearest << ", side " << args.side
+                 << "): ";
+  if (bound.status == ss::UpperBoundStatus::found) {
+    std::cout << bound.polylines.size() << " component(s), " << doc.at("upper_bound").size() << " points, "
               << bound.convex_corners.size() << " convex corners";
   } else {
     std::cout << "none: R reaches the mesh boundary everywhere on this side (the side is finished)";
   }
   std::cout << "; " << wstats.windows_created << " windows, " << wstats.pseudo_sources << " pseudo-sources, "
-            << secs(t0, t3) << " s\n"
+            << run.seconds << " s\n"
             << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
   return 0;
 }
@@ -367,6 +268,46 @@ struct TileArgs {
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = 1;            // 2: the two sides in two processes
+};
+
+// The progress line of a tiling run, for runs over a second: on a terminal one line rewritten
+// in place; in a log the first line and then one every ten seconds, so that a log holds a
+// handful of lines, not one per strip. Two processes share the terminal: each writes whole
+// lines, naming its side.
+class Progress {
+ public:
+  Progress(Clock::time_point t0, int jobs) : t0_(t0), jobs_(jobs), tty_(isatty(2) != 0 && jobs == 1) {}
+  std::function<void(int, int)> for_side(int side) {
+    return [this, side](int done, int estimate) { show(side, done, estimate); };
+  }
+  // Ends the line rewritten in place, when there is one.
+  void finish() const {
+    if (shown_) std::cerr << "\n";
+  }
+
+ private:
+  void show(int side, int done, int estimate) {
+    done_by_side_[side > 0 ? 0 : 1] = done;
+    const double elapsed = seconds_between(t0_, Clock::now());
+    if (elapsed < 1.0) return;
+    if (!tty_) {
+      if (last_logged_ >= 0 && elapsed - last_logged_ < 10.0) return;
+      last_logged_ = elapsed;
+    }
+    const int total = jobs_ == 1 ? done_by_side_[0] + done_by_side_[1] : done;
+    std::cerr << (tty_ ? "\r" : "") << "straightstrip: "
+              << (jobs_ == 1 ? std::string() : "side " + std::to_string(side) + ": ") << "strip " << total
+              << " of about " << std::max(total, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
+              << (tty_ ? "" : "\n") << std::flush;
+    shown_ = tty_;
+  }
+
+  Clock::time_point t0_;
+  int jobs_;
+  bool tty_;
+  double last_logged_ = -1;
+  std::array<int, 2> done_by_side_{0, 0};
+  bool shown_ = false;
 };
 
 // What a checkpoint belongs to: the mesh file's bytes, every option that changes the tiling,
@@ -393,6 +334,166 @@ std::string tile_fingerprint(const TileArgs& args, const std::string& mesh_file,
   return buf;
 }
 
+// Where the sides' checkpoints go: the --checkpoint folder, or for two processes without one
+// a temporary folder (removed at the end) through which they hand their sides back.
+class CheckpointFolder {
+ public:
+  CheckpointFolder(const std::string& given, bool processes) : folder_(given) {
+    if (folder_.empty() && processes) {
+      std::string name = (std::filesystem::temp_directory_path() / "straightstrip-sides-XXXXXX").string();
+      if (!mkdtemp(name.data())) throw std::runtime_error("cannot make a temporary folder for the two sides");
+      folder_ = name;
+      temporary_ = true;
+    }
+    if (!folder_.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(folder_, ec);
+      if (ec) throw ss::InputError("cannot make the checkpoint folder '" + folder_.string() + "': " + ec.message());
+    }
+  }
+  CheckpointFolder(const CheckpointFolder&) = delete;
+  CheckpointFolder& operator=(const CheckpointFolder&) = delete;
+  ~CheckpointFolder() {
+    std::error_code ec;
+    if (temporary_) std::filesystem::remove_all(folder_, ec);
+  }
+  bool empty() const { return folder_.empty(); }
+  std::string file(int side) const { return (folder_ / (side > 0 ? "side+1.ckpt" : "side-1.ckpt")).string(); }
+
+ private:
+  std::filesystem::path folder_;
+  bool temporary_ = false;
+};
+
+// The exact kernel's counters (ExactReal's) as this process has them; zero under the double kernel.
+template <ss::Kernel K>
+std::array<long, 3> sign_counts() {
+  return K::is_exact ? std::array<long, 3>{ss::ExactReal::refined_signs(), ss::ExactReal::field_zeros(),
+                                           ss::ExactReal::core_signs()}
+                     : std::array<long, 3>{0, 0, 0};
+}
+
+// One side's run from where its state stopped to its end, with the progress line and a
+// checkpoint after every strip. The exact kernel's counters are this process's: each side adds
+// what its run added to what its checkpoint held, so that the sides' counts survive processes
+// and resumed runs.
+template <ss::Kernel K>
+struct SideWork {
+  const ss::Mesh<K>& mesh;
+  const ss::SourceGeodesic<K>& walk;
+  const typename K::FT& delta;
+  const ss::TilingOptions& options;
+  Progress& progress;
+  const CheckpointFolder& folder;
+  const std::string& fingerprint;
+  std::array<long, 3> counted_here{0, 0, 0};  // by the sides run in this process
+
+  void operator()(ss::TilingSide<K>& s) {
+    ss::TilingOptions side_options = options;
+    side_options.progress = progress.for_side(s.side);
+    std::array<long, 3> since = sign_counts<K>();
+    auto count = [&] {  // into s's stats (tile_side leaves those three alone) and this process's
+      const std::array<long, 3> now = sign_counts<K>();
+      s.stats.exact_refined_signs += now[0] - since[0];
+      s.stats.exact_field_zeros += now[1] - since[1];
+      s.stats.exact_core_signs += now[2] - since[2];
+      for (int i = 0; i < 3; ++i) counted_here[i] += now[i] - since[i];
+      since = now;
+    };
+    std::function<void(const ss::TilingSide<K>&)> save;
+    if (!folder.empty())
+      save = [&](const ss::TilingSide<K>& done) {
+        count();  // `done` is `s`
+        ss::write_checkpoint(folder.file(s.side), fingerprint, done);
+      };
+    tile_side(mesh, walk, delta, s, side_options, save);
+    count();
+  }
+};
+
+// Side `side`'s job: from its checkpoint when --checkpoint holds one, else from S.
+template <ss::Kernel K>
+ss::SideJob<K> side_job(int side, bool resume, SideWork<K>& work) {
+  ss::SideJob<K> job;
+  job.state.side = side;
+  if (!work.folder.empty()) job.checkpoint = work.folder.file(side);
+  job.fingerprint = work.fingerprint;
+  if (resume) {
+    if (auto stored = ss::read_checkpoint<K>(job.checkpoint, work.fingerprint)) {
+      job.state = std::move(*stored);
+      std::cerr << "straightstrip: side " << job.state.side << " resumed from " << job.checkpoint << ": "
+                << job.state.strips.size() << " strips" << (job.state.finished ? " (finished)" : "") << "\n";
+    }
+  }
+  job.run = [&work](ss::TilingSide<K>& s) { work(s); };
+  return job;
+}
+
+int report_failure(const std::exception_ptr& failure);
+
+template <ss::Kernel K>
+void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumber& width, bool severing,
+                  const ss::SourceGeodesic<K>& walk, const ss::Tiling<K>& tiling, const ss::DegeneracyLog& log,
+                  double seconds, const std::array<long, 3>& counted_in_sides) {
+  const ss::NamedPolylines lines = ss::tiling_polylines(tiling);
+  const std::vector<ss::StripProfile> profiles = ss::strip_profiles(tiling);
+  nlohmann::json doc = ss::tiling_document(in.mesh, in.input, width, severing, walk, tiling);
+  ss::add_tiling_stats<K>(doc, tiling, log, seconds, counted_in_sides);
+  const std::string obj = ss::sibling_path(args.output, ".obj");
+  const std::string svg = ss::sibling_path(args.output, ".svg");
+  write_outputs(args.output, doc, {obj}, [&] {
+    ss::write_polylines_obj(obj, lines.lines, lines.names);
+    ss::write_width_profiles_svg(svg, profiles, width.nearest,
+                                 "Strip widths over their material (thesis Fig. 1.1b): " + in.input.mesh_file +
+                                     ", width " + ss::round_trip_text(width.nearest) + ", " + std::string(K::name) +
+                                     " kernel");
+  });
+  print_mesh(in) << "tiling (" << K::name << " kernel, width " << width.nearest << "): " << tiling.strips.size()
+                 << " strips, " << tiling.curves.size() << " curves, material usage " << tiling.material_usage
+                 << ", " << seconds << " s\n"
+                 << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
+}
+
+// Each side from its checkpoint (when there is one) on to its end: here, or with --jobs 2 in
+// two child processes that hand their sides back through checkpoint files; then the tiling.
+template <ss::Kernel K>
+int run_tile(const TileArgs& args) {
+  const auto t0 = Clock::now();
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  const ss::InputNumber width = parse_width(args.width);
+  const typename K::FT delta = K::from_input(width);
+
+  ss::DegeneracyLog log;
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log);
+  ss::TilingOptions options;
+  options.candidates.directions_per_corner = args.directions;
+  options.candidates.max_bends = args.max_bends;
+  options.severing = !args.no_severing;
+  Progress progress(t0, args.jobs);
+  const std::string fingerprint = args.checkpoint.empty() && args.jobs == 1
+                                      ? std::string()
+                                      : tile_fingerprint(args, in.input.mesh_file, K::name.data());
+  const CheckpointFolder folder(args.checkpoint, args.jobs > 1);
+  SideWork<K> work{in.mesh, walk, delta, options, progress, folder, fingerprint};
+  const bool resume = !args.checkpoint.empty();
+  ss::SideJob<K> plus = side_job<K>(+1, resume, work);
+  ss::SideJob<K> minus = side_job<K>(-1, resume, work);
+
+  ss::Tiling<K> tiling;
+  try {
+    const auto parallelism = args.jobs == 1 ? ss::Parallelism::sequential : ss::Parallelism::processes;
+    const auto sides = ss::run_sides(std::move(plus), std::move(minus), parallelism, report_failure);
+    tiling = ss::join_sides(in.mesh, walk, delta, sides[0], sides[1], log);
+  } catch (...) {
+    progress.finish();
+    throw;
+  }
+  progress.finish();
+  const double seconds = seconds_between(t0, Clock::now());
+  write_tiling(args, in, width, options.severing, walk, tiling, log, seconds, work.counted_here);
+  return 0;
+}
+
 // A failure's message on stderr and its exit status (the top of this file).
 int report_failure(const std::exception_ptr& failure) {
   auto error = [](const std::exception& e, int status, const char* advice = "") {
@@ -401,6 +502,8 @@ int report_failure(const std::exception_ptr& failure) {
   };
   try {
     std::rethrow_exception(failure);
+  } catch (const ss::SideProcessFailed& e) {
+    return e.status;  // the side's process said why
   } catch (const ss::InputError& e) {
     return error(e, 2);
   } catch (const ss::CheckpointError& e) {
@@ -424,247 +527,131 @@ int report_failure(const std::exception_ptr& failure) {
   }
 }
 
-template <ss::Kernel K>
-int run_tile(const TileArgs& args) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
-  const auto& [mesh_file, point, direction, mesh] = in;
-  const ss::InputNumber width = parse_width(args.width);
-  const typename K::FT delta = K::from_input(width);
+struct GenArgs {
+  std::string shape, output;
+  long faces = 1000;
+  std::uint64_t seed = 1;
+  bool list = false;
+  std::map<std::string, double> values;
+  std::map<std::string, CLI::Option*> options;
+};
 
-  ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, point, direction, log);
-  ss::TilingOptions options;
-  options.candidates.directions_per_corner = args.directions;
-  options.candidates.max_bends = args.max_bends;
-  options.severing = !args.no_severing;
-  bool progress_shown = false;
-  // Two processes share the terminal: each writes whole lines, naming its side.
-  const bool progress_tty = isatty(2) != 0 && args.jobs == 1;
-  double last_logged = -1;
-  std::array<int, 2> done_by_side{0, 0};
-  auto progress_for = [&](int side) {
-    return [&, side](int done, int estimate) {
-      done_by_side[side > 0 ? 0 : 1] = done;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (elapsed < 1.0) return;  // a progress line only for runs over a second
-      // On a terminal one line rewritten in place; in a log, the first line and then one every
-      // ten seconds, so a log holds a handful of lines, not one per strip.
-      if (!progress_tty) {
-        if (last_logged >= 0 && elapsed - last_logged < 10.0) return;
-        last_logged = elapsed;
-      }
-      const int total = args.jobs == 1 ? done_by_side[0] + done_by_side[1] : done;
-      std::cerr << (progress_tty ? "\r" : "") << "straightstrip: "
-                << (args.jobs == 1 ? std::string() : "side " + std::to_string(side) + ": ") << "strip " << total
-                << " of about " << std::max(total, estimate) << ", " << static_cast<long>(elapsed) << " s elapsed"
-                << (progress_tty ? "" : "\n") << std::flush;
-      progress_shown = progress_tty;
-    };
-  };
-
-  // Each side from its checkpoint (when there is one), then on to its end: here, or with
-  // --jobs 2 in two child processes that hand their sides back through checkpoint files.
-  std::array<ss::TilingSide<K>, 2> sides;
-  sides[0].side = +1;
-  sides[1].side = -1;
-  const std::string fingerprint =
-      args.checkpoint.empty() && args.jobs == 1 ? std::string() : tile_fingerprint(args, mesh_file, K::name.data());
-  std::filesystem::path folder = args.checkpoint;
-  bool temporary_folder = false;
-  if (folder.empty() && args.jobs > 1) {
-    std::string name = (std::filesystem::temp_directory_path() / "straightstrip-sides-XXXXXX").string();
-    if (!mkdtemp(name.data())) throw std::runtime_error("cannot make a temporary folder for the two sides");
-    folder = name;
-    temporary_folder = true;
-  }
-  struct RemoveTemporary {
-    const std::filesystem::path& folder;
-    bool on;
-    ~RemoveTemporary() {
-      std::error_code ec;
-      if (on) std::filesystem::remove_all(folder, ec);
-    }
-  } remove_temporary{folder, temporary_folder};
-  if (!folder.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec) throw ss::InputError("cannot make the checkpoint folder '" + folder.string() + "': " + ec.message());
-  }
-  auto checkpoint_file = [&](int side) { return (folder / (side > 0 ? "side+1.ckpt" : "side-1.ckpt")).string(); };
-  if (!args.checkpoint.empty()) {
-    for (auto& s : sides) {
-      if (auto stored = ss::read_checkpoint<K>(checkpoint_file(s.side), fingerprint)) {
-        s = std::move(*stored);
-        std::cerr << "straightstrip: side " << s.side << " resumed from " << checkpoint_file(s.side) << ": "
-                  << s.strips.size() << " strips" << (s.finished ? " (finished)" : "") << "\n";
-      }
+CLI::App* add_gen(CLI::App& app, GenArgs& a) {
+  auto* gen = app.add_subcommand("gen", "Generate a test mesh (OFF) of a named shape at a target face count");
+  std::string shape_help = "Shape:";
+  for (const auto& info : ss::shape_catalogue()) shape_help += " " + info.name;
+  gen->add_option("shape", a.shape, shape_help);
+  gen->add_option("--faces", a.faces, "Target face count (the grid gets as close as it can)")->capture_default_str();
+  gen->add_option("--seed", a.seed, "Seed for shapes with random parts (jittered_grid)")->capture_default_str();
+  gen->add_option("-o,--output", a.output, "Output OFF file (default: SHAPE.off)");
+  gen->add_flag("--list", a.list, "List the shapes and their parameters");
+  std::set<std::string> seen;
+  for (const auto& info : ss::shape_catalogue()) {
+    for (const auto& p : info.parameters) {
+      if (!seen.insert(p.name).second) continue;
+      a.options[p.name] = gen->add_option("--" + p.name, a.values[p.name], "Shape parameter (see --list)");
     }
   }
-  // The exact kernel's counters are this process's: each side adds what its run added to
-  // what its checkpoint held, so that the sides' counts survive processes and resumed runs.
-  auto sign_counts = [] {
-    return K::is_exact ? std::array<long, 3>{ss::ExactReal::refined_signs(), ss::ExactReal::field_zeros(),
-                                             ss::ExactReal::core_signs()}
-                       : std::array<long, 3>{0, 0, 0};
-  };
-  std::array<long, 3> counted_here{0, 0, 0};  // by the sides run in this process
-  auto add_signs = [](ss::TilingStats& t, const std::array<long, 3>& from, const std::array<long, 3>& to) {
-    t.exact_refined_signs += to[0] - from[0];
-    t.exact_field_zeros += to[1] - from[1];
-    t.exact_core_signs += to[2] - from[2];
-  };
-  auto run_side = [&](ss::TilingSide<K>& s) {
-    ss::TilingOptions side_options = options;
-    side_options.progress = progress_for(s.side);
-    std::array<long, 3> since = sign_counts();
-    auto count = [&] {  // into s's stats (tile_side leaves those three alone) and this process's
-      const std::array<long, 3> now = sign_counts();
-      add_signs(s.stats, since, now);
-      for (int i = 0; i < 3; ++i) counted_here[i] += now[i] - since[i];
-      since = now;
-    };
-    std::function<void(const ss::TilingSide<K>&)> save;
-    if (!folder.empty())
-      save = [&](const ss::TilingSide<K>& done) {
-        count();  // `done` is `s`
-        ss::write_checkpoint(checkpoint_file(s.side), fingerprint, done);
-      };
-    tile_side(mesh, walk, delta, s, side_options, save);
-    count();
-  };
-  ss::Tiling<K> tiling;
-  try {
-    if (args.jobs == 1) {
-      for (auto& s : sides) run_side(s);
-    } else {
-      std::cout << std::flush;
-      std::cerr << std::flush;
-      std::vector<std::pair<pid_t, int>> children;
-      for (auto& s : sides) {
-        if (s.finished) continue;
-        const pid_t pid = fork();
-        if (pid < 0) throw std::runtime_error("cannot start a process for side " + std::to_string(s.side));
-        if (pid == 0) {
-          prctl(PR_SET_PDEATHSIG, SIGTERM);  // a side outlives no stopped run
-          int status = 0;
-          try {
-            run_side(s);
-          } catch (...) {
-            status = report_failure(std::current_exception());
-          }
-          std::cerr << std::flush;
-          _exit(status);  // no destructors, no atexit: the parent owns the outputs
-        }
-        children.push_back({pid, s.side});
-      }
-      // The first side to fail decides the exit status (its message is on stderr already), and
-      // the other side is stopped: there will be no tiling (its checkpoint keeps what it did).
-      int failed = 0;
-      for (size_t running = children.size(); running > 0; --running) {
-        int status = 0;
-        const pid_t pid = wait(&status);
-        if (pid < 0) break;
-        const auto child = std::find_if(children.begin(), children.end(), [pid](const auto& c) { return c.first == pid; });
-        const int side = child == children.end() ? 0 : child->second;
-        if (child != children.end()) child->first = -1;
-        int code = 0;
-        if (!WIFEXITED(status)) {
-          if (failed) continue;  // stopped by us
-          std::cerr << "straightstrip: error: the process for side " << side << " did not finish (killed?)\n";
-          code = 3;
-        } else {
-          code = WEXITSTATUS(status);
-        }
-        if (code != 0 && !failed) {
-          failed = code;
-          for (const auto& c : children)
-            if (c.first > 0) kill(c.first, SIGTERM);
-        }
-      }
-      if (failed) return failed;
-      for (auto& s : sides) {
-        auto stored = ss::read_checkpoint<K>(checkpoint_file(s.side), fingerprint);
-        if (!stored || !stored->finished)
-          throw std::runtime_error("side " + std::to_string(s.side) + "'s process left no finished checkpoint");
-        s = std::move(*stored);
-      }
+  return gen;
+}
+
+int run_gen(const GenArgs& a) {
+  if (a.list) {
+    for (const auto& info : ss::shape_catalogue()) {
+      std::cout << info.name << ": " << info.description << "\n";
+      for (const auto& p : info.parameters)
+        std::cout << "    --" << p.name << " (default " << p.default_value << "): " << p.meaning << "\n";
     }
-    tiling = ss::join_sides(mesh, walk, delta, sides[0], sides[1], log);
-  } catch (...) {
-    if (progress_shown) std::cerr << "\n";
-    throw;
+    return 0;
   }
-  if (progress_shown) std::cerr << "\n";
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  std::vector<std::vector<std::array<double, 3>>> lines;
-  std::vector<std::string> names;
-  for (const auto& c : tiling.curves) {
-    lines.push_back(ss::polyline_xyz(c.curve));
-    names.push_back("curve_" + std::to_string(c.id));
-  }
-  std::vector<ss::StripProfile> profiles;
-  for (const auto& s : tiling.strips) profiles.push_back({s.inner, s.outer, s.inner_length, s.usage, s.width_profile});
-  std::map<std::string, long> by_kind;
-  const nlohmann::json degeneracies = degeneracy_json(log, by_kind);
-  nlohmann::json doc = {{"format", ss::kTilingFormat},
-                        {"mesh", ss::mesh_json(mesh, mesh_file)},
-                        {"parameters",
-                         {{"width", width.nearest},
-                          {"point", triple_json(point)},
-                          {"direction", triple_json(direction)},
-                          {"kernel", std::string(K::name)},
-                          {"severing", options.severing},
-                          {"snapped_point", ss::point_json(mesh, walk.curve.points[walk.user_index])},
-                          {"snap_distance", walk.snap_distance}}},
-                        {"curves", ss::tiling_curves_json(mesh, tiling)},
-                        {"strips", ss::tiling_strips_json(tiling.strips)},
-                        {"material_usage", tiling.material_usage},
-                        {"stats",
-                         {{"seconds", seconds},
-                          {"strips", tiling.strips.size()},
-                          {"windows", tiling.stats.windows},
-                          {"pseudo_sources", tiling.stats.pseudo_sources},
-                          {"convex_corners", tiling.stats.convex_corners},
-                          {"candidates_traced", tiling.stats.candidates_traced},
-                          {"candidates_valid", tiling.stats.candidates_valid},
-                          {"butterfly_windows", tiling.stats.butterfly_windows},
-                          {"areas_summed", tiling.stats.areas_summed},
-                          {"areas_carried", tiling.stats.areas_carried},
-                          {"severed_curves", tiling.stats.severed_curves},
-                          {"seconds_tiling_sides", tiling.stats.seconds}}},
-                        {"degeneracies", degeneracies}};
-  add_run_stats<K>(doc["stats"], log, by_kind);
-  // This process's counts without its own sides' (they are in the sides' stats, with what
-  // other processes and earlier runs counted for them).
-  const std::array<long, 3> sides_counted{tiling.stats.exact_refined_signs, tiling.stats.exact_field_zeros,
-                                           tiling.stats.exact_core_signs};
-  int k = 0;
-  for (const char* key : {"exact_refined_signs", "exact_field_zeros", "exact_core_signs"}) {
-    doc["stats"][key] = doc["stats"][key].get<long>() - counted_here[k] + sides_counted[k];
-    ++k;
-  }
-
-  const std::string obj = ss::sibling_path(args.output, ".obj");
-  const std::string svg = ss::sibling_path(args.output, ".svg");
-  ss::write_json_file(args.output, doc);
-  try {
-    ss::write_polylines_obj(obj, lines, names);
-    ss::write_width_profiles_svg(svg, profiles, width.nearest,
-                                 "Strip widths over their material (thesis Fig. 1.1b): " + mesh_file + ", width " +
-                                     ss::round_trip_text(width.nearest) + ", " + std::string(K::name) + " kernel");
-  } catch (...) {
-    std::filesystem::remove(args.output);  // no partial output
-    std::filesystem::remove(obj);
-    throw;
-  }
-  std::cout << "mesh " << mesh_file << ": " << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces\n"
-            << "tiling (" << K::name << " kernel, width " << width.nearest << "): " << tiling.strips.size()
-            << " strips, " << tiling.curves.size() << " curves, material usage " << tiling.material_usage << ", "
-            << seconds << " s\n"
-            << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
+  if (a.shape.empty()) throw ss::InputError("gen needs a shape (see `straightstrip gen --list`)");
+  std::map<std::string, double> given;
+  for (const auto& [name, option] : a.options)
+    if (option->count() > 0) given[name] = a.values.at(name);
+  const ss::RawMesh raw = ss::generate(a.shape, a.faces, a.seed, given);
+  const std::string out = a.output.empty() ? a.shape + ".off" : a.output;
+  ss::write_off_file(raw, out);
+  std::cout << "wrote " << out << ": " << raw.points.size() << " vertices, " << raw.faces.size() << " faces\n";
   return 0;
+}
+
+// The options every geometric command shares: the mesh, the point and direction, the kernel.
+template <class Args>
+void add_input_options(CLI::App* command, Args& a, const char* direction_help) {
+  command->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  command->add_option("--point", a.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
+  command->add_option("--direction", a.direction, direction_help);
+}
+void add_kernel_option(CLI::App* command, std::string& kernel) {
+  command->add_option("--kernel", kernel, "Arithmetic: double or exact")
+      ->check(CLI::IsMember({"double", "exact"}))
+      ->capture_default_str();
+}
+
+CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
+  auto* walk = app.add_subcommand("walk", "Trace the straightest source geodesic through a point (thesis 3.1)");
+  add_input_options(walk, a, "Direction x,y,z (projected to the surface); default: 1,0,0");
+  add_kernel_option(walk, a.kernel);
+  walk->add_option("-o,--output", a.output, "Output tiling JSON (an OBJ polyline is written beside it)")
+      ->capture_default_str();
+  walk->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
+  walk->add_option("--max-steps", a.max_steps, "Step bound for the walk (default 16*faces+64)");
+  return walk;
+}
+
+CLI::App* add_tile(CLI::App& app, TileArgs& a) {
+  auto* tile = app.add_subcommand("tile", "The straight strip tiling (thesis 3.2-3.4): curves, strips, usage");
+  add_input_options(tile, a, "Direction x,y,z; default: 1,0,0");
+  tile->add_option("--width", a.width, "Material width delta (read exactly)")->capture_default_str();
+  add_kernel_option(tile, a.kernel);
+  tile->add_option("-o,--output", a.output, "Output tiling JSON (OBJ and SVG written beside it)")->capture_default_str();
+  tile->add_option("--directions", a.directions, "Directions tried per convex corner, between the cone's edges")
+      ->capture_default_str();
+  tile->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
+  tile->add_option("--max-bends", a.max_bends,
+                   "Vertices a butterfly's quasi-geodesics may bend at on the way to another apex (the "
+                   "windows multiply at each: 2 takes ten times as long as 1 on the 1K hull)")
+      ->check(CLI::Range(0, 3))
+      ->capture_default_str();
+  tile->add_option("--checkpoint", a.checkpoint,
+                   "Folder for each side's state after every strip; a run given a folder with a checkpoint of the "
+                   "same computation goes on from it");
+  tile->add_option("--jobs", a.jobs, "Processes: 2 computes the two sides at once")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  tile->add_flag("--no-severing", a.no_severing,
+                 "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
+  return tile;
+}
+
+CLI::App* add_bound(CLI::App& app, BoundArgs& a) {
+  auto* bound = app.add_subcommand("bound", "Windows from the source geodesic and its upper bound U on one side "
+                                            "(thesis 3.2, ch. 4)");
+  add_input_options(bound, a, "Direction x,y,z; default: 1,0,0");
+  bound->add_option("--width", a.width, "Material width delta (read exactly)")->capture_default_str();
+  bound->add_option("--side", a.side, "Side: 1 (left of the direction) or -1")->capture_default_str();
+  add_kernel_option(bound, a.kernel);
+  bound->add_option("-o,--output", a.output, "Output JSON (OBJ and SVG written beside it)")->capture_default_str();
+  bound->add_option("--svg-face", a.svg_face, "Centre face of the SVG of unfolded windows (default: first convex corner)");
+  bound->add_option("--svg-rings", a.svg_rings, "Faces unfolded around it, in edge steps")->capture_default_str();
+  bound->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
+  return bound;
+}
+
+struct CheckArgs {
+  std::string mesh, tiling, report;
+  ss::CheckOptions options;
+};
+
+CLI::App* add_check(CLI::App& app, CheckArgs& a) {
+  auto* check = app.add_subcommand(
+      "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
+  check->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  check->add_option("tiling", a.tiling, "Tiling JSON (docs/format.md)")->required();
+  check->add_option("--json", a.report, "Also write the report as JSON here");
+  check->add_flag("--triangulate", a.options.triangulate_polygons,
+                  "Split polygons into triangle fans, as `walk --triangulate` did");
+  return check;
 }
 
 }  // namespace
@@ -674,103 +661,16 @@ int main(int argc, char** argv) {
                "(Kahlert, Olson, Zhang; thesis 2009). Exit status: 0 ok, 1 the computation failed for\n"
                "these inputs, 2 bad input, 3 internal error."};
   app.require_subcommand(1);
-
-  // gen
-  auto* gen = app.add_subcommand("gen", "Generate a test mesh (OFF) of a named shape at a target face count");
-  std::string shape, gen_output;
-  long faces = 1000;
-  std::uint64_t seed = 1;
-  bool list_shapes = false;
-  std::map<std::string, double> shape_values;
-  std::map<std::string, CLI::Option*> shape_options;
-  std::string shape_help = "Shape:";
-  for (const auto& info : ss::shape_catalogue()) shape_help += " " + info.name;
-  gen->add_option("shape", shape, shape_help);
-  gen->add_option("--faces", faces, "Target face count (the grid gets as close as it can)")->capture_default_str();
-  gen->add_option("--seed", seed, "Seed for shapes with random parts (jittered_grid)")->capture_default_str();
-  gen->add_option("-o,--output", gen_output, "Output OFF file (default: SHAPE.off)");
-  gen->add_flag("--list", list_shapes, "List the shapes and their parameters");
-  {
-    std::set<std::string> seen;
-    for (const auto& info : ss::shape_catalogue()) {
-      for (const auto& p : info.parameters) {
-        if (!seen.insert(p.name).second) continue;
-        shape_options[p.name] =
-            gen->add_option("--" + p.name, shape_values[p.name], "Shape parameter (see --list)");
-      }
-    }
-  }
-
-  // walk
-  auto* walk = app.add_subcommand("walk", "Trace the straightest source geodesic through a point (thesis 3.1)");
+  GenArgs ga;
   WalkArgs wa;
-  walk->add_option("mesh", wa.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
-  walk->add_option("--point", wa.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
-  walk->add_option("--direction", wa.direction, "Direction x,y,z (projected to the surface); default: 1,0,0");
-  walk->add_option("--kernel", wa.kernel, "Arithmetic: double or exact")
-      ->check(CLI::IsMember({"double", "exact"}))
-      ->capture_default_str();
-  walk->add_option("-o,--output", wa.output, "Output tiling JSON (an OBJ polyline is written beside it)")
-      ->capture_default_str();
-  walk->add_flag("--triangulate", wa.triangulate, "Split polygons into triangle fans instead of refusing them");
-  walk->add_option("--max-steps", wa.max_steps, "Step bound for the walk (default 16*faces+64)");
-
-  // tile
-  auto* tile = app.add_subcommand("tile", "The straight strip tiling (thesis 3.2-3.4): curves, strips, usage");
   TileArgs ta;
-  tile->add_option("mesh", ta.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
-  tile->add_option("--point", ta.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
-  tile->add_option("--direction", ta.direction, "Direction x,y,z; default: 1,0,0");
-  tile->add_option("--width", ta.width, "Material width delta (read exactly)")->capture_default_str();
-  tile->add_option("--kernel", ta.kernel, "Arithmetic: double or exact")
-      ->check(CLI::IsMember({"double", "exact"}))
-      ->capture_default_str();
-  tile->add_option("-o,--output", ta.output, "Output tiling JSON (OBJ and SVG written beside it)")->capture_default_str();
-  tile->add_option("--directions", ta.directions, "Directions tried per convex corner, between the cone's edges")
-      ->capture_default_str();
-  tile->add_flag("--triangulate", ta.triangulate, "Split polygons into triangle fans instead of refusing them");
-  tile->add_option("--max-bends", ta.max_bends,
-                   "Vertices a butterfly's quasi-geodesics may bend at on the way to another apex (the "
-                   "windows multiply at each: 2 takes ten times as long as 1 on the 1K hull)")
-      ->check(CLI::Range(0, 3))
-      ->capture_default_str();
-  tile->add_option("--checkpoint", ta.checkpoint,
-                   "Folder for each side's state after every strip; a run given a folder with a checkpoint of the "
-                   "same computation goes on from it");
-  tile->add_option("--jobs", ta.jobs, "Processes: 2 computes the two sides at once")
-      ->check(CLI::Range(1, 2))
-      ->capture_default_str();
-  tile->add_flag("--no-severing", ta.no_severing,
-                 "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
-
-  // bound
-  auto* bound = app.add_subcommand("bound", "Windows from the source geodesic and its upper bound U on one side "
-                                            "(thesis 3.2, ch. 4)");
   BoundArgs ba;
-  bound->add_option("mesh", ba.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
-  bound->add_option("--point", ba.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
-  bound->add_option("--direction", ba.direction, "Direction x,y,z; default: 1,0,0");
-  bound->add_option("--width", ba.width, "Material width delta (read exactly)")->capture_default_str();
-  bound->add_option("--side", ba.side, "Side: 1 (left of the direction) or -1")->capture_default_str();
-  bound->add_option("--kernel", ba.kernel, "Arithmetic: double or exact")
-      ->check(CLI::IsMember({"double", "exact"}))
-      ->capture_default_str();
-  bound->add_option("-o,--output", ba.output, "Output JSON (OBJ and SVG written beside it)")->capture_default_str();
-  bound->add_option("--svg-face", ba.svg_face, "Centre face of the SVG of unfolded windows (default: first convex corner)");
-  bound->add_option("--svg-rings", ba.svg_rings, "Faces unfolded around it, in edge steps")->capture_default_str();
-  bound->add_flag("--triangulate", ba.triangulate, "Split polygons into triangle fans instead of refusing them");
-
-  // check
-  auto* check = app.add_subcommand(
-      "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
-  std::string check_mesh, check_tiling, check_report;
-  check->add_option("mesh", check_mesh, "Mesh file (OFF, OBJ, PLY)")->required();
-  check->add_option("tiling", check_tiling, "Tiling JSON (FORMAT.md)")->required();
-  check->add_option("--json", check_report, "Also write the report as JSON here");
-  ss::CheckOptions check_options;
-  check->add_flag("--triangulate", check_options.triangulate_polygons,
-                  "Split polygons into triangle fans, as `walk --triangulate` did");
-
+  CheckArgs ca;
+  CLI::App* gen = add_gen(app, ga);
+  CLI::App* walk = add_walk(app, wa);
+  CLI::App* tile = add_tile(app, ta);
+  CLI::App* bound = add_bound(app, ba);
+  CLI::App* check = add_check(app, ca);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -779,36 +679,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*gen) {
-      if (list_shapes) {
-        for (const auto& info : ss::shape_catalogue()) {
-          std::cout << info.name << ": " << info.description << "\n";
-          for (const auto& p : info.parameters)
-            std::cout << "    --" << p.name << " (default " << p.default_value << "): " << p.meaning << "\n";
-        }
-        return 0;
-      }
-      if (shape.empty()) throw ss::InputError("gen needs a shape (see `straightstrip gen --list`)");
-      std::map<std::string, double> given;
-      for (const auto& [name, option] : shape_options)
-        if (option->count() > 0) given[name] = shape_values[name];
-      const ss::RawMesh raw = ss::generate(shape, faces, seed, given);
-      const std::string out = gen_output.empty() ? shape + ".off" : gen_output;
-      ss::write_off_file(raw, out);
-      std::cout << "wrote " << out << ": " << raw.points.size() << " vertices, " << raw.faces.size() << " faces\n";
-      return 0;
-    }
-    if (*check)
-      return ss::run_check_command(check_mesh, check_tiling, check_report, std::cout, std::cerr, check_options);
-    if (*tile) {
-      return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
-    }
-    if (*bound) {
-      return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);
-    }
-    if (*walk) {
-      return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
-    }
+    if (*gen) return run_gen(ga);
+    if (*check) return ss::run_check_command(ca.mesh, ca.tiling, ca.report, std::cout, std::cerr, ca.options);
+    if (*tile) return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
+    if (*bound) return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);
+    if (*walk) return wa.kernel == "exact" ? run_walk<ss::ExactKernel>(wa) : run_walk<ss::DoubleKernel>(wa);
   } catch (...) {
     return report_failure(std::current_exception());
   }
