@@ -12,6 +12,19 @@ target_compile_definitions(straightstrip_tests PRIVATE
 add_dependencies(straightstrip_tests straightstrip)
 catch_discover_tests(straightstrip_tests PROPERTIES TIMEOUT 600)
 
+# One test per degeneracy case (degeneracy_cases/NNNN_slug/), so that a failure names its
+# case: the hidden Catch2 test "[degeneracy_case]" runs the case the environment names.
+file(GLOB STRAIGHTSTRIP_DEGENERACY_CASES LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/degeneracy_cases/[0-9]*)
+foreach(dir ${STRAIGHTSTRIP_DEGENERACY_CASES})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(name ${dir} NAME)
+    add_test(NAME degeneracy.${name} COMMAND straightstrip_tests "[degeneracy_case]")
+    set_tests_properties(degeneracy.${name} PROPERTIES
+                         ENVIRONMENT STRAIGHTSTRIP_DEGENERACY_CASE=${name} TIMEOUT 600)
+  endif()
+endforeach()
+
 # Command-line tests: each script in cli/ runs the built binary and checks exit codes,
 # messages and files.
 file(GLOB STRAIGHTSTRIP_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Bad mesh files on the command line (ALGORITHM.md §0: refused with a clear message, never a
+# Bad mesh files on the command line (docs/algorithm.md §0: refused with a clear message, never a
 # crash): each must end with exit status 2, exactly one line on stderr naming the element at
 # fault, and no output file.
 #
