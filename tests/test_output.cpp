@@ -70,6 +70,7 @@ TEST_CASE("a write into a missing folder throws naming the path and leaves no fi
     FAIL("no exception");
   } catch (const FileWriteError& e) {
     CHECK(std::string(e.what()).find(path) != std::string::npos);
+    CHECK(e.path == path);
   }
   CHECK(files_in(dir).empty());
   // The writers built on it fail alike.

@@ -714,7 +714,7 @@ void write_off_file(const RawMesh& mesh, const std::string& path) {
   try {
     write_file_atomically(path, [&mesh](std::ostream& out) { write_off(mesh, out); });
   } catch (const FileWriteError& e) {
-    throw InputError(e.what());  // the generator's output path is the user's input
+    throw InputError(path + ": cannot write the file: " + e.reason);  // a path the user gave
   }
 }
 

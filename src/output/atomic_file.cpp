@@ -1,5 +1,5 @@
-// One temporary-and-rename writer for every output file (docs/format.md, output files): the
-// mesh the generator writes, tilings, OBJ and SVG pictures, checkpoints, check reports.
+// One temporary-and-rename writer for every file the program writes (docs/format.md): the
+// meshes the generator writes, tilings, OBJ and SVG pictures, checkpoints, check reports.
 #include "output/atomic_file.h"
 
 #include <cerrno>
@@ -18,7 +18,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   };
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw FileWriteError("cannot write '" + path + "': " + std::strerror(errno));
+    if (!out) throw FileWriteError(path, std::strerror(errno));
     try {
       write(out);
     } catch (...) {
@@ -30,14 +30,14 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     out.close();
     if (!out) {
       discard();
-      throw FileWriteError("cannot write '" + path + "': writing failed (disk full?)");
+      throw FileWriteError(path, "writing failed (disk full?)");
     }
   }
   std::error_code ec;
   std::filesystem::rename(temporary, path, ec);
   if (ec) {
     discard();
-    throw FileWriteError("cannot write '" + path + "': " + ec.message());
+    throw FileWriteError(path, ec.message());
   }
 }
 

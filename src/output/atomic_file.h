@@ -1,6 +1,6 @@
 // Writing an output file whole or not at all: the text goes to a temporary beside the target
 // and is renamed over it, so a reader (a viewer, `check`, a resumed run reading its
-// checkpoint) sees the old file or the new one, never a part (docs/format.md, output files).
+// checkpoint) sees the old file or the new one, never a part (docs/format.md).
 #pragma once
 
 #include <functional>
@@ -10,10 +10,13 @@
 
 namespace straightstrip {
 
-// A file that could not be written; what() names the path and the reason.
+// A file that could not be written; what() names the path and the reason, which callers
+// may also word their own way.
 class FileWriteError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  FileWriteError(const std::string& file, const std::string& why)
+      : std::runtime_error("cannot write '" + file + "': " + why), path(file), reason(why) {}
+  std::string path, reason;
 };
 
 // Writes `text` to `path` through `path` + ".tmp": written, flushed, renamed. On failure the

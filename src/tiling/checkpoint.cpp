@@ -163,7 +163,7 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
       out << body.str();
     });
   } catch (const FileWriteError& e) {
-    throw CheckpointError(std::string("cannot write checkpoint: ") + e.what());
+    throw CheckpointError("cannot write checkpoint " + path + ": " + e.reason);
   }
 }
 
