@@ -4,6 +4,7 @@
 #include "kernel/double_kernel.h"
 #include "mesh_builders.h"
 #include "output/atomic_file.h"
+#include "candidates/degeneracy_kinds.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
