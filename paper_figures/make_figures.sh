@@ -16,7 +16,7 @@ run $bin walk "$out/roof4k.off" --point 2,3,0 --direction 1,0.35,0 -o "$out/roof
 run $bin walk "$out/roof4k.off" --point 2,3,0 --direction 1,0.35,0 --kernel exact -o "$out/roof_walk_exact.json"
 python3 paper_figures/render.py "$out/roof4k.off" "$out/roof_walk.json" -o "$out/roof_source_geodesic.svg"
 
-# A straightest geodesic on the hat: converges to a great circle (ORACLES.md).
+# A straightest geodesic on the hat: converges to a great circle (the sphere's geodesics).
 run $bin gen hat --faces 4000 -o "$out/hat4k.off"
 run $bin walk "$out/hat4k.off" --point 0.3,0.2,0.93 --direction 1,-0.5,0 -o "$out/hat_walk.json"
 python3 paper_figures/render.py "$out/hat4k.off" "$out/hat_walk.json" -o "$out/hat_source_geodesic.svg"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Renders a mesh (OFF) and the curves of straightstrip JSON files as an SVG picture.
 
-A thin, dependency-free figure script (STYLE.md: figures come from scripts, never by hand).
+A thin, dependency-free figure script: every figure comes from a script, never by hand.
 The mesh is drawn in an axonometric view with Lambert shading so that undulation reads at a
 glance; curves are drawn on top, the initial source (parent null) thicker. Upper bounds
 (`upper_bound` in bound files) are drawn dashed.

@@ -179,36 +179,44 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
   }
 }
 
+namespace {
+
+// The sections of a checkpoint, each read by its own function in the file's order.
 template <Kernel K>
-std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std::string& fingerprint) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (!std::filesystem::exists(path)) return std::nullopt;
-    throw CheckpointError("cannot read checkpoint " + path);
+struct CheckpointReader {
+  LineReader& r;
+  NumberTable<K> numbers;
+
+  typename K::FT number(std::istringstream& s) {
+    const auto i = r.take<std::size_t>(s, "a number entry");
+    try {
+      return numbers.value(i);
+    } catch (const std::invalid_argument& e) {
+      r.fail(e.what());
+    }
   }
-  LineReader r(in, path);
-  if (r.next() != kMagic) r.fail("not a straightstrip checkpoint (or of another version)");
-  {
-    auto s = r.expect("fingerprint");
-    if (r.rest(s) != fingerprint)
-      r.fail("written by another computation (another mesh, source, width, option or build); remove it to start "
-             "afresh");
-  }
-  {
-    auto s = r.expect("kernel");
-    if (r.rest(s) != K::name) r.fail("written under another kernel");
-  }
-  TilingSide<K> side;
-  {
-    auto s = r.expect("side");
-    side.side = r.take<int>(s, "the side");
-    if (side.side != 1 && side.side != -1) r.fail("the side is 1 or -1");
-  }
-  {
-    auto s = r.expect("finished");
-    side.finished = r.take<int>(s, "0 or 1") != 0;
-  }
-  {
+
+  void header(const std::string& fingerprint, TilingSide<K>& side) {
+    if (r.next() != kMagic) r.fail("not a straightstrip checkpoint (or of another version)");
+    {
+      auto s = r.expect("fingerprint");
+      if (r.rest(s) != fingerprint)
+        r.fail("written by another computation (another mesh, source, width, option or build); remove it to start "
+               "afresh");
+    }
+    {
+      auto s = r.expect("kernel");
+      if (r.rest(s) != K::name) r.fail("written under another kernel");
+    }
+    {
+      auto s = r.expect("side");
+      side.side = r.take<int>(s, "the side");
+      if (side.side != 1 && side.side != -1) r.fail("the side is 1 or -1");
+    }
+    {
+      auto s = r.expect("finished");
+      side.finished = r.take<int>(s, "0 or 1") != 0;
+    }
     auto s = r.expect("stats");
     TilingStats::fields([&](const char* name, auto member) {
       auto& value = side.stats.*member;
@@ -218,8 +226,8 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
         value = r.take<long>(s, "a count");
     });
   }
-  NumberTable<K> numbers;
-  {
+
+  void number_table() {
     auto s = r.expect("numbers");
     const auto n = r.take<std::size_t>(s, "the number count");
     for (std::size_t i = 0; i < n; ++i) {
@@ -233,15 +241,40 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       }
     }
   }
-  auto number = [&](std::istringstream& s) {
-    const auto i = r.take<std::size_t>(s, "a number entry");
-    try {
-      return numbers.value(i);
-    } catch (const std::invalid_argument& e) {
-      r.fail(e.what());
+
+  SurfacePoint<K> point() {
+    auto p = r.expect("p");
+    SurfacePoint<K> q;
+    const int kind = r.take<int>(p, "the point kind");
+    if (kind < 0 || kind > 2) r.fail("unknown point kind");
+    q.kind = static_cast<PointKind>(kind);
+    q.vertex = r.take<int>(p, "the vertex");
+    q.halfedge = r.take<int>(p, "the halfedge");
+    q.face = r.take<int>(p, "the face");
+    q.t = number(p);
+    for (auto& b : q.bary) b = number(p);
+    q.xyz.x = number(p);
+    q.xyz.y = number(p);
+    q.xyz.z = number(p);
+    return q;
+  }
+
+  void level_points(std::size_t points, TilingCurve<K>& curve) {
+    auto ls = r.expect("levels");
+    for (auto n_l = r.take<std::size_t>(ls, "the level point count"); n_l > 0; --n_l) {
+      auto l = r.expect("l");
+      LevelPoint lp;
+      lp.index = r.take<std::size_t>(l, "the point index");
+      lp.segment = r.take<std::size_t>(l, "the segment");
+      lp.face = r.take<int>(l, "the face");
+      for (auto n_h = r.take<std::size_t>(l, "the crossing count"); n_h > 0; --n_h)
+        lp.crossings.push_back(r.take<int>(l, "a halfedge"));
+      if (lp.index >= points || lp.segment + 1 >= points) r.fail("a level point beyond the curve's points");
+      curve.curve.level_points.push_back(std::move(lp));
     }
-  };
-  {
+  }
+
+  void curves(TilingSide<K>& side) {
     auto s = r.expect("curves");
     const auto n = r.take<std::size_t>(s, "the curve count");
     for (std::size_t i = 0; i < n; ++i) {
@@ -255,42 +288,15 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       curve.origin = r.rest(c);
       if (curve.id != static_cast<int>(i) + 1 || curve.parent != curve.id - 1 || curve.side != side.side)
         r.fail("curve numbers out of order");
-      for (std::size_t k = 0; k < points; ++k) {
-        auto p = r.expect("p");
-        SurfacePoint<K> q;
-        const int kind = r.take<int>(p, "the point kind");
-        if (kind < 0 || kind > 2) r.fail("unknown point kind");
-        q.kind = static_cast<PointKind>(kind);
-        q.vertex = r.take<int>(p, "the vertex");
-        q.halfedge = r.take<int>(p, "the halfedge");
-        q.face = r.take<int>(p, "the face");
-        q.t = number(p);
-        for (auto& b : q.bary) b = number(p);
-        q.xyz.x = number(p);
-        q.xyz.y = number(p);
-        q.xyz.z = number(p);
-        curve.curve.points.push_back(std::move(q));
-      }
+      for (std::size_t k = 0; k < points; ++k) curve.curve.points.push_back(point());
       auto j = r.expect("j");
       for (std::size_t x; j >> x;) curve.curve.joints.push_back(x);
-      {
-        auto ls = r.expect("levels");
-        for (auto n_l = r.take<std::size_t>(ls, "the level point count"); n_l > 0; --n_l) {
-          auto l = r.expect("l");
-          LevelPoint lp;
-          lp.index = r.take<std::size_t>(l, "the point index");
-          lp.segment = r.take<std::size_t>(l, "the segment");
-          lp.face = r.take<int>(l, "the face");
-          for (auto n_h = r.take<std::size_t>(l, "the crossing count"); n_h > 0; --n_h)
-            lp.crossings.push_back(r.take<int>(l, "a halfedge"));
-          if (lp.index >= points || lp.segment + 1 >= points) r.fail("a level point beyond the curve's points");
-          curve.curve.level_points.push_back(std::move(lp));
-        }
-      }
+      level_points(points, curve);
       side.curves.push_back(std::move(curve));
     }
   }
-  {
+
+  void strips(TilingSide<K>& side) {
     auto s = r.expect("strips");
     const auto n = r.take<std::size_t>(s, "the strip count");
     for (std::size_t i = 0; i < n; ++i) {
@@ -312,7 +318,8 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       side.strips.push_back(std::move(strip));
     }
   }
-  {
+
+  void events(TilingSide<K>& side) {
     auto s = r.expect("events");
     const auto n = r.take<std::size_t>(s, "the event count");
     for (std::size_t i = 0; i < n; ++i) {
@@ -331,6 +338,25 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
       side.log.record(std::move(event));
     }
   }
+};
+
+}  // namespace
+
+template <Kernel K>
+std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std::string& fingerprint) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    throw CheckpointError("cannot read checkpoint " + path);
+  }
+  LineReader r(in, path);
+  CheckpointReader<K> read{r, {}};
+  TilingSide<K> side;
+  read.header(fingerprint, side);
+  read.number_table();
+  read.curves(side);
+  read.strips(side);
+  read.events(side);
   if (r.next() != "end") r.fail("expected 'end'");
   if (side.strips.size() != side.curves.size() + (side.finished ? 1 : 0))
     r.fail("the strips do not match the curves (one per curve, and one more when finished)");

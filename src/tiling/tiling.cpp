@@ -364,21 +364,7 @@ Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const
       strip.outer = strip.outer < 0 ? -1 : global(strip.outer);
       T.strips.push_back(std::move(strip));
     }
-    const TilingStats& a = s->stats;
-    TilingStats& t = T.stats;
-    t.windows += a.windows;
-    t.pseudo_sources += a.pseudo_sources;
-    t.convex_corners += a.convex_corners;
-    t.candidates_traced += a.candidates_traced;
-    t.candidates_valid += a.candidates_valid;
-    t.areas_summed += a.areas_summed;
-    t.areas_carried += a.areas_carried;
-    t.butterfly_windows += a.butterfly_windows;
-    t.severed_curves += a.severed_curves;
-    t.seconds += a.seconds;
-    t.exact_refined_signs += a.exact_refined_signs;
-    t.exact_field_zeros += a.exact_field_zeros;
-    t.exact_core_signs += a.exact_core_signs;
+    T.stats += s->stats;
     for (const DegeneracyEvent& e : s->log.events()) log.record(e);
   }
   // The strips partition the mesh: their areas, each summed face by face in double, must add
