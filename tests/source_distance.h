@@ -1,6 +1,6 @@
 // An independent d(x, S) for tests: CGAL's Surface_mesh_shortest_path (through the checker's
 // RegionShortestPaths) with one tree per query point, rooted at the point, and S sampled
-// densely as targets (docs/algorithm.md §14: one source per tree, points strictly inside faces, trees on
+// densely as targets (docs/algorithm.md §14.2: one source per tree, points strictly inside faces, trees on
 // a Euclidean ball round the point).
 #pragma once
 

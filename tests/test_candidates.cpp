@@ -1,6 +1,6 @@
 // Candidate neighbours (thesis 3.2–3.3; docs/algorithm.md §4): the reference area between two
 // curves against closed forms on flat meshes, and the butterfly search against a brute-force
-// sweep of directions (docs/algorithm.md §14, brute force: the search must never lose to it).
+// sweep of directions (docs/algorithm.md §14.2, brute force: the search must never lose to it).
 #include "mesh_builders.h"
 
 #include "candidates/candidates.h"

@@ -1,5 +1,5 @@
 // Tests of the mesh generators (src/mesh/generators.cpp): the analogues of the thesis' test
-// meshes (Table 5.1, Fig. 5.1) and the analytic shapes of docs/algorithm.md §14. Each test states a fact
+// meshes (Table 5.1, Fig. 5.1) and the analytic shapes of docs/algorithm.md §14.2. Each test states a fact
 // about the generated mesh that a wrong generator would break: face counts, exact
 // coordinates, points on the analytic surface, orientation, disk topology, determinism.
 #include <catch2/catch.hpp>

@@ -1,6 +1,6 @@
 // Window propagation from a source geodesic (thesis 3.2, ch. 4; docs/algorithm.md §3) against
 // closed forms (plane, unrolled cylinder, unrolled cone), against CGAL's
-// Surface_mesh_shortest_path on curved meshes (docs/algorithm.md §14: one source per tree, points
+// Surface_mesh_shortest_path on curved meshes (docs/algorithm.md §14.2: one source per tree, points
 // strictly inside faces, trees on a Euclidean ball), pseudo-sources at spherical and saddle
 // vertices, and double/exact agreement.
 #include "mesh_builders.h"
@@ -355,7 +355,7 @@ namespace {
 
 
 // d(x, S) on both sides of S from the windows, against CGAL's exact-in-double shortest paths
-// (one tree per query point, rooted at the point, S's samples as targets; docs/algorithm.md §14).
+// (one tree per query point, rooted at the point, S's samples as targets; docs/algorithm.md §14.2).
 void compare_with_cgal(const RawMesh& raw, const std::array<InputNumber, 3>& p, const std::array<InputNumber, 3>& d,
                        double delta, int wanted) {
   using K = DoubleKernel;

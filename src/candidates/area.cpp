@@ -78,7 +78,8 @@ double polygon_area(const std::vector<P2>& poly) {
 
 // Flood fill over faces from S's side: faces not touched by S or N count whole, faces they
 // pass through are clipped by their segments (S keeps the side, N keeps its right, the side
-// towards S). An edge is crossed by the fill only where its middle lies in the region.
+// towards S). An edge is crossed by the fill only where a stretch of it longer than
+// kEdgeStretch lies in the region.
 template <Kernel K>
 double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>& N, int side) {
   struct Cut {

@@ -11,7 +11,7 @@ namespace straightstrip::search {
 namespace {
 
 // Double kernel only: consecutive points of a candidate closer than this (relative to the
-// mesh's diagonal) mean a curve grazing a vertex. It is ten times DoubleKernel::kRelativeZero,
+// mesh's diagonal) mean a curve grazing a vertex. It is a hundred times DoubleKernel::kRelativeZero,
 // the resolution of the walk's side tests, and below the checker's "one location" η (1e-9 of
 // the diagonal) times ten, so a curve the checker would call repeated is refused here first.
 constexpr double kGrazingDistance = 1e-8;

@@ -9,7 +9,7 @@
 //      edge crossings (unfolded) and the cone condition at interior vertices, in radians;
 //   3. crossings — no two curves cross, no curve crosses itself; touching only with severing;
 //   4. width     — every point of every curve within δ of the neighbouring curve or the
-//      boundary on each side (docs/algorithm.md §6, thesis Fig. 3.1), distances from CGAL's
+//      boundary on each side (docs/algorithm.md §14.1, thesis Fig. 3.1), distances from CGAL's
 //      Surface_mesh_shortest_path (docs/algorithm.md §14), never from the construction's windows;
 //   5. usage     — material usage recomputed from the geometry (docs/algorithm.md §6).
 #pragma once

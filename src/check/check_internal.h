@@ -1,5 +1,5 @@
 // Internals of the tiling verifier: its own mesh geometry, the tiling file as read,
-// and the five checks (docs/algorithm.md §1, §6; thesis Fig. 3.1). Independent of the
+// and the five checks (docs/algorithm.md §1, §6, §14; thesis Fig. 3.1). Independent of the
 // construction path on purpose: plain double geometry, written for checking only.
 #pragma once
 

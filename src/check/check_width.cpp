@@ -1,4 +1,4 @@
-// Width check of the tiling verifier (docs/algorithm.md §6; thesis Fig. 3.1).
+// Width check of the tiling verifier (docs/algorithm.md §14.1; thesis Fig. 3.1).
 //
 // "A geodesic circle of radius δ centred at any point on any curve should intersect another
 // curve or the mesh boundary on either side." For every curve and each of its two sides the

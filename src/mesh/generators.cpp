@@ -1,6 +1,6 @@
 // Mesh generators: analogues of the thesis' test meshes (thesis Table 5.1: hood, hat, taller
 // hat, ship hull, plane fuselage, synthetic roof; Fig. 1.2 and Fig. 5.1 / section 5.1 for the
-// roof after Southern Cross Station) and the analytic shapes whose oracles docs/algorithm.md §14 gives
+// roof after Southern Cross Station) and the analytic shapes whose oracles docs/algorithm.md §14.2 gives
 // in closed form (plane, cylinder, cone, sphere cap, saddle).
 //
 // Every shape is a structured grid of (m+1)×(k+1) vertices, each quad split into two
@@ -336,7 +336,7 @@ std::pair<double, double> turn(long n, long d) {
 // ------------------------------------------------------------------------------------------
 // The shapes
 
-// The flat grid keeps one diagonal everywhere: it is the plane oracle (docs/algorithm.md §14) and the
+// The flat grid keeps one diagonal everywhere: it is the plane oracle (docs/algorithm.md §14.2) and the
 // most degenerate plane mesh — rows, columns and diagonals are straight lines of edges
 // through vertices, exactly what the exact kernel's vertex events must get right.
 RawMesh build_grid(const std::string& shape, long target, std::uint64_t, const Parameters& p) {

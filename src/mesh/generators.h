@@ -1,5 +1,5 @@
 // Mesh generators: size ladders and analogues of the thesis' test meshes (thesis Table 5.1,
-// Fig. 5.1 for the synthetic roof; docs/algorithm.md §14 for the analytic shapes).
+// Fig. 5.1 for the synthetic roof; docs/algorithm.md §14.2 for the analytic shapes).
 //
 // Each shape is an open disk-like triangle mesh made from a structured grid, sized so that
 // its face count is as close as the grid allows to the requested target, deterministic for a

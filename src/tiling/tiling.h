@@ -9,8 +9,8 @@
 // material usage of the tiling is area(M) / (δ · Σ inner lengths) (S counts twice, once per
 // side). The width profile samples, along the inner curve, the distance across the strip: at
 // each point y of the outer curve, d(y, inner) from the inner curve's windows, placed at the
-// arclength of its foot on the inner curve (linear windows; vertex windows' samples are placed
-// at their pseudo-source's foot).
+// arclength of its foot on the inner curve (linear windows only: a vertex window's sample is
+// left out, its foot not being tracked; docs/algorithm.md §15).
 //
 // Severing (thesis 3.5; docs/algorithm.md §5), on unless switched off: when no valid candidate
 // exists, the search is repeated admitting geodesic segments with one or both ends on the

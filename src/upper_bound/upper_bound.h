@@ -1,5 +1,5 @@
 // The upper bound U (thesis 3.2, Fig. 3.2, and ch. 4; docs/algorithm.md §3 and, for the convex
-// corners, §4): the boundary, away from S, of R = {x on one side : d(x, S) ≤ δ}, traced from
+// corners, §3.4): the boundary, away from S, of R = {x on one side : d(x, S) ≤ δ}, traced from
 // the windows of window propagation (windows.h).
 //
 // How it is traced. Inside one window w the distance is one closed-form function, so
@@ -26,7 +26,7 @@
 // before its children. A piece of window w is placed between w's children by where it starts:
 // at w's left ray (or its entry edge) before all of them, at the edge through which child r
 // left, after child r's subtree. Consecutive pieces are taken to meet; the tracer checks it in
-// double (UpperBound::gaps, 0 in every test) and starts a new component where the mesh
+// double (UpperBoundStats::gaps, 0 in every test) and starts a new component where the mesh
 // boundary cuts U.
 //
 // Boundary completion (thesis ch. 4). Where U stops short of the mesh boundary (the
@@ -35,7 +35,7 @@
 // line at distance δ from the line supporting S's end, until the boundary: the first
 // boundary point at distance δ from that line. Completion points are flagged.
 //
-// Convex corners (docs/algorithm.md §4, thesis Fig. 3.2 red dots): points of U where R's interior
+// Convex corners (docs/algorithm.md §3.4, thesis Fig. 3.2 red dots): points of U where R's interior
 // angle exceeds π, i.e. where U, walked with R on its right, turns left. At a shared ray
 // U is straight (two linear windows: one line) or turns towards R (a chord), so convex
 // corners are where the envelope switches from one window to an overlapping one; their
