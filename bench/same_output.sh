@@ -41,7 +41,7 @@ run() {  # name command args... (the output goes to $out/name.json and its sibli
   "$bin" "$@" -o "$out/$name.json" > /dev/null 2> "$out/$name.stderr" || status=$?
   echo "$status" > "$out/$name.status"
   # The progress line carries times: keep only the lines that say what failed.
-  grep -v '^straightstrip: strip [0-9]* of about [0-9]*, [0-9]* s elapsed$' "$out/$name.stderr" > "$out/$name.err" || true
+  grep -Ev '^straightstrip: (side -?1: )?strip [0-9]+ of about [0-9]+, [0-9]+ s elapsed$' "$out/$name.stderr" > "$out/$name.err" || true
   rm -f "$out/$name.stderr"
   [ -f "$out/$name.json" ] && strip_timings "$out/$name.json"
   echo "$name: exit $status" >&2
