@@ -67,6 +67,9 @@ for faces in $ladder; do
   [ "$faces" -gt "$max_double" ] && continue
   run "roof (domes 0.1)" "$faces" double roof --undulation 0.1
   run "roof (domes 0.03)" "$faces" double roof --undulation 0.03
+  # Higher domes sever (thesis Fig. 5.1's transition): the width bound at joints is tested here.
+  run "roof (domes 0.15)" "$faces" double roof --undulation 0.15
+  run "roof (domes 0.3)" "$faces" double roof --undulation 0.3
   run "ship hull" "$faces" double hull
   run "fuselage" "$faces" double fuselage
   run "hat" "$faces" double hat

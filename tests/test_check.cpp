@@ -657,16 +657,17 @@ TEST_CASE("check: a curve passing a vertex closer than η is not a repeated poin
   CHECK(repeated.structure.failures[0].find("repeats the previous point") != std::string::npos);
 }
 
-TEST_CASE("check: outward of a severed chain's joint, the bound is the envelope's corner", "[check][severing]") {
+TEST_CASE("check: a severed chain's joint is held to δ on both sides, with no allowance", "[check][severing]") {
   // A flat 10 × 10 grid of 0.05 cells, δ = 0.1 = 2 cells (coordinates below in cells). S runs
-  // along y = 3.6, curve 5 below it along y = 1.8. Curve 1 is severed on S: S's part up to the joint J = (6, 1.8), then a
-  // segment turning by α (tan(α/2) = 0.2) up to the right edge. Its region within δ ends, above
-  // J, at the corner C = (6 − 2·0.2, 3.6 + 2) where the two segments' lines at distance δ
-  // meet, δ / cos(α/2) = 1.0198 δ from J. Curve 2 touches that corner along the bisector
-  // (slope 0.2), so J is 1.0198 δ from it: over δ, but on the bound. Curves 3 and 4 go on
-  // parallel to curve 2, 0.9 δ apart, the last one within δ of the top edge. (A severed
-  // curve's sides count the whole mesh boundary: J lies 1.8 δ from it, so only curve 2 can
-  // hold it.)
+  // along y = 3.6, curve 5 below it along y = 1.8. Curve 1 is severed on S: S's part up to the
+  // joint J = (6, 3.6), then a segment turning by α (tan(α/2) = 0.2) up to the right edge. The
+  // region within δ of it ends, above J, at the corner C = (6 − 2·0.2, 3.6 + 2) where the two
+  // segments' lines at distance δ meet, δ / cos(α/2) = 1.0198 δ from J. Curve 2 touches that
+  // corner along the bisector (slope 0.2): every point of curve 2 is within δ of curve 1, but J
+  // is 1.0198 δ from curve 2, which the width bound does not allow (docs/algorithm.md §14.1).
+  // Curves 3 and 4 go on parallel to curve 2, 0.9 δ apart, the last one within δ of the top
+  // edge. (A severed curve's sides count the whole mesh boundary: J lies 1.8 δ from it, so only
+  // curve 2 can hold it.)
   const Grid g = flat_grid(10, 10, 50);
   const double width = 0.1, y0 = 3.6, tan_half = 0.2;
   const double tan_alpha = 2 * tan_half / (1 - tan_half * tan_half);
@@ -688,26 +689,30 @@ TEST_CASE("check: outward of a severed chain's joint, the bound is the envelope'
     std::vector<StripSpec> strips = {{0, 5, 0}, {5, -1, 0}, {0, 1, 0}, {1, 2, 0}, {2, 3, 0}, {3, 4, 0}, {4, -1, 0}};
     return tiling_json(g, width, curves, strips, true);
   };
-  const CheckReport on_bound = check_tiling(g.mesh, g.topology, family(0));
-  CHECK(on_bound.structure.passed);
-  CHECK(on_bound.crossings.passed);
-  CHECK(on_bound.geodesic.passed);
-  CHECK(on_bound.width.passed);
-  CHECK(on_bound.width_figures.samples_at_joints > 0);
-  // J itself is 1.0198 δ from curve 2; counted against its bound that is δ, to the tolerance.
-  CHECK(on_bound.width_figures.worst_ratio < 1 + on_bound.width_figures.tolerance / width);
-  // Curve 2 lifted by 0.04 cells: J is then 1.039 δ from it, beyond its bound (and curve 2
-  // leaves the region within δ of curve 1 near C, which the inward test reports as well).
-  const CheckReport lifted = check_tiling(g.mesh, g.topology, family(0.04));
-  CHECK_FALSE(lifted.width.passed);
+  // Curve 2 on the corner: the joint fails, with its distance, 1.0198 δ (J is a sample: it
+  // ends curve 1's first segment and starts its second).
+  const CheckReport on_corner = check_tiling(g.mesh, g.topology, family(0));
+  CHECK(on_corner.structure.passed);
+  CHECK(on_corner.crossings.passed);
+  CHECK(on_corner.geodesic.passed);
+  CHECK_FALSE(on_corner.width.passed);
+  CHECK(on_corner.width_figures.samples_at_joints == 1);
+  CHECK(on_corner.width_figures.worst_ratio ==
+        Approx(std::sqrt(1 + tan_half * tan_half))  // δ / cos(α/2), over δ
+            .margin(on_corner.width_figures.tolerance / width));
   bool at_joint = false;
-  for (const std::string& f : lifted.width.failures) {
+  for (const std::string& f : on_corner.width.failures) {
     INFO(f);
-    // Curve 1's outward failure lies where the bound is raised: its second segment's start
-    // (J) or its first segment's last 0.4 cells (0.02 in mesh units).
-    at_joint = at_joint || f.find("curve 1 outward") != std::string::npos;
+    at_joint = at_joint || (f.find("curve 1 outward") != std::string::npos && f.find("d/δ up to 1.01") != std::string::npos);
   }
   CHECK(at_joint);
+  // The thesis' one-way figure (each curve to its source) is reported beside it, and holds.
+  CHECK(on_corner.width_figures.one_way_worst_ratio < 1 + on_corner.width_figures.tolerance / width);
+  // Curve 2 lowered by 0.08 cells: J is then 1.98 cells = 0.99 δ from it, and everything passes.
+  const CheckReport lowered = check_tiling(g.mesh, g.topology, family(-0.08));
+  INFO(lowered.width.summary);
+  CHECK(lowered.width.passed);
+  CHECK(lowered.width_figures.worst_ratio <= 1 + lowered.width_figures.tolerance / width);
 }
 
 TEST_CASE("check: the cone condition at a spherical vertex", "[check]") {

@@ -38,11 +38,17 @@ bool same_elements(const Mesh<K>& mesh, const Polyline<K>& a, const Polyline<K>&
   return true;
 }
 
+// Whether a candidate of this area would replace the best (by more than kAreaTie).
+template <Kernel K>
+bool beats_best(const SearchContext<K>& ctx, double area) {
+  return !ctx.best || area > ctx.best->area * (1 + kAreaTie);
+}
+
 // Keeps c when it beats the best by more than kAreaTie; counts a tie otherwise.
 template <Kernel K>
 void keep_if_best(SearchContext<K>& ctx, Candidate<K>&& c) {
   auto& best = ctx.best;
-  if (!best || c.area > best->area * (1 + kAreaTie)) {
+  if (beats_best(ctx, c.area)) {
     best = std::move(c);
     ctx.tie = {};
   } else if (c.area >= best->area * (1 - kAreaTie) && !same_elements(ctx.mesh, c.curve, best->curve)) {
@@ -161,6 +167,14 @@ double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_compo
     tally(ctx.stats, *r);
     return kRefusedArea;
   }
+  // The joint rule costs a window propagation from c, so it is asked only of a candidate that
+  // would become the best: the kept candidate always satisfies it (docs/algorithm.md §11.11).
+  if (beats_best(ctx, c.area))
+    if (const Verdict r = misses_joint(ctx, c)) {
+      --ctx.stats.valid;
+      tally(ctx.stats, *r);
+      return kRefusedArea;
+    }
   const double area = c.area;
   keep_if_best(ctx, std::move(c));
   return area;

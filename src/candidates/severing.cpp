@@ -182,12 +182,11 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
 }
 
 template <Kernel K>
-Polyline<K> cut_off_source(const Polyline<K>& S, const Candidate<K>& c, int side) {
+std::array<size_t, 2> cut_off_range(const Polyline<K>& S, const Candidate<K>& c, int side) {
   // S from the segment holding the piece's end nearer S's start to the one holding its end
   // nearer S's end (the piece runs along U: with S for side +1, against it for side −1).
   const long first_end = side > 0 ? c.on_source[0] : c.on_source[1];
   const long last_end = side > 0 ? c.on_source[1] : c.on_source[0];
-  Polyline<K> cut_off;
   size_t from = first_end >= 0 ? static_cast<size_t>(first_end) : 0;
   size_t to = last_end >= 0 ? static_cast<size_t>(last_end) + 1 : S.points.size() - 1;
   // A piece cut at a vertex of S ends at S's point, not inside a segment: the cut-off part
@@ -199,6 +198,13 @@ Polyline<K> cut_off_source(const Polyline<K>& S, const Candidate<K>& c, int side
   };
   if (first_end >= 0 && at_vertex(start_end, S.points[from + 1])) ++from;
   if (last_end >= 0 && at_vertex(finish_end, S.points[to - 1]) && to - 1 > from) --to;
+  return {from, to};
+}
+
+template <Kernel K>
+Polyline<K> cut_off_source(const Polyline<K>& S, const Candidate<K>& c, int side) {
+  const auto [from, to] = cut_off_range(S, c, side);
+  Polyline<K> cut_off;
   cut_off.points.assign(S.points.begin() + static_cast<long>(from), S.points.begin() + static_cast<long>(to) + 1);
   return cut_off;
 }
@@ -210,6 +216,7 @@ Polyline<K> cut_off_source(const Polyline<K>& S, const Candidate<K>& c, int side
   template std::optional<SourceCrossing<K>> first_source_crossing<K>(                                              \
       const Mesh<K>&, const Polyline<K>&, size_t, int, const Polyline<K>&, const std::map<int, std::vector<int>>&, \
       const SourcePassages&, int);                                                                                  \
+  template std::array<size_t, 2> cut_off_range<K>(const Polyline<K>&, const Candidate<K>&, int);                 \
   template Polyline<K> cut_off_source<K>(const Polyline<K>&, const Candidate<K>&, int);
 STRAIGHTSTRIP_INSTANTIATE_SEVERING(DoubleKernel)
 STRAIGHTSTRIP_INSTANTIATE_SEVERING(ExactKernel)

@@ -5,6 +5,7 @@
 
 #include "candidates/candidates.h"
 
+#include <array>
 #include <map>
 #include <optional>
 
@@ -51,5 +52,8 @@ std::optional<SourceCrossing<K>> first_source_crossing(const Mesh<K>& mesh, cons
 // with c bounds the region whose area the piece encloses.
 template <Kernel K>
 Polyline<K> cut_off_source(const Polyline<K>& S, const Candidate<K>& c, int side);
+// The indices in S of the cut-off part's first and last points.
+template <Kernel K>
+std::array<size_t, 2> cut_off_range(const Polyline<K>& S, const Candidate<K>& c, int side);
 
 }  // namespace straightstrip::search

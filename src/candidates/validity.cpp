@@ -4,6 +4,7 @@
 #include "candidates/validity.h"
 
 #include "candidates/crossings.h"
+#include "candidates/severing.h"
 
 #include <utility>
 
@@ -122,6 +123,58 @@ Verdict area_escapes(const SearchContext<K>& ctx, double area) {
   return std::nullopt;
 }
 
+// Why a joint needs its own rule (thesis 3.5; docs/algorithm.md §11.11): a severed S turns
+// towards the side at every joint, so the points within δ of S there are the union of two
+// bands and the disc of radius δ about the joint P, and the two bands' outer lines meet
+// δ / cos(α/2) from P. A candidate inside R may run through that corner and so pass farther
+// than δ from P, although every point of it is within δ of S. The strip's width bound holds
+// both ways, so P must be within δ of c. c's windows towards S (its right: c runs along U
+// with R on its right) give d(P, c) exactly; the propagation stops at δ, and a joint no window
+// reaches is farther.
+// Whether S's point j lies within δ of the boundary along S itself: S ends on the boundary,
+// so the arclength from j to an end bounds the distance from the boundary, which the width
+// bound admits in place of the neighbour (docs/algorithm.md §11.11).
+template <Kernel K>
+bool near_source_end(const SearchContext<K>& ctx, size_t j) {
+  const auto& p = ctx.S.points;
+  const double scale = K::to_double(ctx.delta);
+  auto within = [&](size_t from, size_t to) {  // the arclength of p[from..to] against δ
+    typename K::FT length(0);
+    for (size_t i = from; i < to; ++i) {
+      const Vec3<K> e = p[i + 1].xyz - p[i].xyz;
+      length = length + K::sqrt(dot<K>(e, e));
+      if (K::sign(length - ctx.delta, scale) == Sign::positive) return false;
+    }
+    return true;
+  };
+  return within(0, j) || within(j, p.size() - 1);
+}
+
+template <Kernel K>
+Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
+  const std::vector<size_t>& joints = ctx.W.joints();
+  if (joints.empty()) return std::nullopt;
+  // A severed piece faces the part of S it cuts off; the rest of S stays in the next chain.
+  std::array<size_t, 2> range{0, ctx.S.points.size() - 1};
+  if (c.on_source[0] >= 0 || c.on_source[1] >= 0) range = cut_off_range(ctx.S, c, ctx.side);
+  const auto [from, to] = range;
+  std::vector<size_t> facing;
+  for (const size_t j : joints)
+    if (j > from && j < to) facing.push_back(j);
+  if (facing.empty()) return std::nullopt;
+  DegeneracyLog quiet;  // the candidate's own windows decide nothing the output records
+  WindowStats ws;
+  const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
+  const double scale = K::to_double(ctx.delta);
+  for (const size_t j : facing) {
+    const auto d = towards_s.distance(ctx.S.points[j]);
+    if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) continue;
+    if (near_source_end(ctx, j)) continue;
+    return RefusalAt{Refusal::missed_joint, static_cast<long>(j), -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+  }
+  return std::nullopt;
+}
+
 template <Kernel K>
 Verdict sever_at_source(SearchContext<K>& ctx, Candidate<K>& c, size_t& touch, SharedEnd& end,
                         std::vector<std::array<long, 2>>& on_s) {
@@ -194,6 +247,7 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
     case Refusal::crosses_itself: ++stats.crossing_self; break;
     case Refusal::crosses_bound: ++stats.crossing_bound; break;
     case Refusal::area_escaped: ++stats.area_escaped; break;
+    case Refusal::missed_joint: ++stats.missed_joint; break;
   }
 }
 
@@ -206,6 +260,7 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
   template Verdict crosses_itself<K>(const SearchContext<K>&, const Polyline<K>&);                                   \
   template Verdict crosses_bound<K>(const SearchContext<K>&, const Polyline<K>&, size_t, int, int, const SharedEnd&); \
   template Verdict area_escapes<K>(const SearchContext<K>&, double);                                                 \
+  template Verdict misses_joint<K>(const SearchContext<K>&, const Candidate<K>&);                                   \
   template Verdict sever_at_source<K>(SearchContext<K>&, Candidate<K>&, size_t&, SharedEnd&,                         \
                                       std::vector<std::array<long, 2>>&);                                            \
   template Verdict validate<K>(SearchContext<K>&, Candidate<K>&, size_t&, int, int, SharedEnd&);

@@ -28,6 +28,7 @@ enum class Refusal {
   crosses_itself,
   crosses_bound,
   area_escaped,         // the face-by-face area exceeds what R can hold
+  missed_joint,         // a joint of a severed S lies farther than δ from the candidate
 };
 
 // Why and where: `point` is the candidate's point index (for a crossing: the index of its
@@ -62,6 +63,12 @@ Verdict crosses_bound(const SearchContext<K>& ctx, const Polyline<K>& curve, siz
                       int skip_index, const SharedEnd& end);
 template <Kernel K>
 Verdict area_escapes(const SearchContext<K>& ctx, double area);
+// The width bound at a severed S's joints (docs/algorithm.md §11.11): every joint of S that
+// faces c (all of them, or for a severed c those on the part of S it cuts off) lies within δ
+// of c, by the distance of c's own windows towards S. `point` names the joint (index in S),
+// `excess` its (d − δ)/δ in double (−1 where no window of c reaches it).
+template <Kernel K>
+Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c);
 
 // Severing: cuts c at its first crossing with S on each side of `touch`, moving `touch` and
 // `end` into the piece kept and filling `on_s` and c.on_source for its ends on S.

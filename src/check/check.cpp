@@ -459,7 +459,9 @@ nlohmann::json to_json(const CheckReport& r) {
                                 {"trees", w.trees},
                                 {"queries", w.queries},
                                 {"sides_with_whole_boundary", w.sides_with_whole_boundary},
-                                {"samples_at_joints", w.samples_at_joints}};
+                                {"samples_at_joints", w.samples_at_joints},
+                                {"worst_joint_ratio", w.worst_joint_ratio},
+                                {"one_way_worst_ratio", w.one_way_worst_ratio}};
   const auto& u = r.usage_figures;
   checks["usage"] = check_json(r.usage);
   checks["usage"]["figures"] = {{"mesh_area", u.mesh_area},

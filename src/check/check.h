@@ -104,8 +104,10 @@ struct CheckReport {
     double nudge = 0;            // largest displacement used to move samples into faces
     double tolerance = 0;        // |reported worst d − true sup d| ≤ tolerance, see .cpp
     long samples = 0, trees = 0, queries = 0;
-    long samples_at_joints = 0;  // severed curves: samples held outward to a joint's bound
-                                 // (check_width.cpp), their d/δ reported against it
+    long samples_at_joints = 0;  // severed curves: joints, each sampled and held to δ
+    double worst_joint_ratio = 0;    // max d/δ at those joints, over both sides
+    double one_way_worst_ratio = 0;  // max d/δ from each curve to its source only (the
+                                     // thesis' one-way statement, reported beside worst_ratio)
     long sides_with_whole_boundary = 0;  // sides whose boundary part could not be
                                          // delimited (severed curves): whole boundary used
   } width_figures;

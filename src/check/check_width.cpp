@@ -9,17 +9,11 @@
 // loop) counts on that side too, as in Fig. 3.1; for a severed curve, whose sides cannot be
 // delimited that way, the whole boundary counts (and the report says how often).
 //
-// Joints of a severed curve (thesis 3.5). A severed curve is a chain of geodesic segments
-// that turns, at each joint, by an angle α towards its outward side. The region within δ of
-// the chain then ends, beyond the joint, at the corner where the two segments' lines at
-// distance δ meet, δ / cos(α/2) from the joint: a point of the chain at arclength t ≤
-// δ·tan(α/2) from the joint is √((δ·tan(α/2) − t)² + δ²) from that corner, and the next
-// curve, which may touch U there, can be that far from it. The thesis states the guarantee
-// for severed tilings from the other side (Fig. 5.1: every point of the neighbour within δ
-// of its source), which this check tests everywhere. So on the outward side only, samples
-// that near a joint are held to that bound instead of δ (planar: at a joint the two segments
-// lie in one face); the worst figure counts d minus the bound's excess over δ there, and the
-// report counts those samples.
+// Joints of a severed curve (thesis 3.5) get no allowance: every point, the joints included,
+// is held to δ on both sides (docs/algorithm.md §14). Every polyline is sampled at both its
+// ends, so each joint is a sample. The thesis states the guarantee for severed tilings one way
+// (Fig. 5.1: every point of a curve within δ of its source); that figure is reported beside
+// the two-way one, never in its place.
 //
 // Distances are CGAL's (shortest_path_oracle.h), one source per tree: each curve is sampled
 // at arclength spacing ≤ h, each sample is a source, and the neighbours (curves and boundary)
@@ -538,6 +532,18 @@ class WidthChecker {
   double nudge_ = 0;
 };
 
+// The summary's note on severed curves: their joints, each a sample held to δ, and the
+// thesis' one-way figure beside the two-way one.
+std::string joints_text(const CheckReport::WidthFigures& fig) {
+  if (fig.samples_at_joints == 0) return "";
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "; %ld joints of severed curves, each a sample held to δ (worst d/δ there %.6f); one way "
+                "(each curve to its source, thesis Fig. 5.1): worst d/δ = %.6f",
+                fig.samples_at_joints, fig.worst_joint_ratio, fig.one_way_worst_ratio);
+  return buf;
+}
+
 void WidthChecker::run() {
   CheckReport::WidthFigures& fig = report_.width_figures;
   FailureLog log{report_.width, options_.max_failures_listed};
@@ -568,59 +574,34 @@ void WidthChecker::run() {
   }
   // Failure threshold: see the file comment (a failure is certain, never an artefact).
   const double threshold = delta_ + 0.5 * hn_ + 2 * nudge_;
-  // Joints of severed curves: (polyline k ending at the joint, tan(α/2)).
-  auto joints_of = [&](const TCurve& curve) {
-    std::vector<std::pair<size_t, double>> out;
-    for (size_t k = 0; k + 1 < curve.polylines.size(); ++k) {
-      const auto& a = curve.polylines[k].points;
-      const auto& b = curve.polylines[k + 1].points;
-      if (a.size() < 2 || b.size() < 2 || distance(a.back().pos, b.front().pos) > mesh_.eta) continue;
-      const V3 u = a.back().pos - a[a.size() - 2].pos, v = b[1].pos - b.front().pos;
-      const double alpha = std::atan2(norm(cross(u, v)), dot(u, v));
-      out.emplace_back(k, std::tan(std::clamp(alpha, 0.0, 3.0) / 2));
-    }
-    return out;
-  };
-  // The outward bound at a sample of polyline k at arclength s (δ away from joints).
-  auto outward_bound = [&](const TCurve& curve, const std::vector<std::pair<size_t, double>>& joints, size_t k,
-                           double s) {
-    double bound = delta_;
-    for (const auto& [j, tan_half] : joints) {
-      double t = -1;
-      if (j == k) t = curve.polylines[k].length - s;  // the joint ends polyline k
-      if (j + 1 == k) t = s;                           // ... or starts it
-      if (t < 0 || t > delta_ * tan_half) continue;
-      bound = std::max(bound, std::hypot(delta_ * tan_half - t, delta_));
-    }
-    return bound;
-  };
-
   std::array<SideState, 2> sides;
   for (int c = 0; c < nc; ++c) {
     const TCurve& curve = tiling_.curves[c];
-    const auto joints = joints_of(curve);
     for (size_t k = 0; k < curve.polylines.size(); ++k) {
       Run open[2] = {{c, static_cast<int>(k), 0, {}}, {c, static_cast<int>(k), 1, {}}};
       for (const Sample& x : sources[c][k]) {
         ++fig.samples;
+        const bool ends_at_joint = k + 1 < curve.polylines.size() && &x == &sources[c][k].back();
+        const bool starts_at_joint = k > 0 && &x == &sources[c][k].front();
+        if (ends_at_joint) ++fig.samples_at_joints;
         measure(x, slots[c], sides);
-        // slots[1] is a curve's outward side (slots_of); the source has no joints.
-        const double joint_bound = joints.empty() ? delta_ : outward_bound(curve, joints, k, x.arclength);
-        if (joint_bound > delta_) ++fig.samples_at_joints;
+        if (ends_at_joint || starts_at_joint)
+          for (const SideState& side : sides)
+            if (!side.beyond) fig.worst_joint_ratio = std::max(fig.worst_joint_ratio, side.d / delta_);
+        // slots[0] of a curve with a parent is its inward side, towards its source (slots_of).
+        if (curve.parent >= 0 && !sides[0].beyond)
+          fig.one_way_worst_ratio = std::max(fig.one_way_worst_ratio, sides[0].d / delta_);
         for (int s = 0; s < 2; ++s) {
           const Result r{sides[s].d, sides[s].beyond, sides[s].group};
-          // Near a joint, outward, the bound exceeds δ by `extra`: the worst figure and the
-          // failure test count d − extra (d itself is what a failure line prints).
-          const double extra = s == 1 ? joint_bound - delta_ : 0.0;
-          if (r.d - extra > worst) {
-            worst = r.d - extra;
+          if (r.d > worst) {
+            worst = r.d;
             fig.worst_ratio = worst / delta_;
             fig.worst_beyond_search = r.beyond;
             fig.worst_where = {curve.id, static_cast<int>(k), -1, x.arclength, to_array(x.original)};
             fig.worst_side = slots[c][s].label_side;
             fig.worst_neighbour = slots[c][s].label + ": " + neighbour_name(r.group);
           }
-          if (r.beyond || r.d - extra > threshold) {
+          if (r.beyond || r.d > threshold) {
             open[s].samples.push_back({x, r});
           } else if (!open[s].samples.empty()) {
             failing.push_back(open[s]);
@@ -674,12 +655,7 @@ void WidthChecker::run() {
                 fig.worst_where.polyline, fig.worst_where.arclength,
                 xyz_text({fig.worst_where.xyz[0], fig.worst_where.xyz[1], fig.worst_where.xyz[2]}).c_str(),
                 fig.worst_neighbour.c_str(), delta_, fig.tolerance, h_, hn_, nudge_, fig.samples,
-                fig.trees,
-                fig.samples_at_joints > 0
-                    ? ("; " + std::to_string(fig.samples_at_joints) +
-                       " samples near joints of severed curves measured outward against the joint's bound")
-                          .c_str()
-                    : "");
+                fig.trees, joints_text(fig).c_str());
   report_.width.summary = summary;
 }
 

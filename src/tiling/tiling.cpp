@@ -37,6 +37,41 @@ std::array<double, 3> cross3(const std::array<double, 3>& a, const std::array<do
 // (s, w) samples across the strip from `inner` to `outer`: w = d(y, inner) at each point y of
 // the outer curve, from the inner curve's windows; s = the arclength of y's foot on the inner
 // curve (linear windows only: a vertex window's foot is its pseudo-source's, not tracked).
+// The other way across the strip (docs/algorithm.md §15): at each joint and each vertex the
+// inner curve passes, w = d(x, outer), by the outer candidate's own windows towards the inner
+// curve (its right: it runs along U with R on its right), propagated to 2δ so that a point
+// farther than δ is measured too. These are where the inner curve bends, so where its distance
+// to the outer curve can peak between the outer curve's own samples. Within δ of the inner
+// curve's ends, along it, the boundary closes the strip, and no such sample is taken (it would
+// measure to the outer curve what the boundary bounds). An output only: decides nothing.
+template <Kernel K>
+std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, const Polyline<K>& inner,
+                                                       std::span<const size_t> joints, const Polyline<K>& outer,
+                                                       const typename K::FT& delta) {
+  DegeneracyLog quiet;  // these windows decide nothing the tiling records
+  WindowStats ws;
+  const WindowPropagation<K> back(mesh, outer, -1, delta + delta, quiet, ws);
+  std::vector<std::array<double, 2>> out;
+  const double length = inner.length(), reach = K::to_double(delta);
+  double s = 0;
+  for (size_t i = 0; i < inner.points.size(); ++i) {
+    if (i > 0) {
+      const auto d = sub(inner.points[i].xyz.to_double(), inner.points[i - 1].xyz.to_double());
+      s += std::sqrt(dot3(d, d));
+    }
+    const bool joint = std::binary_search(joints.begin(), joints.end(), i);
+    if (!joint && inner.points[i].kind != PointKind::vertex) continue;
+    if (s <= reach || length - s <= reach) continue;
+    try {
+      if (const auto w = back.distance(inner.points[i])) out.push_back({s, K::to_double(*w)});
+    } catch (const UndecidableSign&) {
+      // A point exactly on a window's ray that the exact kernel cannot afford to prove so: the
+      // sample is left out (a report, not a decision; `check` measures the width).
+    }
+  }
+  return out;
+}
+
 template <Kernel K>
 std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const WindowPropagation<K>& W,
                                                  const Polyline<K>& inner, const Polyline<K>& outer, int side) {
@@ -282,6 +317,8 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                std::to_string(c.rejected_walk) + " could not be traced" +
                (c.area_escaped > 0 ? ", " + std::to_string(c.area_escaped) +
                                          " valid but their face-by-face area escaped the region between the curves"
+                                   : std::string()) +
+               (c.missed_joint > 0 ? ", " + std::to_string(c.missed_joint) + " pass farther than δ from a joint of S"
                                    : std::string());
       };
       throw TilingError("no valid candidate neighbour beyond " + cur_name +
@@ -323,7 +360,12 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     strip.outer = next.id;
     strip.area = best->area;
     strip.usage = strip.area / (delta_d * strip.inner_length);
-    strip.width_profile = at_stage("width profile", [&] { return width_profile(mesh, W, inner, best->curve, side); });
+    strip.width_profile = at_stage("width profile", [&] {
+      auto profile = width_profile(mesh, W, inner, best->curve, side);
+      for (const auto& p : inner_width_samples(mesh, inner, inner_joints, best->curve, delta)) profile.push_back(p);
+      std::sort(profile.begin(), profile.end());
+      return profile;
+    });
     for (const auto& p : strip.width_profile) strip.max_width = std::max(strip.max_width, p[1]);
     state.strips.push_back(std::move(strip));
     state.curves.push_back(std::move(next));

@@ -1,0 +1,164 @@
+// The width bound at a severed source's joints (thesis 3.5; docs/algorithm.md §11.11): on the
+// 50-face hat at δ 0.3 from its default source, the tiling written before the joint rule had
+// curve 6 as the neighbour of the severed chain curve 5, which turns towards it by 79° at its
+// joint; the joint lies 0.333 = 1.11 δ from curve 6 (CGAL, `check`), though every point of
+// curve 6 is within δ of curve 5. The rule refuses that candidate by its exact distance, and the
+// search picks another.
+#include "mesh_builders.h"
+
+#include "candidates/candidates.h"
+#include "candidates/search.h"
+#include "candidates/validity.h"
+#include "kernel/double_kernel.h"
+#include "kernel/exact_kernel.h"
+#include "mesh/generators.h"
+#include "tiling/tiling.h"
+#include "walk/walk.h"
+#include "upper_bound/upper_bound.h"
+#include "windows/windows.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+
+using namespace straightstrip;
+using namespace straightstrip::search;
+using namespace straightstrip::test;
+
+namespace {
+
+// A point of the tiling file (docs/format.md, points) on the mesh: a vertex, an edge point at
+// its parameter, or a face point at its barycentric coordinates (the file's doubles read as
+// their 17-digit rationals under the exact kernel).
+template <Kernel K>
+SurfacePoint<K> file_point(const Mesh<K>& mesh, const nlohmann::json& j) {
+  SurfacePoint<K> p;
+  if (j.contains("vertex")) {
+    p.kind = PointKind::vertex;
+    p.vertex = j["vertex"].get<int>();
+    p.xyz = mesh.point(p.vertex);
+    p.face = Mesh<K>::face_of(mesh.vertex_halfedge(p.vertex));
+  } else if (j.contains("edge")) {
+    const int a = j["edge"][0].get<int>(), b = j["edge"][1].get<int>();
+    for (int h = 0; h < 3 * mesh.num_faces(); ++h)
+      if (mesh.source(h) == a && mesh.target(h) == b) p.halfedge = h;
+    REQUIRE(p.halfedge >= 0);
+    p.kind = PointKind::edge;
+    p.t = K::from_double(j["t"].get<double>());
+    p.face = Mesh<K>::face_of(p.halfedge);
+    p.xyz = mesh.point(a) + p.t * (mesh.point(b) - mesh.point(a));
+  } else {
+    p.kind = PointKind::face;
+    p.face = j["face"].get<int>();
+    const auto& t = mesh.face(p.face);
+    for (int q = 0; q < 3; ++q) p.bary[static_cast<size_t>(q)] = K::from_double(j["bary"][q].get<double>());
+    p.xyz = p.bary[0] * mesh.point(t[0]) + p.bary[1] * mesh.point(t[1]) + p.bary[2] * mesh.point(t[2]);
+  }
+  return p;
+}
+
+// A curve of the file as one polyline: its segments joined, each seam a joint.
+template <Kernel K>
+Polyline<K> file_curve(const Mesh<K>& mesh, const nlohmann::json& curve, std::vector<size_t>* joints) {
+  Polyline<K> p;
+  for (const auto& segment : curve["segments"]) {
+    size_t k = 0;
+    if (!p.points.empty()) {
+      if (joints) joints->push_back(p.points.size() - 1);
+      k = 1;  // the seam point ends one segment and starts the next
+    }
+    for (; k < segment.size(); ++k) p.points.push_back(file_point(mesh, segment[k]));
+  }
+  return p;
+}
+
+nlohmann::json before_joint_rule() {
+  std::ifstream in(std::string(STRAIGHTSTRIP_TEST_DATA) + "/hat50_w03_before_joint_rule.json");
+  REQUIRE(in);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("a candidate passing farther than δ from a joint of its severed source is refused", "[validity][joints]",
+                   DoubleKernel, ExactKernel) {
+  using K = TestType;
+  const auto mesh = make_mesh<K>(generate("hat", 50));
+  const nlohmann::json file = before_joint_rule();
+  REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
+  const nlohmann::json& chain_json = file["curves"][5];
+  const nlohmann::json& child_json = file["curves"][6];
+  REQUIRE(chain_json["segments"].size() == 2);
+  REQUIRE(child_json["parent"].get<int>() == 5);
+  const int side = chain_json["side"].get<int>();
+
+  std::vector<size_t> joints;
+  const Polyline<K> S = file_curve(mesh, chain_json, &joints);
+  REQUIRE(joints.size() == 1);
+  const typename K::FT delta = K::from_input(exact("0.3"));
+  DegeneracyLog log;
+  WindowStats ws;
+  const WindowPropagation<K> W = propagate_from_source(mesh, S, side, delta, log, ws, joints);
+  const UpperBound<K> U = trace_upper_bound(mesh, W, S, side, delta, log);
+  CandidateOptions options;  // as the tiling asks first: no severing
+  CandidateStats stats;
+  SearchContext<K> ctx{mesh, S, W, delta, U, side, options, log, stats};
+
+  Candidate<K> old;
+  old.curve = file_curve<K>(mesh, child_json, nullptr);
+  const Verdict r = misses_joint(ctx, old);
+  REQUIRE(r);
+  CHECK(r->why == Refusal::missed_joint);
+  CHECK(r->point == static_cast<long>(joints.front()));
+  // By the candidate's own windows, the joint is (d − δ)/δ = 0.110 beyond δ; CGAL's distance
+  // (`check`) says 0.333086 = 1.110285 δ. The two are one geodesic distance measured two ways:
+  // `check` samples the joint itself and the neighbour every h_N = 0.003, so its figure is
+  // above the true one by at most h_N/2 = 0.0015 = 0.005 δ (docs/algorithm.md §14).
+  CHECK(r->excess == Approx(0.110285).margin(0.005));
+
+  // The search on the same chain keeps a neighbour that passes the rule (with severing, as the
+  // tiling does when none is found without).
+  auto best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
+  if (!best) {
+    options.sever = true;
+    best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
+  }
+  REQUIRE(best);
+  CHECK_FALSE(misses_joint(ctx, *best));
+}
+
+TEST_CASE("a severed strip's width profile samples its inner curve's joints", "[tiling][joints]") {
+  // docs/algorithm.md §15: besides the outer curve's points, every joint (and vertex) of the
+  // inner curve more than δ from its ends along it is a sample, w = d(joint, outer curve).
+  using K = DoubleKernel;
+  const auto mesh = make_mesh<K>(generate("hat", 50));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, {exact("0"), exact("0"), exact("0.5")},
+                                       {exact("1"), exact("0"), exact("0")}, log);
+  const Tiling<K> T = tile(mesh, S, 0.3, log);
+  long joints_sampled = 0;
+  for (const TilingStrip& strip : T.strips) {
+    if (strip.outer < 0) continue;
+    const SeveredChain<K>& inner = T.curves[static_cast<size_t>(strip.inner)].curve;
+    double s = 0;
+    for (size_t i = 0; i < inner.points.size(); ++i) {
+      if (i > 0) {
+        const auto a = inner.points[i - 1].xyz.to_double(), b = inner.points[i].xyz.to_double();
+        s += std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+      }
+      if (!std::binary_search(inner.joints.begin(), inner.joints.end(), i)) continue;
+      if (s <= 0.3 || strip.inner_length - s <= 0.3) continue;
+      const bool sampled = std::any_of(strip.width_profile.begin(), strip.width_profile.end(),
+                                       [&](const auto& p) { return std::abs(p[0] - s) < 1e-9; });
+      CHECK(sampled);
+      ++joints_sampled;
+    }
+    // Points of the outer curve on U are δ from the inner one, up to the double windows' rounding.
+    for (const auto& p : strip.width_profile) CHECK(p[1] <= 0.3 * (1 + 1e-9));
+  }
+  CHECK(joints_sampled > 0);
+}
