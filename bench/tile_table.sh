@@ -29,7 +29,7 @@ out="bench/results/tile_table-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bench_header mesh faces kernel status seconds strips usage worst_width_ratio check severed_curves windows \
-  butterfly_windows areas_carried areas_summed seconds_sides > "$out"
+  butterfly_windows areas_carried areas_summed seconds_sides worst_joint_ratio > "$out"
 run() {  # label faces kernel gen-args -- tile-args
   local label=$1 faces=$2 kernel=$3
   shift 3
@@ -51,12 +51,15 @@ run() {  # label faces kernel gen-args -- tile-args
 import json, re, sys
 t = json.load(open(sys.argv[1]))
 s = t["stats"]
-worst = re.search(r"worst d/δ = ([0-9.]+)", open(sys.argv[2]).read())
+report = open(sys.argv[2]).read()
+worst = re.search(r"worst d/δ = ([0-9.]+)", report)
+joints = re.search(r"worst d/δ there ([0-9.]+)", report)
 print("\t".join(str(x) for x in [sys.argv[3], t["mesh"]["faces"], sys.argv[4], "tiled", "%.2f" % s["seconds"],
       len(t["strips"]), "%.4f" % t["material_usage"], worst.group(1) if worst else "", sys.argv[5],
       s.get("severed_curves", ""), s["windows"],
       s.get("butterfly_windows", ""), s.get("areas_carried", ""), s.get("areas_summed", ""),
-      "%.2f" % s["seconds_tiling_sides"] if "seconds_tiling_sides" in s else ""]))
+      "%.2f" % s["seconds_tiling_sides"] if "seconds_tiling_sides" in s else "",
+      joints.group(1) if joints else ""]))
 PY
   else
     printf "%s\t%s\t%s\tfailed: %s\n" "$label" "$faces" "$kernel" "$(tail -1 "$tmp/err.txt" | cut -c1-200)" >> "$out"
