@@ -34,9 +34,17 @@ std::array<double, 3> cross3(const std::array<double, 3>& a, const std::array<do
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-// (s, w) samples across the strip from `inner` to `outer`: w = d(y, inner) at each point y of
-// the outer curve, from the inner curve's windows; s = the arclength of y's foot on the inner
-// curve (linear windows only: a vertex window's foot is its pseudo-source's, not tracked).
+// The arclength along p at each of its points, in double (for reports only).
+template <Kernel K>
+std::vector<double> arclengths(const Polyline<K>& p) {
+  std::vector<double> cum{0};
+  for (size_t i = 1; i < p.points.size(); ++i) {
+    const auto d = sub(p.points[i].xyz.to_double(), p.points[i - 1].xyz.to_double());
+    cum.push_back(cum.back() + std::sqrt(dot3(d, d)));
+  }
+  return cum;
+}
+
 // The other way across the strip (docs/algorithm.md §15): at each joint and each vertex the
 // inner curve passes, w = d(x, outer), by the outer candidate's own windows towards the inner
 // curve (its right: it runs along U with R on its right), propagated to 2δ so that a point
@@ -52,16 +60,13 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
   WindowStats ws;
   const WindowPropagation<K> back(mesh, outer, -1, delta + delta, quiet, ws);
   std::vector<std::array<double, 2>> out;
-  const double length = inner.length(), reach = K::to_double(delta);
-  double s = 0;
+  const std::vector<double> cum = arclengths(inner);
+  const double reach = K::to_double(delta);
   for (size_t i = 0; i < inner.points.size(); ++i) {
-    if (i > 0) {
-      const auto d = sub(inner.points[i].xyz.to_double(), inner.points[i - 1].xyz.to_double());
-      s += std::sqrt(dot3(d, d));
-    }
+    const double s = cum[i];
     const bool joint = std::binary_search(joints.begin(), joints.end(), i);
     if (!joint && inner.points[i].kind != PointKind::vertex) continue;
-    if (s <= reach || length - s <= reach) continue;
+    if (s <= reach || cum.back() - s <= reach) continue;
     try {
       if (const auto w = back.distance(inner.points[i])) out.push_back({s, K::to_double(*w)});
     } catch (const UndecidableSign&) {
@@ -72,14 +77,13 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
   return out;
 }
 
+// (s, w) samples across the strip from `inner` to `outer`: w = d(y, inner) at each point y of
+// the outer curve, from the inner curve's windows; s = the arclength of y's foot on the inner
+// curve (linear windows only: a vertex window's foot is its pseudo-source's, not tracked).
 template <Kernel K>
 std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const WindowPropagation<K>& W,
                                                  const Polyline<K>& inner, const Polyline<K>& outer, int side) {
-  std::vector<double> cum{0};
-  for (size_t i = 1; i < inner.points.size(); ++i) {
-    const auto d = sub(inner.points[i].xyz.to_double(), inner.points[i - 1].xyz.to_double());
-    cum.push_back(cum.back() + std::sqrt(dot3(d, d)));
-  }
+  const std::vector<double> cum = arclengths(inner);
   std::vector<std::array<double, 2>> out;
   for (const SurfacePoint<K>& y : outer.points) {
     const auto yd = y.xyz.to_double();
