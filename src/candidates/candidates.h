@@ -77,6 +77,7 @@ struct CandidateStats {
   long cut_at_source = 0;      // severing: candidates cut where they cross S
   long area_escaped = 0;       // refused: the face-by-face area escaped R (validity.h, area_escapes)
   long missed_joint = 0;       // refused: a joint of a severed S farther than δ (validity.h, misses_joint)
+  long lowered = 0;            // traced again through a lowered apex (lowered_apex.h)
   long butterfly_windows = 0;  // point-source windows propagated for bitangents
   long areas_summed = 0;        // enclosed areas summed face by face (area_between)
   long areas_carried = 0;       // ... and carried within a butterfly window (thesis Fig. 3.5)

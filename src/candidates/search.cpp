@@ -4,11 +4,13 @@
 #include "candidates/search.h"
 
 #include "candidates/crossings.h"
+#include "candidates/lowered_apex.h"
 #include "candidates/validity.h"
 #include "mesh/incidence.h"
 #include "walk/walk.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <numbers>
 #include <utility>
 
@@ -92,6 +94,10 @@ double join_and_offer(SearchContext<K>& ctx, Polyline<K> ahead, Polyline<K> behi
 }
 
 template <Kernel K>
+double consider_lowered(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
+                        const std::string& origin, int variant);
+
+template <Kernel K>
 double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
                      const std::string& origin0, int skip_component, int skip_index, int ways, int variant,
                      const EndTarget<K>* target, bool target_ahead) {
@@ -116,8 +122,11 @@ double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face,
     return kRefusedArea;
   }
   try {
-    return join_and_offer(ctx, std::move(ahead), std::move(behind), origin, skip_component, skip_index, target,
-                          target_ahead);
+    const double area = join_and_offer(ctx, std::move(ahead), std::move(behind), origin, skip_component, skip_index,
+                                       target, target_ahead);
+    if (area == kRefusedArea && ways == 0 && ctx.missed_joint_by && ctx.lowerings < kLoweringSteps)
+      return consider_lowered(ctx, at, face, d, origin0, variant);
+    return area;
   } catch (const UndecidableSign&) {
     // An exact tie the kernel cannot afford to prove: the candidate is not taken.
     ctx.log.record({DegeneracyKind::candidate_tangent, {}, {face},
@@ -125,6 +134,30 @@ double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face,
     tally(ctx.stats, RefusalAt{Refusal::not_traceable});
   }
   return kRefusedArea;
+}
+
+// A candidate through `at` that passed a joint of S farther than δ, traced again through the
+// apex lowered towards S by that miss (docs/algorithm.md §11.11). It touches U nowhere, its
+// target (a bitangent's) is left behind, and its area is summed, not carried: the carry
+// holds the curves through the apex itself.
+template <Kernel K>
+double consider_lowered(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
+                        const std::string& origin, int variant) {
+  const double by = *ctx.missed_joint_by;
+  const auto lowered = lowered_apex(ctx.mesh, at, face, d, K::from_double(by), ctx.log);
+  if (!lowered) return kRefusedArea;
+  ++ctx.stats.lowered;
+  ++ctx.lowerings;
+  char by_text[32];
+  std::snprintf(by_text, sizeof by_text, "%.3g", by);
+  AreaCarry<K>* const carry = ctx.area_carry;
+  ctx.area_carry = nullptr;
+  const double area = consider_once(ctx, lowered->point, lowered->face, lowered->direction,
+                                    origin + ", lowered by " + by_text, -1, -1, 0, variant,
+                                    static_cast<const EndTarget<K>*>(nullptr), true);
+  ctx.area_carry = carry;
+  --ctx.lowerings;
+  return area;
 }
 
 }  // namespace
@@ -149,6 +182,7 @@ SearchContext<K>::SearchContext(const Mesh<K>& mesh_, const Polyline<K>& S_, con
 
 template <Kernel K>
 double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_component, int skip_index, SharedEnd end) {
+  ctx.missed_joint_by.reset();
   if (const Verdict r = validate(ctx, c, touch, skip_component, skip_index, end)) {
     tally(ctx.stats, *r);
     return kRefusedArea;
@@ -169,10 +203,12 @@ double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_compo
   }
   // The joint rule costs a window propagation from c, so it is asked only of a candidate that
   // would become the best: the kept candidate always satisfies it (docs/algorithm.md §11.11).
+  // A candidate that misses a joint by a known distance is traced again, lowered by it.
   if (beats_best(ctx, c.area))
     if (const Verdict r = misses_joint(ctx, c)) {
       --ctx.stats.valid;
       tally(ctx.stats, *r);
+      if (r->excess > 0) ctx.missed_joint_by = r->excess * K::to_double(ctx.delta);
       return kRefusedArea;
     }
   const double area = c.area;

@@ -91,6 +91,11 @@ struct SearchContext {
   std::optional<Candidate<K>> best;
   Tie tie;
   AreaCarry<K>* area_carry = nullptr;  // the apex group being sampled, or null
+  // The last candidate offered was refused because a joint of S lies this far beyond δ from
+  // it (mesh units, in double; misses_joint), or nullopt. `lowerings`: how many lowered
+  // apexes (lowered_apex.h) the candidate being considered has been traced through.
+  std::optional<double> missed_joint_by;
+  int lowerings = 0;
 };
 
 // Validates c (touching U at its point `touch`, on U's component `skip_component` at its

@@ -10,8 +10,11 @@
 message="^straightstrip: error: no valid candidate neighbour beyond curve [0-9]* out from S on side -\?1 .*: severing \
 (thesis 3.5) would be needed and is off$"
 for jobs in 1 2; do
-  "$bin" tile roof.off --no-severing --jobs "$jobs" -o t$jobs.json > /dev/null 2> err$jobs.txt
+  "$bin" tile roof.off --no-severing --jobs "$jobs" -o t$jobs.json > /dev/null 2> all$jobs.txt
   status=$?
+  # Progress lines ("strip k of about n, s elapsed") appear once a run passes a second, as on
+  # a loaded machine; they are not the failure's message.
+  grep -v "strip [0-9]* of about [0-9]*, .* elapsed$" all$jobs.txt > err$jobs.txt
   [ "$status" -eq 1 ] || fail "--jobs $jobs: exit $status, expected 1: $(cat err$jobs.txt)"
   lines=$(wc -l < err$jobs.txt)
   [ "$lines" -ge 1 ] && [ "$lines" -le "$jobs" ] || fail "--jobs $jobs: $lines lines on stderr: $(cat err$jobs.txt)"
