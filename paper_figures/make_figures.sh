@@ -68,12 +68,12 @@ row() {  # row MESH THESIS_FACES THESIS_SECONDS THESIS_USAGE ANALOGUE NOTE gen-a
   key=$(echo "$name" | tr -c 'a-zA-Z0-9\n' _)
   if ! run table-5.1 $bin gen "$@" --faces "$(F "$tf" 400)" -o "$work/t_$key.off"; then
     printf '%s\t%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t%s\n' "$name" "$tf" "$ts" "$tu" "$analogue" \
-      "not produced: gen failed ($(tail -1 "$log" | cut -c1-120))" >> "$rows"
+      "not produced: gen failed ($(tail -1 "$log" | sed 's/^straightstrip: error: //' | cut -c1-200))" >> "$rows"
     return
   fi
   if ! run table-5.1 $bin tile "$work/t_$key.off" --width 0.1 -o "$work/t_$key.json"; then
     printf '%s\t%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t%s\n' "$name" "$tf" "$ts" "$tu" "$analogue" \
-      "not produced: tile failed ($(tail -1 "$log" | cut -c1-120))" >> "$rows"
+      "not produced: tile failed ($(tail -1 "$log" | sed 's/^straightstrip: error: //' | cut -c1-200))" >> "$rows"
     return
   fi
   local verdict=pass
@@ -113,11 +113,14 @@ render table-5.1 table "$rows" --md "$out/table-5.1.md" --csv "$out/table-5.1.cs
 # Fig. 1.1: the ship hull tiled, (a) in 3D, (b) its strips' width profiles.
 mesh hull.off fig-1.1a hull --faces "$(F 2000 400)"
 run fig-1.1a $bin tile "$work/hull.off" --width 0.1 -o "$work/hull.json"
-render fig-1.1a tiling "$work/hull.off" "$work/hull.json" --size 1200x900 --elev -20 --azim -55 -o "$out/fig-1.1a.png"
+run fig-1.1a $bin bound "$work/hull.off" --width 0.1 -o "$work/hull_bound.json"
+render fig-1.1a tiling "$work/hull.off" "$work/hull.json" --bound "$work/hull_bound.json" --size 1200x900 \
+  --elev -20 --azim -55 -o "$out/fig-1.1a.png"
 caption fig-1.1a "Thesis Fig. 1.1(a): straight strip tiling of a ship hull. Here the synthetic hull (gen hull) tiled \
-at δ = 0.1, seen from below the waterline; the source geodesic S thick blue, its neighbours dark blue, strips \
-coloured by the two curves nearest to each face. The thesis shows an intermediate step with upper bounds; here \
-the finished tiling."
+at δ = 0.1, seen from below the waterline: the point p (red dot) and the source geodesic S along x (thick blue), \
+S's upper bound U on side +1 (red, from bound), the neighbours (dark blue) and the strips, coloured by the two \
+curves nearest to each face. The thesis shows U during the search for S's first neighbour; here beside the \
+finished tiling."
 render fig-1.1b profiles "$work/hull.json" --size 1200x900 --strips 6 -o "$out/fig-1.1b.png"
 caption fig-1.1b "Thesis Fig. 1.1(b): strip widths over δ-wide material rectangles (yellow). Here six strips of \
 the hull tiling of (a), their width profiles (tile's width_profile, docs/algorithm.md §15) in blue; the height \
@@ -173,7 +176,7 @@ svg_png() {  # svg_png FIG SVG PNG WxH: a headless Chromium screenshot of an SVG
 svg_png fig-3.2 "$out/fig-3.2.svg" "$out/fig-3.2.png" 900,1050
 caption fig-3.2 "Thesis Fig. 3.2: windows from the source S (blue) and the upper bound U (red) at δ, with its \
 convex corners (red dots). Here bound's unfolding of the faces around the first convex corner on a 300-face hat \
-at δ = 0.2 (a coarse mesh, so that vertex windows and corners show), linear and vertex windows shaded."
+at δ = 0.2 (a coarse mesh, so that the corners show), its linear windows shaded blue and those skipped as dominated hatched; no vertex window falls in this view (bound draws them orange where one does)."
 
 # ---------------------------------------------------------------------------------------
 # Figs. 5.1-5.3: the thesis' three experiments on the roof.
@@ -215,8 +218,13 @@ not heights."
 
 # ---------------------------------------------------------------------------------------
 elapsed=$(( $(date +%s) - start ))
-echo "elapsed: ${elapsed} s (before index.html)" >> "$log"
-render index index --manifest "$manifest" --out "$out" --work "$work" --elapsed "$elapsed" --machine "$machine" \
+# CPU time of every command so far (bash's `times`, children's user and system): on a shared
+# machine the wall time overstates what the run needs alone.
+times > "$work/times.txt"  # not in a pipeline: a subshell would report its own (zero) times
+cpu=$(tail -1 "$work/times.txt" | awk '{ split($1, u, /[ms]/); split($2, s, /[ms]/); printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] }')
+echo "elapsed: ${elapsed} s wall, ${cpu} s CPU (before index.html)" >> "$log"
+render index index --manifest "$manifest" --out "$out" --work "$work" --elapsed "$elapsed" --cpu "$cpu" \
+  --machine "$machine" \
   --mode "$([ $quick = 1 ] && echo quick || echo full)"
 svg_png index "$out/index.html" "$out/index.png" 1400,2400
-echo "wrote $out (${elapsed} s)"
+echo "wrote $out (${elapsed} s wall, ${cpu} s CPU)"
