@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "output/sheets/workshop.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
@@ -35,6 +36,7 @@
 #include <map>
 #include <new>
 #include <set>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -257,6 +259,63 @@ int run_bound(const BoundArgs& args) {
   return 0;
 }
 
+// The workshop options `sheets` and `tile --sheets` share (README, "Workshop").
+struct SheetsArgs {
+  std::string mesh, tiling, output;
+  std::string units = "m";
+  double scale = 1, mark_every = 0, kerf = 0;
+  std::string sheet, stock;
+  bool triangulate = false;
+};
+
+void add_sheets_options(CLI::App* command, SheetsArgs& a) {
+  command->add_option("--units", a.units, "Unit of every length written and given: mm, m or in")
+      ->check(CLI::IsMember({"mm", "m", "in"}))
+      ->capture_default_str();
+  command->add_option("--scale", a.scale, "Units per mesh unit (1 mesh unit = S units)")->capture_default_str();
+  command->add_option("--mark-every", a.mark_every, "Alignment mark spacing along each curve, in units (default 5 widths)");
+  command->add_option("--sheet", a.sheet, "Sheet size WxH in units: pack the pieces on sheets (default: one piece per file)");
+  command->add_option("--stock", a.stock, "Plank length L[,COUNT] in units: nest the pieces on stock");
+  command->add_option("--kerf", a.kerf, "Saw kerf between pieces on a plank, in units")->capture_default_str();
+}
+
+// Reads the mesh and the tiling and writes the workshop folder (src/output/sheets/workshop.h).
+int run_sheets(const SheetsArgs& a) {
+  ss::RawMesh raw = ss::read_mesh(a.mesh);
+  ss::ValidationOptions validation;
+  validation.triangulate_polygons = a.triangulate;
+  const ss::Topology topology = ss::build_disk_topology(raw, validation);
+  nlohmann::json tiling;
+  {
+    std::ifstream in(a.tiling, std::ios::binary);
+    if (!in) throw ss::InputError("cannot open tiling file " + a.tiling);
+    try {
+      tiling = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw ss::InputError(a.tiling + ": not a JSON document (" + e.what() + ")");
+    }
+  }
+  ss::WorkshopOptions o;
+  o.unit = a.units;
+  o.scale = a.scale;
+  o.mark_every = a.mark_every;
+  o.kerf = a.kerf;
+  if (!a.sheet.empty()) o.sheet = ss::parse_sheet_size(a.sheet);
+  if (!a.stock.empty()) std::tie(o.stock, o.stock_count) = ss::parse_stock(a.stock);
+  const ss::WorkshopSummary s = ss::write_workshop(a.output, raw, topology, tiling, o);
+  std::cout << "sheets: " << s.strips << " strips, " << s.parts << " pieces on " << s.sheets << " sheet files, "
+            << s.mark_pairs << " mark pairs; material " << s.total_material_length << " " << a.units << ", area "
+            << s.total_area << " " << a.units << "2, waste " << 100 * s.waste << " %\n";
+  if (s.nested)
+    std::cout << "nesting: " << s.nesting.planks.size() << " planks (lower bound " << s.nesting.lower_bound
+              << ", first-fit decreasing " << s.nesting.first_fit_decreasing << ", "
+              << (s.nesting.optimal ? "proved optimal" : "not proved optimal") << "), waste " << 100 * s.nesting_waste
+              << " %\n";
+  std::cout << "cut mesh: " << s.face_pieces << " pieces, " << s.unlabelled_pieces << " without a strip\n"
+            << "wrote " << a.output << "/: " << s.files.size() << " files\n";
+  return 0;
+}
+
 struct TileArgs {
   std::string mesh;
   std::string point, direction;
@@ -269,6 +328,7 @@ struct TileArgs {
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = 1;            // 2: the two sides in two processes
+  SheetsArgs sheets;       // sheets.output: `--sheets DIR`, the workshop folder written after the tiling
 };
 
 // The progress line of a tiling run, for runs over a second: on a terminal one line rewritten
@@ -492,6 +552,13 @@ int run_tile(const TileArgs& args) {
   progress.finish();
   const double seconds = seconds_between(t0, Clock::now());
   write_tiling(args, in, width, options.severing, walk, tiling, log, seconds, work.counted_here);
+  if (!args.sheets.output.empty()) {
+    SheetsArgs sheets = args.sheets;
+    sheets.mesh = in.input.mesh_file;
+    sheets.tiling = args.output;
+    sheets.triangulate = args.triangulate;
+    return run_sheets(sheets);
+  }
   return 0;
 }
 
@@ -514,6 +581,8 @@ int report_failure(const std::exception_ptr& failure) {
                  "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
                  "within its stated tolerance");
   } catch (const ss::TilingError& e) {
+    return error(e, 1);
+  } catch (const ss::NestingError& e) {
     return error(e, 1);
   } catch (const ss::WalkError& e) {
     return error(e, 1);
@@ -622,6 +691,9 @@ CLI::App* add_tile(CLI::App& app, TileArgs& a) {
       ->capture_default_str();
   tile->add_flag("--no-severing", a.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
+  tile->add_option("--sheets", a.sheets.output,
+                   "Also write the workshop folder here (cut sheets, cut list, nesting: as `sheets`)");
+  add_sheets_options(tile, a.sheets);
   return tile;
 }
 
@@ -637,6 +709,17 @@ CLI::App* add_bound(CLI::App& app, BoundArgs& a) {
   bound->add_option("--svg-rings", a.svg_rings, "Faces unfolded around it, in edge steps")->capture_default_str();
   bound->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
   return bound;
+}
+
+CLI::App* add_sheets(CLI::App& app, SheetsArgs& a) {
+  auto* sheets = app.add_subcommand("sheets", "From a tiling to the workshop: numbered cut sheets (SVG, DXF), a cut "
+                                              "list, stock nesting, the model by strip (thesis Fig. 1.1b)");
+  sheets->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY) the tiling was made on")->required();
+  sheets->add_option("tiling", a.tiling, "Tiling JSON (docs/format.md)")->required();
+  sheets->add_option("-o,--output", a.output, "Output folder, written whole or not at all")->required();
+  add_sheets_options(sheets, a);
+  sheets->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans, as `tile --triangulate` did");
+  return sheets;
 }
 
 struct CheckArgs {
@@ -667,11 +750,13 @@ int main(int argc, char** argv) {
   TileArgs ta;
   BoundArgs ba;
   CheckArgs ca;
+  SheetsArgs sa;
   CLI::App* gen = add_gen(app, ga);
   CLI::App* walk = add_walk(app, wa);
   CLI::App* tile = add_tile(app, ta);
   CLI::App* bound = add_bound(app, ba);
   CLI::App* check = add_check(app, ca);
+  CLI::App* sheets = add_sheets(app, sa);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -681,6 +766,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*gen) return run_gen(ga);
+    if (*sheets) return run_sheets(sa);
     if (*check) return ss::run_check_command(ca.mesh, ca.tiling, ca.report, std::cout, std::cerr, ca.options);
     if (*tile) return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
     if (*bound) return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);

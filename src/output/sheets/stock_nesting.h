@@ -1,0 +1,36 @@
+// Stock nesting: the pieces (pieces.h) cut from planks or coils of one length L, a saw kerf k
+// lost at every cut between two pieces: one-dimensional bin packing, a plank holding pieces
+// l_1..l_n when Σ l_i + (n − 1)·k ≤ L, i.e. items l_i + k in bins of L + k.
+//
+// First-fit decreasing gives a packing within 11/9·OPT + 6/9 planks (Dósa's bound); an exact
+// search then looks for one with fewer, down to the lower bound ⌈Σ (l_i + k) / (L + k)⌉ (with
+// k = 0, ⌈Σ l_i / L⌉): depth-first over the pieces by decreasing length, each into a plank
+// already open or one new plank, skipping planks with the same room left (they lead to the
+// same packings), and pruning when the room that can still be filled is less than what is
+// left to place (room below the shortest piece is lost). Within its node budget it proves the
+// packing optimal; past it the first-fit decreasing guarantee stands and the gap to the
+// bound is reported. Lengths are rounded to a billionth of L, pieces up and planks down, so
+// every packing reported fits.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace straightstrip {
+
+struct Nesting {
+  std::vector<std::vector<int>> planks;  // indices of the lengths, in cutting order
+  long lower_bound = 0;                  // ⌈Σ (l + k) / (L + k)⌉
+  long first_fit_decreasing = 0;         // planks first-fit decreasing used
+  bool optimal = false;                  // planks.size() is proved the fewest
+  long nodes = 0;                        // search nodes visited
+};
+
+// Throws std::invalid_argument when a length exceeds `stock` (the caller names the piece) or
+// a value is not positive (kerf may be 0).
+Nesting nest_stock(const std::vector<double>& lengths, double stock, double kerf, long node_budget = 5'000'000);
+
+// The first-fit decreasing packing alone (for comparison and the tests).
+std::vector<std::vector<int>> first_fit_decreasing(const std::vector<double>& lengths, double stock, double kerf);
+
+}  // namespace straightstrip
