@@ -114,3 +114,171 @@ TEST_CASE("sheets: the mesh cut by strip gives each strip the tiling's area, and
   CHECK(relative(total, w.mesh_area) <= 1e-9);
   CHECK(relative(cut_list_totals(w, cut_pieces(w)).area, w.mesh_area) <= 1e-6);
 }
+
+namespace {
+
+// Pieces that fill `bins` planks of `stock` exactly (each plank cut at random into two to
+// four pieces, kerf included), shuffled: the optimum is `bins` planks, the lower bound.
+std::vector<double> perfect_packing(std::mt19937& rng, int bins, int stock, int kerf) {
+  std::vector<double> lengths;
+  for (int b = 0; b < bins; ++b) {
+    const int pieces = std::uniform_int_distribution<int>(2, 4)(rng);
+    // Cut points on the plank + kerf, as integers: pieces of at least 50 each.
+    std::vector<int> cuts{0, stock + kerf};
+    while (static_cast<int>(cuts.size()) < pieces + 1) {
+      const int c = std::uniform_int_distribution<int>(1, stock + kerf - 1)(rng);
+      bool far = true;
+      for (int x : cuts) far = far && std::abs(x - c) >= 50 + kerf;
+      if (far) cuts.push_back(c);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (size_t i = 0; i + 1 < cuts.size(); ++i) lengths.push_back(cuts[i + 1] - cuts[i] - kerf);
+  }
+  std::shuffle(lengths.begin(), lengths.end(), rng);
+  return lengths;
+}
+
+bool fits(const std::vector<double>& lengths, const std::vector<int>& plank, double stock, double kerf) {
+  double used = -kerf;
+  for (int i : plank) used += lengths[i] + kerf;
+  return used <= stock;
+}
+
+}  // namespace
+
+TEST_CASE("sheets: stock nesting reaches the optimum where first-fit decreasing does not", "[sheets][nesting]") {
+  for (const int kerf : {0, 3}) {
+    INFO("kerf " << kerf);
+    std::mt19937 rng(24);
+    const int stock = 1000, bins = 9;
+    int ffd_suboptimal = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      const std::vector<double> lengths = perfect_packing(rng, bins, stock, kerf);
+      const auto ffd = first_fit_decreasing(lengths, stock, kerf);
+      const Nesting n = nest_stock(lengths, stock, kerf);
+      CHECK(n.lower_bound == bins);
+      CHECK(n.first_fit_decreasing == static_cast<long>(ffd.size()));
+      if (static_cast<int>(ffd.size()) == bins) continue;
+      ++ffd_suboptimal;
+      CHECK(static_cast<int>(n.planks.size()) == bins);
+      CHECK(n.optimal);
+      std::vector<int> seen(lengths.size(), 0);
+      for (const auto& plank : n.planks) {
+        CHECK(fits(lengths, plank, stock, kerf));
+        for (int i : plank) ++seen[i];
+      }
+      CHECK(std::count(seen.begin(), seen.end(), 1) == static_cast<long>(lengths.size()));
+    }
+    CHECK(ffd_suboptimal >= 5);  // the cases this test is about did occur
+  }
+}
+
+TEST_CASE("sheets: a plank the pieces cannot fill better than first-fit decreasing is proved optimal", "[sheets][nesting]") {
+  // Three pieces longer than half a plank need three planks whatever the rest: the bound by
+  // length (2) is not reached, and the search proves that none does better than 3.
+  const std::vector<double> lengths{0.6, 0.6, 0.6, 0.05, 0.05};
+  const Nesting n = nest_stock(lengths, 1.0, 0.0);
+  CHECK(n.lower_bound == 2);
+  CHECK(n.planks.size() == 3);
+  CHECK(n.optimal);
+  CHECK_THROWS_AS(nest_stock({1.5}, 1.0, 0.0), std::invalid_argument);
+}
+
+TEST_CASE("sheets: a severed tiling gives a labelled part for every segment, and its strips sum to area(M)", "[sheets]") {
+  const Tiled t = tiled("hat", 300, "0.3");  // docs/format.md's excerpt: curve 2 severed on curve 1
+  const WorkshopTiling w = read_workshop_tiling(t.raw, t.topology, t.tiling);
+  const std::vector<PiecePart> parts = cut_pieces(w);
+  size_t segments = 0;
+  bool severed = false;
+  for (const WorkshopStrip& s : w.strips) {
+    const size_t n = w.curves[s.inner].points.size();
+    segments += n;
+    severed = severed || n > 1;
+    double length = 0;
+    for (const PiecePart& p : parts)
+      if (&w.strips[p.strip] == &s) {
+        CHECK(p.label == (n > 1 ? s.label + "." + std::to_string(p.part) : s.label));
+        length += p.length();
+      }
+    CHECK(std::abs(length - s.inner_length) <= 1e-9 * s.inner_length);  // the parts make up the inner curve
+  }
+  REQUIRE(severed);
+  CHECK(parts.size() == segments);
+  const StripFaces faces = cut_mesh_along_curves(w);
+  CHECK(faces.runs_not_split == 0);
+  CHECK(faces.unlabelled_pieces == 0);
+  for (size_t s = 0; s < w.strips.size(); ++s) {
+    INFO(w.strips[s].label);
+    CHECK(relative(faces.strip_area[s], w.strips[s].area) <= 1e-6);
+  }
+  CHECK(relative(cut_list_totals(w, parts).area, w.mesh_area) <= 1e-6);
+}
+
+namespace {
+
+// Runs write_workshop expecting InputError; returns its message. The folder must not exist
+// afterwards, nor any temporary beside it.
+std::string refused(const fs::path& dir, const RawMesh& raw, const Topology& topology, const nlohmann::json& tiling,
+                    const WorkshopOptions& options) {
+  std::string message;
+  try {
+    write_workshop(dir.string(), raw, topology, tiling, options);
+  } catch (const InputError& e) {
+    message = e.what();
+  }
+  CHECK(!fs::exists(dir));
+  for (const auto& entry : fs::directory_iterator(dir.parent_path()))
+    CHECK(entry.path().filename().string().find(".tmp-") == std::string::npos);
+  return message;
+}
+
+}  // namespace
+
+TEST_CASE("sheets: bad input is refused with a message and no folder", "[sheets]") {
+  const Tiled t = tiled("hull", 600, "0.2");
+  const fs::path out = t.dir / "out";
+  WorkshopOptions o;
+
+  SECTION("a tiling of another mesh") {
+    const RawMesh hat = generate("hat", 600);
+    CHECK_THAT(refused(out, hat, build_disk_topology(hat), t.tiling, o), Catch::Contains("mesh"));
+    // The same counts, another shape: the area tells.
+    const RawMesh wide = generate("hull", 600, 1, {{"beam", 1.2}});
+    REQUIRE(wide.points.size() == t.raw.points.size());
+    CHECK_THAT(refused(out, wide, build_disk_topology(wide), t.tiling, o), Catch::Contains("another mesh"));
+  }
+  SECTION("a sheet smaller than a piece") {
+    o.sheet = parse_sheet_size("1x1");
+    CHECK_THAT(refused(out, t.raw, t.topology, t.tiling, o), Catch::Contains("smaller than piece A"));
+  }
+  SECTION("a stock shorter than the longest piece, which is named") {
+    const WorkshopTiling w = read_workshop_tiling(t.raw, t.topology, t.tiling);
+    const std::vector<PiecePart> parts = cut_pieces(w);
+    const auto longest = std::max_element(parts.begin(), parts.end(), [](const PiecePart& a, const PiecePart& b) {
+      return a.material_length() < b.material_length();
+    });
+    o.stock = longest->material_length() * 0.99;
+    CHECK_THAT(refused(out, t.raw, t.topology, t.tiling, o), Catch::Contains("piece " + longest->label + " "));
+  }
+  SECTION("too few planks") {
+    o.stock = 10;
+    o.stock_count = 1;
+    CHECK_THROWS_AS(write_workshop(out.string(), t.raw, t.topology, t.tiling, o), NestingError);
+    CHECK(!fs::exists(out));
+  }
+  SECTION("malformed options") {
+    CHECK_THROWS_AS(parse_sheet_size("12"), InputError);
+    CHECK_THROWS_AS(parse_sheet_size("0x3"), InputError);
+    CHECK_THROWS_AS(parse_stock("6,0"), InputError);
+    CHECK(parse_stock("6,12") == std::pair<double, long>{6.0, 12});
+    CHECK(parse_sheet_size("2440×1220") == std::array<double, 2>{2440, 1220});
+  }
+  SECTION("good input writes the folder, and a second run replaces it") {
+    o.sheet = parse_sheet_size("5x1");
+    o.stock = 5;
+    const WorkshopSummary first = write_workshop(out.string(), t.raw, t.topology, t.tiling, o);
+    for (const std::string& f : first.files) CHECK(fs::file_size(out / f) > 0);
+    CHECK(write_workshop(out.string(), t.raw, t.topology, t.tiling, o).files == first.files);
+  }
+  fs::remove_all(t.dir);
+}

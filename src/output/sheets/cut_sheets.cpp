@@ -40,7 +40,8 @@ const char* layer_name(Layer layer) {
 }
 
 std::vector<Sheet> lay_out_sheets(const std::vector<PiecePart>& parts, double width,
-                                  const std::optional<std::array<double, 2>>& size) {
+                                  const std::optional<std::array<double, 2>>& size, double scale,
+                                  const std::string& unit) {
   std::vector<Sheet> sheets;
   if (!size) {
     for (size_t i = 0; i < parts.size(); ++i)
@@ -54,8 +55,9 @@ std::vector<Sheet> lay_out_sheets(const std::vector<PiecePart>& parts, double wi
                    [&](int a, int b) { return parts[a].material_length() > parts[b].material_length(); });
   for (int i : order)
     if (parts[i].material_length() > W || width > H)
-      throw InputError("--sheet " + size_text(W, H) + " (mesh units) is smaller than piece " + parts[i].label + ", " +
-                       size_text(parts[i].material_length(), width) + ": no sheet holds it");
+      throw InputError("--sheet " + size_text(W * scale, H * scale) + " " + unit + " is smaller than piece " +
+                       parts[i].label + ", " + size_text(parts[i].material_length() * scale, width * scale) + " " +
+                       unit + ": no sheet holds it");
   const int rows_per_sheet = static_cast<int>((H + gap) / (width + gap));
   struct Row {
     int sheet, index;  // the sheet, and the row's place on it from the top

@@ -31,9 +31,11 @@ struct Sheet {
 
 // Shelves of δ-wide parts, first fit by decreasing length, on sheets of `size` (mesh units),
 // parts spaced kSheetGap·δ apart; without a size, one sheet per part, just its rectangle.
-// Throws InputError naming the first part that fits no sheet.
+// Throws InputError naming the first part that fits no sheet, its size in `unit` (mesh
+// lengths times `scale`).
 std::vector<Sheet> lay_out_sheets(const std::vector<PiecePart>& parts, double width,
-                                  const std::optional<std::array<double, 2>>& size);
+                                  const std::optional<std::array<double, 2>>& size, double scale = 1,
+                                  const std::string& unit = "mesh units");
 
 // The sheet drawn in the output unit: mesh lengths times `scale`.
 Drawing draw_sheet(const Sheet& sheet, const std::vector<PiecePart>& parts, const WorkshopTiling& tiling,

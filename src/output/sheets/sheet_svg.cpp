@@ -10,6 +10,8 @@
 namespace straightstrip {
 namespace {
 
+constexpr int kTextSize = 100;
+
 const char* layer_colour(Layer layer) {
   switch (layer) {
     case Layer::cut: return "#d01010";
@@ -79,9 +81,12 @@ void write_sheet_svg(const std::string& path, const Drawing& d, const std::strin
       }
       for (const DrawnText& t : d.texts) {
         if (t.layer != layer) continue;
-        out << "<text x='" << drawing_number(t.at[0]) << "' y='" << drawing_number(y(t.at[1])) << "' font-size='"
-            << drawing_number(t.height) << "' font-family='sans-serif' stroke='none' fill='" << layer_colour(layer)
-            << "'>" << xml_escape(t.text) << "</text>\n";
+        // Set at kTextSize and scaled down: renderers round a font size of a fraction of a
+        // user unit (a metre sheet's centimetre text) to nothing.
+        out << "<text transform='translate(" << drawing_number(t.at[0]) << "," << drawing_number(y(t.at[1]))
+            << ") scale(" << drawing_number(t.height / kTextSize) << ")' font-size='" << kTextSize
+            << "' font-family='sans-serif' stroke='none' fill='" << layer_colour(layer) << "'>" << xml_escape(t.text)
+            << "</text>\n";
       }
       out << "</g>\n";
     }

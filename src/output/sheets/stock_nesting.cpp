@@ -13,6 +13,13 @@ namespace {
 
 // Lengths in units of L / kQuanta: integers, so that "fits" is decided exactly.
 constexpr double kQuanta = 1e9;
+// A length that is a whole number of quanta comes out of the division a rounding above it;
+// rounding up from it would make pieces that fill a plank exactly overfill it.
+constexpr double kDivisionRounding = 1e-6;
+
+std::int64_t quanta_up(double length, double q) {
+  return static_cast<std::int64_t>(std::ceil(length / q - kDivisionRounding));
+}
 
 struct Problem {
   std::vector<std::int64_t> size;  // per piece, l + k, rounded up; sorted decreasing via `order`
@@ -25,11 +32,11 @@ Problem integer_problem(const std::vector<double>& lengths, double stock, double
     throw std::invalid_argument("the stock length must be positive and the kerf not negative");
   const double q = stock / kQuanta;
   Problem p;
-  const auto k = static_cast<std::int64_t>(std::ceil(kerf / q));
-  p.capacity = static_cast<std::int64_t>(std::floor(stock / q)) + k;
+  const std::int64_t k = kerf > 0 ? quanta_up(kerf, q) : 0;
+  p.capacity = static_cast<std::int64_t>(std::floor(stock / q + kDivisionRounding)) + k;
   for (double l : lengths) {
     if (!(l > 0) || !std::isfinite(l)) throw std::invalid_argument("a piece length is not positive");
-    p.size.push_back(static_cast<std::int64_t>(std::ceil(l / q)) + k);
+    p.size.push_back(quanta_up(l, q) + k);
     if (p.size.back() > p.capacity) throw std::invalid_argument("a piece is longer than the stock");
   }
   p.order.resize(lengths.size());
@@ -51,62 +58,72 @@ std::vector<std::vector<int>> ffd(const Problem& p) {
   return planks;
 }
 
-// Depth-first search for a packing into at most `bins` planks.
+// Bin completion: the longest piece left opens the next plank, which is completed by a set
+// of the pieces left that fits beside it; the room it leaves unused is waste, and the waste
+// of all planks together cannot exceed bins · (L + k) − Σ (l + k). A completion that leaves
+// room for one more of the pieces left is skipped (adding that piece does at least as well),
+// and pieces of equal length are interchangeable, so only one of them is tried at each choice.
 class Search {
  public:
-  Search(const Problem& p, int bins, long budget) : p_(p), bins_(bins), budget_(budget) {
-    suffix_.assign(p.order.size() + 1, 0);
-    for (size_t i = p.order.size(); i-- > 0;) suffix_[i] = suffix_[i + 1] + p.size[p.order[i]];
-  }
+  Search(const Problem& p, long budget) : p_(p), budget_(budget), used_(p.order.size(), false) {}
   // 1: found (planks()), 0: none exists, −1: budget spent.
-  int run() {
-    const int r = place(0);
-    return r;
+  int run(int bins) {
+    std::int64_t total = 0;
+    for (std::int64_t s : p_.size) total += s;
+    const std::int64_t slack = static_cast<std::int64_t>(bins) * p_.capacity - total;
+    if (slack < 0) return 0;
+    return open_plank(bins, slack);
   }
   std::vector<std::vector<int>> planks() const { return found_; }
   long nodes() const { return nodes_; }
 
  private:
-  int place(size_t i) {
-    if (i == p_.order.size()) {
-      found_ = assigned_;
+  std::int64_t size(size_t rank) const { return p_.size[p_.order[rank]]; }
+
+  int open_plank(int bins_left, std::int64_t slack) {
+    size_t first = 0;
+    while (first < used_.size() && used_[first]) ++first;
+    if (first == used_.size()) {
+      found_ = planks_;
       return 1;
     }
+    if (bins_left == 0) return 0;
+    used_[first] = true;
+    planks_.push_back({p_.order[first]});
+    const int r = complete(first + 1, p_.capacity - size(first), bins_left, slack);
+    planks_.pop_back();
+    used_[first] = false;
+    return r;
+  }
+
+  // Pieces from rank `from` on may join the open plank, which has `room` left.
+  int complete(size_t from, std::int64_t room, int bins_left, std::int64_t slack) {
     if (++nodes_ > budget_) return -1;
-    const std::int64_t smallest = p_.size[p_.order.back()];
-    std::int64_t usable = static_cast<std::int64_t>(bins_ - room_.size()) * p_.capacity;
-    for (std::int64_t r : room_)
-      if (r >= smallest) usable += r;
-    if (usable < suffix_[i]) return 0;
-    const int piece = p_.order[i];
-    const std::int64_t s = p_.size[piece];
-    bool spent = false;
-    for (size_t b = 0; b <= room_.size() && b < static_cast<size_t>(bins_); ++b) {
-      const bool fresh = b == room_.size();
-      if (!fresh && room_[b] < s) continue;
-      bool same = false;  // a plank with the same room as one tried already leads nowhere new
-      for (size_t c = 0; c < b && !fresh; ++c) same = same || room_[c] == room_[b];
-      if (same) continue;
-      if (fresh) room_.push_back(p_.capacity), assigned_.emplace_back();
-      room_[b] -= s;
-      assigned_[b].push_back(piece);
-      const int r = place(i + 1);
-      room_[b] += s;
-      assigned_[b].pop_back();
-      if (fresh) room_.pop_back(), assigned_.pop_back();
-      if (r == 1) return 1;
-      spent = spent || r < 0;
-      if (spent) return -1;
+    for (size_t j = from; j < used_.size(); ++j) {
+      if (used_[j] || size(j) > room) continue;
+      if (j > from && !used_[j - 1] && size(j - 1) == size(j)) continue;  // passed over its twin here
+      used_[j] = true;
+      planks_.back().push_back(p_.order[j]);
+      const int r = complete(j + 1, room - size(j), bins_left, slack);
+      planks_.back().pop_back();
+      used_[j] = false;
+      if (r != 0) return r;
     }
-    return 0;
+    // The plank as it is: maximal (no piece left fits) and within the waste allowed.
+    if (room > slack) return 0;
+    for (size_t j = used_.size(); j-- > 0;)
+      if (!used_[j]) {
+        if (size(j) <= room) return 0;
+        break;
+      }
+    return open_plank(bins_left - 1, slack - room);
   }
 
   const Problem& p_;
-  int bins_;
   long budget_;
   long nodes_ = 0;
-  std::vector<std::int64_t> suffix_, room_;
-  std::vector<std::vector<int>> assigned_, found_;
+  std::vector<bool> used_;
+  std::vector<std::vector<int>> planks_, found_;
 };
 
 }  // namespace
@@ -125,8 +142,8 @@ Nesting nest_stock(const std::vector<double>& lengths, double stock, double kerf
   n.optimal = n.first_fit_decreasing == n.lower_bound;
   // Fewer planks, one at a time, until none exists (proved) or the budget is spent.
   for (long bins = n.first_fit_decreasing - 1; !n.optimal && bins >= n.lower_bound; --bins) {
-    Search search(p, static_cast<int>(bins), node_budget - n.nodes);
-    const int r = search.run();
+    Search search(p, node_budget - n.nodes);
+    const int r = search.run(static_cast<int>(bins));
     n.nodes += search.nodes();
     if (r == 1) {
       n.planks = search.planks();

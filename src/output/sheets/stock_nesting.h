@@ -4,12 +4,11 @@
 //
 // First-fit decreasing gives a packing within 11/9·OPT + 6/9 planks (Dósa's bound); an exact
 // search then looks for one with fewer, down to the lower bound ⌈Σ (l_i + k) / (L + k)⌉ (with
-// k = 0, ⌈Σ l_i / L⌉): depth-first over the pieces by decreasing length, each into a plank
-// already open or one new plank, skipping planks with the same room left (they lead to the
-// same packings), and pruning when the room that can still be filled is less than what is
-// left to place (room below the shortest piece is lost). Within its node budget it proves the
-// packing optimal; past it the first-fit decreasing guarantee stands and the gap to the
-// bound is reported. Lengths are rounded to a billionth of L, pieces up and planks down, so
+// k = 0, ⌈Σ l_i / L⌉): bin completion (the longest piece left opens a plank, completed by
+// each set of the others that fits and leaves no room for one more, pieces of equal length
+// tried once), pruned by the waste the planks may leave in all. Within its node budget it
+// proves the count optimal; past it the first-fit decreasing guarantee stands and the gap to
+// the bound is reported. Lengths are rounded to a billionth of L, pieces up and planks down, so
 // every packing reported fits.
 #pragma once
 

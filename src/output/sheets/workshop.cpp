@@ -124,7 +124,7 @@ WorkshopSummary write_workshop(const std::string& dir, const RawMesh& raw, const
   sum.mark_pairs = place_alignment_marks(tiling, parts, every);
   std::optional<std::array<double, 2>> sheet;
   if (o.sheet) sheet = std::array<double, 2>{(*o.sheet)[0] / o.scale, (*o.sheet)[1] / o.scale};
-  const std::vector<Sheet> sheets = lay_out_sheets(parts, tiling.width, sheet);
+  const std::vector<Sheet> sheets = lay_out_sheets(parts, tiling.width, sheet, o.scale, o.unit);
   std::vector<StockPiece> stock_pieces;
   for (const PiecePart& p : parts) stock_pieces.push_back({p.label, p.material_length() * o.scale});
   if (o.stock) {
