@@ -90,6 +90,18 @@ TEST_CASE("sheets: pieces stay within delta, labels are unique, every mark has a
       const double d = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
       CHECK(std::abs(d - std::abs(m.y - other.y)) <= 1e-9);
       CHECK(d <= w.width * (1 + 1e-9));
+      // A mark on the trim line sits where the width profile says the strip ends. The two
+      // measure differently (straight-line distance to the nearest point, against the
+      // windows' geodesic distance and foot, docs/algorithm.md §15), by 1.6 % of δ at worst
+      // on this hull; 5 % would be a mark off its trim line.
+      const auto& profile = w.strips[parts[i].strip].profile;
+      const double s_on_inner = parts[i].s0 + m.x;
+      if (!m.on_inner_edge && s_on_inner > profile.front()[0] && s_on_inner < profile.back()[0]) {
+        const auto hi = std::lower_bound(profile.begin(), profile.end(), std::array<double, 2>{s_on_inner, -1.0});
+        const auto lo = hi - 1;
+        const double w_there = (*lo)[1] + ((*hi)[1] - (*lo)[1]) * (s_on_inner - (*lo)[0]) / ((*hi)[0] - (*lo)[0]);
+        CHECK(std::abs(w_there - m.y) <= 0.05 * w.width);
+      }
       const auto& s = w.strips[parts[i].strip];
       const auto& n = s.inner_neighbours;
       const auto& o = s.outer_neighbours;

@@ -84,6 +84,54 @@ std::vector<Sheet> lay_out_sheets(const std::vector<PiecePart>& parts, double wi
   return sheets;
 }
 
+namespace {
+
+// A part's frame (x along the inner curve, w across it) on the sheet, in output units.
+struct PartFrame {
+  const PlacedPart& placed;
+  const PiecePart& part;
+  bool a_side;
+  double delta, scale;
+  Point2 operator()(double x, double w) const {
+    return {(placed.x + part.before + x) * scale, (placed.y + (a_side ? w : delta - w)) * scale};
+  }
+};
+
+// Roughly how wide a line of sans-serif text is, per unit of its height and character.
+constexpr double kCharWidth = 0.6;
+
+void draw_marks(Drawing& d, const PartFrame& at) {
+  const double delta = at.delta;
+  for (const AlignmentMark& m : at.part.marks) {
+    const double tip = m.on_inner_edge ? m.y + kTick * delta : std::max(0.0, m.y - kTick * delta);
+    d.paths.push_back({Layer::etch, {at(m.x, m.y), at(m.x, tip)}, false});
+    const double text_w = m.on_inner_edge ? tip : std::max(0.0, tip - kMarkHeight * delta);
+    d.texts.push_back({Layer::etch, at(m.x + 0.02 * delta, at.a_side ? text_w : text_w + kMarkHeight * delta),
+                       kMarkHeight * delta * at.scale, m.name});
+  }
+}
+
+// The label, then the neighbours across the inner and the outer curve; all shrunk together
+// where the part is too short to hold them (a short part of a severed strip).
+void draw_labels(Drawing& d, const PartFrame& at, const WorkshopTiling& tiling) {
+  const double delta = at.delta;
+  const WorkshopStrip& strip = tiling.strips[at.part.strip];
+  const std::string in = "in: " + neighbour_text(tiling, strip.inner_neighbours, "none");
+  const std::string out = "out: " + neighbour_text(tiling, strip.outer_neighbours, "boundary (trim on the surface)");
+  const double needed = 0.35 * delta + 1.2 * delta +
+                        kCharWidth * kNeighbourHeight * delta * static_cast<double>(std::max(in.size(), out.size()));
+  const double fit = std::min(1.0, at.part.material_length() / needed);
+  const double x0 = at.part.x_min() + 0.35 * delta * fit;
+  d.texts.push_back({Layer::label, at(x0, at.a_side ? 0.36 * delta : 0.36 * delta + kLabelHeight * delta * fit),
+                     kLabelHeight * delta * fit * at.scale, at.part.label});
+  const double xn = x0 + 1.2 * delta * fit, h = kNeighbourHeight * delta * fit;
+  const double baseline = at.a_side ? 0 : h;  // text rises from its baseline
+  d.texts.push_back({Layer::label, at(xn, 0.3 * delta + baseline), h * at.scale, in});
+  d.texts.push_back({Layer::label, at(xn, 0.46 * delta + baseline), h * at.scale, out});
+}
+
+}  // namespace
+
 Drawing draw_sheet(const Sheet& sheet, const std::vector<PiecePart>& parts, const WorkshopTiling& tiling,
                    double scale, const std::string& unit) {
   Drawing d;
@@ -93,33 +141,15 @@ Drawing draw_sheet(const Sheet& sheet, const std::vector<PiecePart>& parts, cons
   const double delta = tiling.width;
   for (const PlacedPart& placed : sheet.parts) {
     const PiecePart& p = parts[placed.part];
-    const WorkshopStrip& strip = tiling.strips[p.strip];
-    const bool a_side = strip.side > 0;
-    // Part frame (x along the inner curve, w across) to the sheet, in output units.
-    auto at = [&](double x, double w) -> Point2 {
-      return {(placed.x + p.before + x) * scale, (placed.y + (a_side ? w : delta - w)) * scale};
-    };
+    const PartFrame at{placed, p, tiling.strips[p.strip].side > 0, delta, scale};
     d.paths.push_back({Layer::cut, {at(p.x_min(), 0), at(p.x_max(), 0), at(p.x_max(), delta), at(p.x_min(), delta)}, true});
     if (!p.trim.empty()) {
       DrawnPath trim{Layer::cut, {}, false};
       for (const auto& [x, w] : p.trim) trim.points.push_back(at(x, w));
       d.paths.push_back(std::move(trim));
     }
-    for (const AlignmentMark& m : p.marks) {
-      const double tip = m.on_inner_edge ? m.y + kTick * delta : std::max(0.0, m.y - kTick * delta);
-      d.paths.push_back({Layer::etch, {at(m.x, m.y), at(m.x, tip)}, false});
-      const double text_w = m.on_inner_edge ? tip : std::max(0.0, tip - kMarkHeight * delta);
-      d.texts.push_back({Layer::etch, at(m.x + 0.02 * delta, a_side ? text_w : text_w + kMarkHeight * delta),
-                         kMarkHeight * delta * scale, m.name});
-    }
-    const double x0 = std::max(p.x_min(), 0.0) + 0.35 * delta;
-    d.texts.push_back({Layer::label, at(x0, a_side ? 0.36 * delta : 0.64 * delta), kLabelHeight * delta * scale, p.label});
-    const std::string in = "in: " + neighbour_text(tiling, strip.inner_neighbours, "none");
-    const std::string out = "out: " + neighbour_text(tiling, strip.outer_neighbours, "boundary (trim on the surface)");
-    const double xn = x0 + 1.2 * delta;
-    const double baseline = a_side ? 0 : kNeighbourHeight * delta;  // text rises from its baseline
-    d.texts.push_back({Layer::label, at(xn, 0.3 * delta + baseline), kNeighbourHeight * delta * scale, in});
-    d.texts.push_back({Layer::label, at(xn, 0.46 * delta + baseline), kNeighbourHeight * delta * scale, out});
+    draw_marks(d, at);
+    draw_labels(d, at, tiling);
   }
   return d;
 }

@@ -6,9 +6,19 @@
 #include "output/sheets/sheet_svg.h"
 #include "output/sheets/strip_labels.h"
 
+#include <cstdio>
 #include <ostream>
 
 namespace straightstrip {
+namespace {
+
+std::string percent(double fraction) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %%", 100 * fraction);
+  return buf;
+}
+
+}  // namespace
 
 double plank_offcut(const std::vector<StockPiece>& pieces, const std::vector<int>& plank, double stock, double kerf) {
   double used = plank.empty() ? 0 : -kerf;
@@ -58,8 +68,8 @@ void write_nesting_svg(const std::string& path, const std::vector<StockPiece>& p
         << "<text x='" << kMargin << "' y='22' font-size='15' font-weight='bold'>" << nesting.planks.size()
         << " planks of " << drawing_number(stock) << " " << unit << " (lower bound " << nesting.lower_bound
         << (nesting.optimal ? ", proved optimal" : "") << "; first-fit decreasing " << nesting.first_fit_decreasing
-        << "), kerf " << drawing_number(kerf) << " " << unit << ", waste "
-        << csv_number(100 * nesting_waste(pieces, nesting, stock)).substr(0, 5) << " %</text>\n";
+        << "), kerf " << drawing_number(kerf) << " " << unit << ", waste " << percent(nesting_waste(pieces, nesting, stock))
+        << "</text>\n";
     for (size_t b = 0; b < nesting.planks.size(); ++b) {
       const double y = kHeadPx + kRowPx * static_cast<double>(b);
       out << "<text x='" << kMargin << "' y='" << drawing_number(y + 18) << "' font-size='12'>" << b + 1 << "</text>\n"
