@@ -18,10 +18,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <set>
 
@@ -30,7 +33,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A mesh and its tiling, made by the command (`gen`, `tile`) in a fresh folder.
+// A mesh and its tiling, made by the command (`gen`, `tile`) in a fresh folder, once per
+// process (Catch2 runs a test case again for each of its sections); the folders go at exit.
 struct Tiled {
   fs::path dir;
   RawMesh raw;
@@ -38,10 +42,20 @@ struct Tiled {
   nlohmann::json tiling;
 };
 
-Tiled tiled(const std::string& shape, long faces, const std::string& width) {
+struct TiledCache {
+  std::map<std::string, Tiled> made;
+  ~TiledCache() {
+    std::error_code ignored;
+    for (const auto& [key, t] : made) fs::remove_all(t.dir, ignored);
+  }
+};
+
+const Tiled& tiled(const std::string& shape, long faces, const std::string& width) {
+  static TiledCache cache;
+  const std::string key = shape + "-" + std::to_string(faces) + "-" + width;
+  if (const auto it = cache.made.find(key); it != cache.made.end()) return it->second;
   Tiled t;
-  t.dir = fs::temp_directory_path() / ("straightstrip-sheets-" + shape + "-" + std::to_string(faces) + "-" +
-                                       std::to_string(::getpid()));
+  t.dir = fs::temp_directory_path() / ("straightstrip-sheets-" + key + "-" + std::to_string(::getpid()));
   fs::create_directories(t.dir);
   const std::string bin = STRAIGHTSTRIP_BINARY, m = (t.dir / "m.off").string(), j = (t.dir / "t.json").string();
   const std::string cmd = "'" + bin + "' gen " + shape + " --faces " + std::to_string(faces) + " -o '" + m +
@@ -52,7 +66,7 @@ Tiled tiled(const std::string& shape, long faces, const std::string& width) {
   t.topology = build_disk_topology(t.raw);
   std::ifstream in(j);
   t.tiling = nlohmann::json::parse(in);
-  return t;
+  return cache.made.emplace(key, std::move(t)).first->second;
 }
 
 double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
@@ -60,7 +74,7 @@ double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
 }  // namespace
 
 TEST_CASE("sheets: pieces stay within delta, labels are unique, every mark has a partner that meets it", "[sheets]") {
-  const Tiled t = tiled("hull", 600, "0.2");
+  const Tiled& t = tiled("hull", 600, "0.2");
   const WorkshopTiling w = read_workshop_tiling(t.raw, t.topology, t.tiling);
   std::vector<PiecePart> parts = cut_pieces(w);
   const long pairs = place_alignment_marks(w, parts, 0.5);
@@ -112,7 +126,7 @@ TEST_CASE("sheets: pieces stay within delta, labels are unique, every mark has a
 }
 
 TEST_CASE("sheets: the mesh cut by strip gives each strip the tiling's area, and the cut list sums to area(M)", "[sheets]") {
-  const Tiled t = tiled("hull", 600, "0.2");
+  const Tiled& t = tiled("hull", 600, "0.2");
   const WorkshopTiling w = read_workshop_tiling(t.raw, t.topology, t.tiling);
   const StripFaces faces = cut_mesh_along_curves(w);
   CHECK(faces.runs_not_split == 0);
@@ -197,7 +211,7 @@ TEST_CASE("sheets: a plank the pieces cannot fill better than first-fit decreasi
 }
 
 TEST_CASE("sheets: a severed tiling gives a labelled part for every segment, and its strips sum to area(M)", "[sheets]") {
-  const Tiled t = tiled("hat", 300, "0.3");  // docs/format.md's excerpt: curve 2 severed on curve 1
+  const Tiled& t = tiled("hat", 300, "0.3");  // docs/format.md's excerpt: curve 2 severed on curve 1
   const WorkshopTiling w = read_workshop_tiling(t.raw, t.topology, t.tiling);
   const std::vector<PiecePart> parts = cut_pieces(w);
   size_t segments = 0;
@@ -247,7 +261,7 @@ std::string refused(const fs::path& dir, const RawMesh& raw, const Topology& top
 }  // namespace
 
 TEST_CASE("sheets: bad input is refused with a message and no folder", "[sheets]") {
-  const Tiled t = tiled("hull", 600, "0.2");
+  const Tiled& t = tiled("hull", 600, "0.2");
   const fs::path out = t.dir / "out";
   WorkshopOptions o;
 
@@ -292,5 +306,5 @@ TEST_CASE("sheets: bad input is refused with a message and no folder", "[sheets]
     for (const std::string& f : first.files) CHECK(fs::file_size(out / f) > 0);
     CHECK(write_workshop(out.string(), t.raw, t.topology, t.tiling, o).files == first.files);
   }
-  fs::remove_all(t.dir);
+  fs::remove_all(out);
 }

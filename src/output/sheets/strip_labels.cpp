@@ -6,7 +6,10 @@
 
 namespace straightstrip {
 
-std::string strip_label(int side, int order) { return (side > 0 ? "A" : "B") + std::to_string(order); }
+std::string strip_label(int side, int order) {
+  std::string label(1, side > 0 ? 'A' : 'B');  // (not "A" + ...: GCC 12 warns, wrongly, -Wrestrict)
+  return label + std::to_string(order);
+}
 
 std::string part_label(const std::string& strip, int part, int parts) {
   return parts <= 1 ? strip : strip + "." + std::to_string(part);

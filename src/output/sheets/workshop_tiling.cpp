@@ -113,7 +113,7 @@ WorkshopTiling read_workshop_tiling(const RawMesh& raw, const Topology& topology
   }
   find_neighbours(w.strips);
   for (auto& c : w.curves)
-    if (c.parent_id < 0) c.name = "S";
+    if (c.parent_id < 0) c.name.assign(1, 'S');  // (not `= "S"`: GCC 12 warns, wrongly, -Wrestrict)
   for (const auto& s : w.strips)
     if (w.curves[s.inner].name.empty()) w.curves[s.inner].name = s.label;
   return w;
