@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "output/atomic_file.h"
 #include "output/sheets/workshop.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
@@ -302,7 +303,12 @@ int run_sheets(const SheetsArgs& a) {
   o.kerf = a.kerf;
   if (!a.sheet.empty()) o.sheet = ss::parse_sheet_size(a.sheet);
   if (!a.stock.empty()) std::tie(o.stock, o.stock_count) = ss::parse_stock(a.stock);
-  const ss::WorkshopSummary s = ss::write_workshop(a.output, raw, topology, tiling, o);
+  ss::WorkshopSummary s;
+  try {
+    s = ss::write_workshop(a.output, raw, topology, tiling, o);
+  } catch (const ss::FileWriteError& e) {
+    throw ss::InputError(e.what());  // an output folder that cannot be written is bad input (exit 2)
+  }
   std::cout << "sheets: " << s.strips << " strips, " << s.parts << " pieces on " << s.sheets << " sheet files, "
             << s.mark_pairs << " mark pairs; material " << s.total_material_length << " " << a.units << ", area "
             << s.total_area << " " << a.units << "2, waste " << 100 * s.waste << " %\n";

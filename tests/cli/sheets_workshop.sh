@@ -106,4 +106,5 @@ print(max(rows, key=lambda r: float(r['material_length_m']))['label'])")
 refused 2 "shorter than piece $longest " bad4 hull.off hull.json --stock 2
 refused 1 "planks" bad5 hull.off hull.json --stock 5,2
 refused 2 "expected mm, m or in\|units" bad6 hull.off hull.json --units ft
+refused 2 "cannot write" /nonexistent/bad7 hull.off hull.json
 exit $failures

@@ -1,5 +1,6 @@
-// A flat drawing of cut sheets, in the workshop's length unit with y up: polylines and texts
-// on the three layers a cutter reads (cut, etch, label). The SVG and DXF writers draw the same
+// A flat drawing of cut sheets (the material pieces of thesis Fig. 1.1b), in the workshop's
+// length unit with y up: polylines and texts on the three layers a cutter reads (cut, etch,
+// label). The SVG and DXF writers draw the same
 // Drawing, so the two files of a sheet hold the same lines.
 #pragma once
 

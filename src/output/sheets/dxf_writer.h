@@ -1,6 +1,6 @@
-// A cut sheet as DXF (AutoCAD R12 ASCII, AC1009), the format every cutter and CAM program
-// reads: layers CUT, ETCH and LABEL (cut_sheets.h), each line a POLYLINE (closed for a
-// piece's rectangle), each text a TEXT entity; $INSUNITS names the unit.
+// A cut sheet (thesis Fig. 1.1b's pieces, cut_sheets.h) as DXF, AutoCAD R12 ASCII (AC1009),
+// the format every cutter and CAM program reads: layers CUT, ETCH and LABEL, each line a
+// POLYLINE (closed for a piece's rectangle), each text a TEXT entity; $INSUNITS the unit.
 #pragma once
 
 #include "output/sheets/drawing.h"

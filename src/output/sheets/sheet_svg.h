@@ -1,4 +1,4 @@
-// A cut sheet as SVG at true scale (cut_sheets.h): the page is the sheet, sized in
+// A cut sheet (thesis Fig. 1.1b's pieces, cut_sheets.h) as SVG at true scale: the page is the sheet, sized in
 // millimetres, its user unit the workshop's unit; one Inkscape layer (group) per Layer, each
 // in its own colour: cut red, etch blue, labels black.
 #pragma once

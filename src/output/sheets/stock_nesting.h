@@ -1,8 +1,10 @@
-// Stock nesting: the pieces (pieces.h) cut from planks or coils of one length L, a saw kerf k
+// Stock nesting: the material pieces (pieces.h; thesis Fig. 1.1b, docs/algorithm.md §6: a
+// panel of δ · inner length per strip) cut from planks or coils of one length L, a saw kerf k
 // lost at every cut between two pieces: one-dimensional bin packing, a plank holding pieces
 // l_1..l_n when Σ l_i + (n − 1)·k ≤ L, i.e. items l_i + k in bins of L + k.
 //
-// First-fit decreasing gives a packing within 11/9·OPT + 6/9 planks (Dósa's bound); an exact
+// First-fit decreasing gives a packing within 11/9·OPT + 6/9 planks (G. Dósa, ESCAPE 2007,
+// the tight bound of first fit decreasing); an exact
 // search then looks for one with fewer, down to the lower bound ⌈Σ (l_i + k) / (L + k)⌉ (with
 // k = 0, ⌈Σ l_i / L⌉): bin completion (the longest piece left opens a plank, completed by
 // each set of the others that fits and leaves no room for one more, pieces of equal length
