@@ -182,6 +182,7 @@ TEST_CASE("sheets: stock nesting reaches the optimum where first-fit decreasing 
       const std::vector<double> lengths = perfect_packing(rng, bins, stock, kerf);
       const auto ffd = first_fit_decreasing(lengths, stock, kerf);
       const Nesting n = nest_stock(lengths, stock, kerf);
+      CHECK(n.length_bound == bins);
       CHECK(n.lower_bound == bins);
       CHECK(n.first_fit_decreasing == static_cast<long>(ffd.size()));
       if (static_cast<int>(ffd.size()) == bins) continue;
@@ -201,12 +202,20 @@ TEST_CASE("sheets: stock nesting reaches the optimum where first-fit decreasing 
 
 TEST_CASE("sheets: a plank the pieces cannot fill better than first-fit decreasing is proved optimal", "[sheets][nesting]") {
   // Three pieces longer than half a plank need three planks whatever the rest: the bound by
-  // length (2) is not reached, and the search proves that none does better than 3.
-  const std::vector<double> lengths{0.6, 0.6, 0.6, 0.05, 0.05};
-  const Nesting n = nest_stock(lengths, 1.0, 0.0);
-  CHECK(n.lower_bound == 2);
+  // length (2) is not reached, Martello and Toth's is (3).
+  const Nesting n = nest_stock({0.6, 0.6, 0.6, 0.05, 0.05}, 1.0, 0.0);
+  CHECK(n.length_bound == 2);
+  CHECK(n.lower_bound == 3);
   CHECK(n.planks.size() == 3);
   CHECK(n.optimal);
+  CHECK(n.nodes == 0);
+  // Five pieces of 0.4: two to a plank, so three planks, but both bounds say 2; only the
+  // search proves that two cannot do.
+  const Nesting m = nest_stock({0.4, 0.4, 0.4, 0.4, 0.4}, 1.0, 0.0);
+  CHECK(m.lower_bound == 2);
+  CHECK(m.planks.size() == 3);
+  CHECK(m.optimal);
+  CHECK(m.nodes > 0);
   CHECK_THROWS_AS(nest_stock({1.5}, 1.0, 0.0), std::invalid_argument);
 }
 

@@ -314,7 +314,7 @@ int run_sheets(const SheetsArgs& a) {
             << s.total_area << " " << a.units << "2, waste " << 100 * s.waste << " %\n";
   if (s.nested)
     std::cout << "nesting: " << s.nesting.planks.size() << " planks (lower bound " << s.nesting.lower_bound
-              << ", first-fit decreasing " << s.nesting.first_fit_decreasing << ", "
+              << ", by length " << s.nesting.length_bound << ", first-fit decreasing " << s.nesting.first_fit_decreasing << ", "
               << (s.nesting.optimal ? "proved optimal" : "not proved optimal") << "), waste " << 100 * s.nesting_waste
               << " %\n";
   std::cout << "cut mesh: " << s.face_pieces << " pieces, " << s.unlabelled_pieces << " without a strip\n"

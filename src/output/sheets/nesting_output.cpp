@@ -48,6 +48,7 @@ void write_nesting_csv(const std::string& path, const std::vector<StockPiece>& p
         << "kerf" << u << "," << csv_number(kerf) << "\n"
         << "planks_available," << (available > 0 ? std::to_string(available) : std::string("unlimited")) << "\n"
         << "planks_used," << nesting.planks.size() << "\n"
+        << "length_bound," << nesting.length_bound << "\n"
         << "lower_bound," << nesting.lower_bound << "\n"
         << "first_fit_decreasing," << nesting.first_fit_decreasing << "\n"
         << "optimal," << (nesting.optimal ? "proved" : "not proved (first-fit decreasing guarantee)") << "\n"
@@ -66,7 +67,7 @@ void write_nesting_svg(const std::string& path, const std::vector<StockPiece>& p
         << "' height='" << drawing_number(height) << "' font-family='sans-serif'>\n"
         << "<rect width='100%' height='100%' fill='white'/>\n"
         << "<text x='" << kMargin << "' y='22' font-size='15' font-weight='bold'>" << nesting.planks.size()
-        << " planks of " << drawing_number(stock) << " " << unit << " (lower bound " << nesting.lower_bound
+        << " planks of " << drawing_number(stock) << " " << unit << " (lower bound " << nesting.lower_bound << ", by length " << nesting.length_bound
         << (nesting.optimal ? ", proved optimal" : "") << "; first-fit decreasing " << nesting.first_fit_decreasing
         << "), kerf " << drawing_number(kerf) << " " << unit << ", waste " << percent(nesting_waste(pieces, nesting, stock))
         << "</text>\n";

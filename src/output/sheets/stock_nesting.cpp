@@ -126,6 +126,27 @@ class Search {
   std::vector<std::vector<int>> planks_, found_;
 };
 
+// Martello and Toth's L2 (stock_nesting.h).
+long martello_toth_bound(const Problem& p) {
+  const std::int64_t C = p.capacity;
+  long best = 0;
+  std::vector<std::int64_t> thresholds{0};
+  for (std::int64_t s : p.size)
+    if (2 * s <= C) thresholds.push_back(s);
+  for (std::int64_t K : thresholds) {
+    long own = 0, over_half = 0;
+    std::int64_t over_half_sum = 0, small_sum = 0;
+    for (std::int64_t s : p.size) {
+      if (s > C - K) ++own;
+      else if (2 * s > C) ++over_half, over_half_sum += s;
+      else if (s >= K) small_sum += s;
+    }
+    const std::int64_t left = small_sum - (over_half * C - over_half_sum);
+    best = std::max(best, own + over_half + static_cast<long>(left > 0 ? (left + C - 1) / C : 0));
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> first_fit_decreasing(const std::vector<double>& lengths, double stock, double kerf) {
@@ -138,7 +159,8 @@ Nesting nest_stock(const std::vector<double>& lengths, double stock, double kerf
   n.planks = ffd(p);
   n.first_fit_decreasing = static_cast<long>(n.planks.size());
   const std::int64_t total = std::accumulate(p.size.begin(), p.size.end(), std::int64_t{0});
-  n.lower_bound = static_cast<long>((total + p.capacity - 1) / p.capacity);
+  n.length_bound = static_cast<long>((total + p.capacity - 1) / p.capacity);
+  n.lower_bound = std::max(n.length_bound, martello_toth_bound(p));
   n.optimal = n.first_fit_decreasing == n.lower_bound;
   // Fewer planks, one at a time, until none exists (proved) or the budget is spent.
   for (long bins = n.first_fit_decreasing - 1; !n.optimal && bins >= n.lower_bound; --bins) {
