@@ -20,14 +20,15 @@ struct Placement {
   bool inner_edge = true;
 };
 
-// The part of strip `strip` holding arclength s of its inner curve.
+// The part of strip `strip` holding arclength s of its inner curve (its last part for an s
+// rounded past the curve's end).
 int part_at(const std::vector<PiecePart>& parts, int strip, double s) {
   int found = -1;
-  for (size_t i = 0; i < parts.size(); ++i)
-    if (parts[i].strip == strip && s >= parts[i].s0 && (found < 0 || s <= parts[i].s1)) {
-      found = static_cast<int>(i);
-      if (s <= parts[i].s1) break;
-    }
+  for (size_t i = 0; i < parts.size(); ++i) {
+    if (parts[i].strip != strip || s < parts[i].s0) continue;
+    found = static_cast<int>(i);
+    if (s <= parts[i].s1) break;
+  }
   return found;
 }
 
@@ -60,11 +61,11 @@ long place_alignment_marks(const WorkshopTiling& tiling, std::vector<PiecePart>&
   long pairs = 0;
   for (size_t c = 0; c < tiling.curves.size(); ++c) {
     const WorkshopCurve& curve = tiling.curves[c];
-    int k = 0;
-    for (double s = every; s < curve.length; s = every * (++k + 1)) {
-      const std::vector<Placement> at = placements(tiling, parts, static_cast<int>(c), s);
+    if (curve.name.empty()) continue;  // the inner curve of no strip: no piece is laid along it
+    for (long k = 1; static_cast<double>(k) * every < curve.length; ++k) {
+      const std::vector<Placement> at = placements(tiling, parts, static_cast<int>(c), static_cast<double>(k) * every);
       if (at.size() != 2) continue;  // no neighbour across this curve here: no partner
-      const std::string name = curve.name + ":" + std::to_string(k + 1);
+      const std::string name = curve.name + ":" + std::to_string(k);
       const int m0 = static_cast<int>(parts[at[0].part].marks.size());
       const int m1 = static_cast<int>(parts[at[1].part].marks.size()) + (at[0].part == at[1].part ? 1 : 0);
       parts[at[0].part].marks.push_back({name, at[0].x, at[0].y, at[0].inner_edge, at[1].part, m1});
