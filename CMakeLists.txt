@@ -47,6 +47,7 @@ target_compile_options(straightstrip_warnings INTERFACE -Wall -Wextra -Wpedantic
 # that tests and tools do not each recompile the exact number types.
 file(GLOB_RECURSE STRAIGHTSTRIP_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER STRAIGHTSTRIP_SOURCES EXCLUDE REGEX ".*/src/cli/main\\.cpp$")
+list(FILTER STRAIGHTSTRIP_SOURCES EXCLUDE REGEX ".*/src/view/.*")
 add_library(straightstrip_lib STATIC ${STRAIGHTSTRIP_SOURCES})
 target_include_directories(straightstrip_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${GMPXX_INCLUDE_DIR})
 target_link_libraries(straightstrip_lib
@@ -56,8 +57,42 @@ target_link_libraries(straightstrip_lib
 # CGAL's CORE headers trip -Wpedantic/-Wshadow; they are system headers to us.
 target_compile_definitions(straightstrip_lib PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK=ON)
 
+# The viewer page and its server (src/view, docs/serve_api.md): three.js from npm (pinned in
+# src/view/web/package-lock.json, installed by .ci/install-deps) compiled into the binary with
+# the page's own files, and Debian's cpp-httplib for `serve`. No network at build time.
+set(STRAIGHTSTRIP_WEB ${CMAKE_CURRENT_SOURCE_DIR}/src/view/web)
+set(STRAIGHTSTRIP_WEB_ASSETS
+    three=${STRAIGHTSTRIP_WEB}/node_modules/three/build/three.module.min.js
+    orbit_controls=${STRAIGHTSTRIP_WEB}/node_modules/three/examples/jsm/controls/OrbitControls.js
+    page.html=${STRAIGHTSTRIP_WEB}/page.html
+    viewer.js=${STRAIGHTSTRIP_WEB}/viewer.js)
+set(asset_files "")
+foreach(pair ${STRAIGHTSTRIP_WEB_ASSETS})
+  string(REGEX REPLACE "^[^=]*=" "" file ${pair})
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "${file} is missing: run `bash .ci/install-deps` (npm ci in src/view/web)")
+  endif()
+  list(APPEND asset_files ${file})
+endforeach()
+string(REPLACE ";" "|" asset_arg "${STRAIGHTSTRIP_WEB_ASSETS}")
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} "-DASSETS=${asset_arg}" -DOUTPUT=${CMAKE_BINARY_DIR}/web_assets.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/src/view/embed_assets.cmake
+  DEPENDS ${asset_files} ${CMAKE_CURRENT_SOURCE_DIR}/src/view/embed_assets.cmake
+  COMMENT "Embedding the viewer's web assets"
+  VERBATIM)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+file(GLOB STRAIGHTSTRIP_VIEW_SOURCES CONFIGURE_DEPENDS src/view/*.cpp)
+add_library(straightstrip_view STATIC ${STRAIGHTSTRIP_VIEW_SOURCES} ${CMAKE_BINARY_DIR}/web_assets.cpp)
+target_link_libraries(straightstrip_view PUBLIC straightstrip_lib PkgConfig::HTTPLIB Threads::Threads
+                      PRIVATE straightstrip_warnings)
+
 add_executable(straightstrip src/cli/main.cpp)
-target_link_libraries(straightstrip PRIVATE straightstrip_lib CLI11::CLI11 straightstrip_warnings straightstrip_allocator)
+target_link_libraries(straightstrip PRIVATE straightstrip_lib straightstrip_view CLI11::CLI11 straightstrip_warnings
+                      straightstrip_allocator)
 set_target_properties(straightstrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(STRAIGHTSTRIP_TESTS)

@@ -41,3 +41,15 @@ if(JEMALLOC_LIBRARY)
   add_test(NAME build.binaries_run_with_jemalloc
            COMMAND sh -c "for b in '$<TARGET_FILE:straightstrip>' '$<TARGET_FILE:straightstrip_tests>'; do ldd \"$b\" | grep -q libjemalloc || { echo \"$b does not load jemalloc\"; exit 1; }; done")
 endif()
+
+# Browser tests (docs/serve_api.md): the pages of `view` and `serve` in Debian's headless
+# Chromium, driven by playwright-core (tests/browser/package.json, installed by
+# .ci/install-deps). Screenshots go to browser-out/ in the build tree, for a person to look at.
+find_program(NODE_EXECUTABLE node)
+file(GLOB STRAIGHTSTRIP_BROWSER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/browser/*_page.mjs)
+foreach(script ${STRAIGHTSTRIP_BROWSER_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME browser.${name} COMMAND ${NODE_EXECUTABLE} ${script} $<TARGET_FILE:straightstrip>)
+  set_tests_properties(browser.${name} PROPERTIES TIMEOUT 300
+                       ENVIRONMENT STRAIGHTSTRIP_BROWSER_OUT=${CMAKE_BINARY_DIR}/browser-out)
+endforeach()

@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "output/atomic_file.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
@@ -16,6 +17,8 @@
 #include "tiling/side_runner.h"
 #include "tiling/tiling.h"
 #include "upper_bound/upper_bound.h"
+#include "view/serve.h"
+#include "view/view_page.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
 
@@ -655,6 +658,59 @@ CLI::App* add_check(CLI::App& app, CheckArgs& a) {
   return check;
 }
 
+struct ViewArgs {
+  std::string mesh, tiling;
+  std::string output = "view.html";
+  bool triangulate = false;
+};
+
+CLI::App* add_view(CLI::App& app, ViewArgs& a) {
+  auto* view = app.add_subcommand("view", "Write one self-contained HTML page showing the mesh and a tiling, curve or "
+                                          "bound file in a browser (docs/serve_api.md)");
+  view->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  view->add_option("tiling", a.tiling, "Tiling, curve or bound JSON (docs/format.md); default: the mesh alone");
+  view->add_option("-o,--output", a.output, "Output HTML file")->capture_default_str();
+  view->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans, as `tile --triangulate` did");
+  return view;
+}
+
+int run_view(const ViewArgs& a) {
+  ss::RawMesh raw = ss::read_mesh(a.mesh);
+  ss::ValidationOptions validation;
+  validation.triangulate_polygons = a.triangulate;
+  const ss::Topology topology = ss::build_disk_topology(raw, validation);
+  const ss::view::PageMesh mesh = ss::view::page_mesh(raw, topology);
+  nlohmann::json doc;  // null: the mesh alone
+  if (!a.tiling.empty()) {
+    std::ifstream in(a.tiling);
+    if (!in) throw ss::InputError("cannot read '" + a.tiling + "'");
+    try {
+      doc = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw ss::InputError(a.tiling + ": not JSON: " + e.what());
+    }
+    ss::view::check_document_fits(doc, mesh, a.tiling);
+  }
+  ss::write_file_atomically(a.output, ss::view::view_page(mesh, doc, false));
+  std::cout << "wrote " << a.output << ": " << mesh.faces.size() << " faces"
+            << (doc.is_null() ? std::string() : ", " + std::to_string(doc.value("curves", nlohmann::json::array()).size()) +
+                                                    " curves, " + std::to_string(doc.value("strips", nlohmann::json::array()).size()) +
+                                                    " strips")
+            << "\n";
+  return 0;
+}
+
+CLI::App* add_serve(CLI::App& app, ss::view::ServeOptions& a) {
+  auto* serve = app.add_subcommand("serve", "Serve the viewer page with editing on at 127.0.0.1: drag p and v on the mesh, "
+                                            "see S, run the tiling (docs/serve_api.md)");
+  serve->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  serve->add_option("--port", a.port, "TCP port on 127.0.0.1; 0: a free one (printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  serve->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
+  return serve;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -667,11 +723,15 @@ int main(int argc, char** argv) {
   TileArgs ta;
   BoundArgs ba;
   CheckArgs ca;
+  ViewArgs va;
+  ss::view::ServeOptions sa;
   CLI::App* gen = add_gen(app, ga);
   CLI::App* walk = add_walk(app, wa);
   CLI::App* tile = add_tile(app, ta);
   CLI::App* bound = add_bound(app, ba);
   CLI::App* check = add_check(app, ca);
+  CLI::App* view = add_view(app, va);
+  CLI::App* serve = add_serve(app, sa);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -681,6 +741,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*gen) return run_gen(ga);
+    if (*view) return run_view(va);
+    if (*serve) return ss::view::serve(sa, std::cout, std::cerr);
     if (*check) return ss::run_check_command(ca.mesh, ca.tiling, ca.report, std::cout, std::cerr, ca.options);
     if (*tile) return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
     if (*bound) return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);

@@ -70,8 +70,8 @@ nlohmann::json mesh_json(const Mesh<K>& mesh, const std::string& file) {
 
 void write_json_file(const std::string& path, const nlohmann::json& doc) { write_file_atomically(path, doc.dump(1) + "\n"); }
 
-void write_polylines_obj(const std::string& path, const std::vector<std::vector<std::array<double, 3>>>& lines,
-                         const std::vector<std::string>& names) {
+std::string polylines_obj(const std::vector<std::vector<std::array<double, 3>>>& lines,
+                          const std::vector<std::string>& names) {
   // Appended piecewise throughout: GCC 12 warns falsely (-Wrestrict) on `" " + string`.
   std::string text = "# straightstrip curves: open together with the mesh\n";
   long base = 1;
@@ -99,7 +99,12 @@ void write_polylines_obj(const std::string& path, const std::vector<std::vector<
     }
     base += static_cast<long>(lines[i].size());
   }
-  write_file_atomically(path, text);
+  return text;
+}
+
+void write_polylines_obj(const std::string& path, const std::vector<std::vector<std::array<double, 3>>>& lines,
+                         const std::vector<std::string>& names) {
+  write_file_atomically(path, polylines_obj(lines, names));
 }
 
 template <Kernel K>

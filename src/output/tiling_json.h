@@ -46,6 +46,9 @@ void write_json_file(const std::string& path, const nlohmann::json& doc);
 // curves open together in MeshLab or Blender.
 void write_polylines_obj(const std::string& path, const std::vector<std::vector<std::array<double, 3>>>& lines,
                          const std::vector<std::string>& names);
+// That file's text (`serve` hands it to the page to download).
+std::string polylines_obj(const std::vector<std::vector<std::array<double, 3>>>& lines,
+                          const std::vector<std::string>& names);
 
 template <Kernel K>
 std::vector<std::array<double, 3>> polyline_xyz(const Polyline<K>& polyline) {
