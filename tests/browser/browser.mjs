@@ -88,7 +88,7 @@ export function countNonWhite(image) {
 
 // The canvas only (the panel would hide part of it), as pixels, saved for a person to look at.
 export async function shot(page, file) {
-  const buffer = await page.locator('canvas').screenshot({ path: file });
+  const buffer = await page.locator('#view canvas').screenshot({ path: file });
   return decodePng(buffer);
 }
 

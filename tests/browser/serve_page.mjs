@@ -100,7 +100,7 @@ try {
   const { page, errors } = await openPage(browser.context, `http://127.0.0.1:${port}/`);
   const before = await shot(page, path.join(dir, 'serve-mesh.png'));
   assert.equal(countColour(before, SOURCE), 0, 'S drawn before any drag');
-  const box = await page.locator('canvas').boundingBox();
+  const box = await page.locator('#view canvas').boundingBox();
   const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
   await page.mouse.move(cx, cy);
   await page.mouse.down();

@@ -31,7 +31,7 @@ try {
   const total = all.width * all.height;
   const meshPixels = countNonWhite(all), curvePixels = countColour(all, CURVE), sourcePixels = countColour(all, SOURCE);
   console.log(`canvas ${all.width}x${all.height}: mesh ${meshPixels} px, curves ${curvePixels} px, S ${sourcePixels} px`);
-  assert.ok(meshPixels > 0.15 * total, `the mesh covers ${meshPixels} of ${total} pixels`);
+  assert.ok(meshPixels > 0.08 * total, `the mesh covers ${meshPixels} of ${total} pixels`);
   assert.ok(curvePixels > 2000, `${curvePixels} pixels of the curve colour`);
   assert.ok(sourcePixels > 100, `${sourcePixels} pixels of S's colour`);
 

@@ -224,7 +224,10 @@ const clearLayer = (name) => { const g = layerGroup(name); for (const o of [...g
 function fitCamera() {
   const box = new THREE.Box3().setFromArray(M.positions);
   const sphere = box.getBoundingSphere(new THREE.Sphere());
-  const d = sphere.radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.05;
+  // The sphere fits the narrower of the two fields of view.
+  const vertical = THREE.MathUtils.degToRad(camera.fov);
+  const horizontal = 2 * Math.atan(Math.tan(vertical / 2) * camera.aspect);
+  const d = sphere.radius / Math.sin(Math.min(vertical, horizontal) / 2) * 1.02;
   camera.position.copy(sphere.center).add(new THREE.Vector3(0.35, -1, -0.45).normalize().multiplyScalar(d));
   camera.near = d / 100; camera.far = d * 10; camera.updateProjectionMatrix();
   controls.target.copy(sphere.center);
@@ -244,7 +247,22 @@ function rampColour(x) {
   for (let i = 1; i < RAMP.length; ++i) {
     if (x <= RAMP[i][0]) return c.setHex(RAMP[i - 1][1]).lerp(new THREE.Color(RAMP[i][1]), (x - RAMP[i - 1][0]) / (RAMP[i][0] - RAMP[i - 1][0]));
   }
-  return c.setHex(0x800000);  // past δ: over-wide, beyond the scale
+  // Past δ: over-wide. The file's widths are doubles; a ratio within OVER_ROUNDING of 1 is δ.
+  return x <= 1 + OVER_ROUNDING ? c.setHex(RAMP[RAMP.length - 1][1]) : c.setHex(0x800000);
+}
+const OVER_ROUNDING = 1e-9;
+
+// Arclength along curve points (from curvePoints) of the point of the polyline nearest q.
+function arclengthNearest(pts, q) {
+  let best = Infinity, at = 0;
+  for (let i = 0; i + 1 < pts.length; ++i) {
+    const a = pts[i].xyz, b = pts[i + 1].xyz;
+    const d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    const t = len2 > 0 ? Math.max(0, Math.min(1, ((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1] + (q[2] - a[2]) * d[2]) / len2)) : 0;
+    const e = Math.hypot(a[0] + t * d[0] - q[0], a[1] + t * d[1] - q[1], a[2] + t * d[2] - q[2]);
+    if (e < best) { best = e; at = pts[i].s + t * (pts[i + 1].s - pts[i].s); }
+  }
+  return at;
 }
 
 // ---------------------------------------------------------------- the document
@@ -260,11 +278,18 @@ const profileAt = (profile, s) => {  // w at arclength s, linearly between sampl
   return s1 > s0 ? w0 + (w1 - w0) * (s - s0) / (s1 - s0) : w0;
 };
 
-function stripColour(k) {
-  const s = strips[k];
-  if (colourMode === 'usage') return rampColour(1 - s.usage);  // 1: full use (blue end)
-  if (colourMode === 'width') return s.max_width === null ? new THREE.Color(COLOUR.plain) : rampColour(s.max_width / delta);
-  return labelColour(k);
+// A piece's colour: its strip's label or usage, or the local width ratio w/δ across the
+// strip where the piece's centre lies along the inner curve (nearest point, by arclength).
+function pieceColourer() {
+  const colours = strips.map((s, k) => (colourMode === 'usage' ? rampColour(1 - s.usage) : labelColour(k)));
+  if (colourMode !== 'width') return (k) => colours[k];
+  const inner = strips.map((s) => { const c = curves.find((x) => x.id === s.inner); return c ? curvePoints(c) : []; });
+  const plain = new THREE.Color(COLOUR.plain);
+  return (k, centre) => {
+    const profile = strips[k].width_profile || [];
+    if (!profile.length || !inner[k].length) return plain;
+    return rampColour(profileAt(profile, arclengthNearest(inner[k], centre)) / delta);
+  };
 }
 
 // The surface as unindexed triangles, each piece of a face its own, coloured by its strip;
@@ -275,7 +300,7 @@ function buildSurface() {
   const tPieces = performance.now();
   const pieces = strips.length > 0 ? stripPieces(curves, strips) : null;
   view.secondsPieces = (performance.now() - tPieces) / 1000;
-  const colours = strips.map((_, k) => stripColour(k));
+  const colourOf = pieceColourer();
   const plain = new THREE.Color(COLOUR.plain);
   const pos = [], nor = [], col = [], tri = [];
   const stripArea = new Float64Array(strips.length);
@@ -290,7 +315,13 @@ function buildSurface() {
     const list = pieces ? pieces[f] : WHOLE_FACE;
     for (const piece of list) {
       const k = piece.strip, cycle = piece.cycle;
-      const colour = k === undefined || !showStrips ? plain : colours[k];
+      let colour = plain;
+      if (k !== undefined && showStrips) {
+        let c1 = 0, c2 = 0;
+        for (const q of cycle) { c1 += q[0]; c2 += q[1]; }
+        c1 /= cycle.length; c2 /= cycle.length;
+        colour = colourOf(k, [P[i0] + c1 * ux + c2 * vx, P[i0 + 1] + c1 * uy + c2 * vy, P[i0 + 2] + c1 * uz + c2 * vz]);
+      }
       const triangles = cycle.length === 3 ? ONE_TRIANGLE
         : THREE.ShapeUtils.triangulateShape(cycle.map((q) => new THREE.Vector2(q[0], q[1])), []);
       for (const t of triangles) {
@@ -354,7 +385,9 @@ const lines = (geometry) => new THREE.LineSegments(geometry, new THREE.LineBasic
 const points = (xyzs, colour, size) => {
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(xyzs.flat(), 3));
-  return new THREE.Points(g, new THREE.PointsMaterial({ color: colour, size, sizeAttenuation: false, depthTest: false, toneMapped: false }));
+  const marks = new THREE.Points(g, new THREE.PointsMaterial({ color: colour, size, sizeAttenuation: false, depthTest: false, toneMapped: false }));
+  marks.renderOrder = 1;  // over everything, the surface included
+  return marks;
 };
 
 // The inner curve's local width ratio w/δ at each of its points (the largest of the strips it
@@ -447,7 +480,8 @@ function legend() {
   canvas.width = 200; canvas.height = 10;
   const ctx = canvas.getContext('2d');
   for (let x = 0; x < 200; ++x) { ctx.fillStyle = '#' + rampColour(x / 199 * 1.05).getHexString(); ctx.fillRect(x, 0, 1, 10); }
-  $('legend').innerHTML = colourMode === 'usage' ? 'usage 1 &larr; &rarr; 0 (colour of 1 &minus; usage)' : 'w/&delta; 0 &rarr; 1 (dark red: over &delta;)';
+  $('legend').innerHTML = colourMode === 'usage' ? 'usage 1 &larr; &rarr; 0 (colour of 1 &minus; usage)'
+    : 'local width w/&delta; 0 &rarr; 1 (dark red: over &delta;)';
   $('legend').prepend(canvas);
 }
 
