@@ -60,14 +60,30 @@ pages.push(['hull2k', '2000 faces, tiling at width 0.1']);
 const commit = execFileSync('git', ['rev-parse', '--short', 'HEAD'], { encoding: 'utf8' }).trim();
 console.log(`machine: ${os.cpus()[0].model}, ${os.cpus().length} cores, load ${os.loadavg()[0].toFixed(1)}; commit ${commit}; ` +
             `${execFileSync(CHROMIUM, ['--version'], { encoding: 'utf8' }).trim()}`);
+// CPU seconds of Chromium's processes (this launch's: their command lines name its profile),
+// which other work on the machine does not stretch as it stretches wall time.
+function chromiumCpuSeconds(profile) {
+  let ticks = 0;
+  for (const pid of fs.readdirSync('/proc').filter((d) => /^\d+$/.test(d))) {
+    try {
+      if (!fs.readFileSync(`/proc/${pid}/cmdline`, 'utf8').includes(profile)) continue;
+      const fields = fs.readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+      ticks += Number(fields[11]) + Number(fields[12]);  // utime, stime
+    } catch { /* the process ended */ }
+  }
+  return ticks / 100;  // USER_HZ
+}
 const browser = await launch(out);
 try {
   for (const [name, what] of pages) {
     for (let run = 0; run < 2; ++run) {  // the first opening also starts the GPU process
+      const cpu0 = chromiumCpuSeconds(browser.profile);
       const { page, errors, seconds } = await openPage(browser.context, `file://${path.join(out, `${name}.html`)}`);
+      const cpu = chromiumCpuSeconds(browser.profile) - cpu0;
       const stages = await page.evaluate(() => window.ssView.seconds);
       const mb = fs.statSync(path.join(out, `${name}.html`)).size / 1e6;
-      console.log(`${name} (${what}; ${mb.toFixed(1)} MB) run ${run + 1}: ${seconds.toFixed(2)} s to drawn; stages`,
+      console.log(`${name} (${what}; ${mb.toFixed(1)} MB) run ${run + 1}: ${seconds.toFixed(2)} s to drawn, ` +
+                  `${cpu.toFixed(2)} CPU s in Chromium, load ${os.loadavg()[0].toFixed(1)}; stages`,
                   JSON.stringify(stages), errors.length ? `errors: ${errors}` : '');
     }
   }

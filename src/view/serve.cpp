@@ -13,6 +13,7 @@
 #include "windows/windows.h"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <atomic>
 #include <charconv>
@@ -132,6 +133,12 @@ class Server {
   int run(std::ostream& out, std::ostream& err) {
     httplib::Server http;
     http.set_payload_max_length(kMaxBody);
+    // httplib's default, SO_REUSEPORT, would let a second server share a port in use; reusing
+    // only an address left in TIME_WAIT refuses that.
+    http.set_socket_options([](socket_t sock) {
+      int yes = 1;
+      setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) { res.set_content(page_, "text/html"); });
     http.Post("/api/walk", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { walk(req, res); }); });
     http.Post("/api/tile", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res); }); });

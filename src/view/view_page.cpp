@@ -4,7 +4,11 @@
 
 #include "view/web_assets.h"
 
+#include <bit>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace straightstrip::view {
 namespace {
@@ -27,22 +31,61 @@ std::string script_safe(const std::string& json) {
   return out;
 }
 
-// Single precision is all WebGL draws in; nine digits keep a 100K-face mesh's text small.
+// Single precision is all WebGL draws in: the mesh goes as little-endian float32 positions
+// and int32 corners, base64-encoded (a third of its decimal text, and nothing to parse).
+template <class T, class Source>
+std::string packed(const Source& rows) {
+  std::string bytes;
+  bytes.reserve(rows.size() * 3 * sizeof(T));
+  for (const auto& row : rows) {
+    for (const auto x : row) {
+      const T v = static_cast<T>(x);
+      char b[sizeof(T)];
+      std::memcpy(b, &v, sizeof(T));
+      bytes.append(b, sizeof(T));
+    }
+  }
+  return base64(bytes);
+}
+
 std::string mesh_json_text(const PageMesh& mesh) {
-  std::string out = "{\"file\":" + nlohmann::json(mesh.file).dump() + ",\"positions\":[";
-  char buffer[96];
-  for (size_t i = 0; i < mesh.positions.size(); ++i) {
-    const auto& p = mesh.positions[i];
-    std::snprintf(buffer, sizeof buffer, "%s%.9g,%.9g,%.9g", i ? "," : "", p[0], p[1], p[2]);
-    out += buffer;
+  static_assert(std::endian::native == std::endian::little, "the page reads little-endian arrays");
+  return "{\"file\":" + nlohmann::json(mesh.file).dump() + ",\"positions\":\"" + packed<float>(mesh.positions) +
+         "\",\"faces\":\"" + packed<std::int32_t>(mesh.faces) + "\"}";
+}
+
+// The document's numbers to nine significant digits, beyond which the page, drawing in
+// single precision, sees nothing: the text of a 100-curve tiling shrinks by about a third.
+std::string shortened_numbers(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  bool in_string = false;
+  char buffer[32];
+  for (size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < json.size()) out += json[++i];
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    if (c != '-' && (c < '0' || c > '9')) {
+      out += c;
+      continue;
+    }
+    size_t end = i;
+    while (end < json.size() && std::strchr("+-.eE0123456789", json[end])) ++end;
+    const std::string token = json.substr(i, end - i);
+    if (token.find_first_of(".eE") == std::string::npos || token.size() <= 11) {
+      out += token;
+    } else {
+      std::snprintf(buffer, sizeof buffer, "%.9g", std::strtod(token.c_str(), nullptr));
+      out += buffer;
+    }
+    i = end - 1;
   }
-  out += "],\"faces\":[";
-  for (size_t i = 0; i < mesh.faces.size(); ++i) {
-    const auto& f = mesh.faces[i];
-    std::snprintf(buffer, sizeof buffer, "%s%d,%d,%d", i ? "," : "", f[0], f[1], f[2]);
-    out += buffer;
-  }
-  return out + "]}";
+  return out;
 }
 
 }  // namespace
@@ -100,7 +143,7 @@ std::string view_page(const PageMesh& mesh, const nlohmann::json& document, bool
   // Filled from the page's end back, so that no inserted text is searched for a marker.
   std::string page = web_asset("page.html");
   fill(page, "<!--SS_VIEWER-->", "<script type=\"module\">\n" + web_asset("viewer.js") + "\n</script>");
-  const std::string doc = document.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string doc = shortened_numbers(document.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   fill(page, "<!--SS_DATA-->",
        "<script id=\"ss-data\" type=\"application/json\">{\"editing\":" + std::string(editing ? "true" : "false") +
            ",\"mesh\":" + mesh_json_text(mesh) + ",\"document\":" + script_safe(doc) + "}</script>");

@@ -22,7 +22,7 @@ export async function launch(outDir) {
            '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update',
            '--disable-sync'],
   });
-  return { context, close: async () => { await context.close(); fs.rmSync(profile, { recursive: true, force: true }); } };
+  return { context, profile, close: async () => { await context.close(); fs.rmSync(profile, { recursive: true, force: true }); } };
 }
 
 // A page whose console errors and uncaught exceptions are collected.
@@ -32,7 +32,7 @@ export async function openPage(context, url) {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
   const t0 = Date.now();
-  await page.goto(url);
+  await page.goto(url, { timeout: 120000 });
   await page.waitForFunction(() => window.ssView && window.ssView.ready, null, { timeout: 60000 });
   return { page, errors, seconds: (Date.now() - t0) / 1000 };
 }

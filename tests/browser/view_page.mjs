@@ -51,7 +51,7 @@ try {
   await tooltip.waitFor({ state: 'visible', timeout: 5000 });
   const text = await tooltip.textContent();
   const s = doc.strips[k];
-  const label = `strip ${k} (side ${s.side > 0 ? '+1' : '-1'}, curves ${s.inner}\u2013${s.outer === null ? 'boundary' : s.outer})`;
+  const label = `strip ${k} (side ${s.side > 0 ? '+1' : '-1'}, between curve ${s.inner} and ${s.outer === null ? 'the boundary' : `curve ${s.outer}`})`;
   assert.ok(text.startsWith(label), `tooltip "${text}" does not name ${label}`);
   assert.ok(text.includes(`usage ${s.usage.toFixed(4)}`) && text.includes(`length ${s.inner_length.toFixed(4)}`), `tooltip "${text}"`);
   await page.screenshot({ path: path.join(dir, 'view-hover.png') });

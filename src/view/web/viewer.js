@@ -4,7 +4,9 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
+const scriptStart = performance.now();  // since navigation: the page's bytes read and parsed, three.js compiled
 const data = JSON.parse(document.getElementById('ss-data').textContent);
+const dataParsed = performance.now();
 const $ = (id) => document.getElementById(id);
 
 // Colours the browser test counts in screenshots: lines are unlit and drawn without
@@ -13,36 +15,49 @@ const COLOUR = { curve: 0x0000ff, source: 0xff0000, upper: 0x00b000, worst: 0xff
                  crossing: 0x000000, edges: 0x555555, plain: 0xc8c8c8, arrow: 0x008080 };
 
 // ---------------------------------------------------------------- the mesh and its incidences
+// Typed arrays throughout: a 100K-face mesh is indexed in a few tens of milliseconds.
 function meshIndex(m) {
-  const positions = Float32Array.from(m.positions);
-  const faces = Int32Array.from(m.faces);
+  const bytes = (text) => {
+    const binary = atob(text), out = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; ++i) out[i] = binary.charCodeAt(i);
+    return out.buffer;
+  };
+  const positions = new Float32Array(bytes(m.positions));
+  const faces = new Int32Array(bytes(m.faces));
   const nv = positions.length / 3, nf = faces.length / 3;
-  const edgeFaces = new Map();  // a * nv + b (a < b) -> faces holding edge ab
-  const vertexFaces = Array.from({ length: nv }, () => []);
+  // The faces round each vertex (compressed rows), and across each halfedge 3f + k (corner k
+  // to corner k + 1) the neighbouring face, −1 on the boundary.
+  const start = new Int32Array(nv + 1);
+  for (let i = 0; i < faces.length; ++i) ++start[faces[i] + 1];
+  for (let v = 0; v < nv; ++v) start[v + 1] += start[v];
+  const fill = start.slice(0, nv), around = new Int32Array(faces.length);
+  for (let i = 0; i < faces.length; ++i) around[fill[faces[i]]++] = (i / 3) | 0;
+  const vertexFaces = (v) => around.subarray(start[v], start[v + 1]);
+  const across = new Int32Array(3 * nf).fill(-1);
   for (let f = 0; f < nf; ++f) {
     for (let k = 0; k < 3; ++k) {
       const a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
-      vertexFaces[a].push(f);
-      const key = Math.min(a, b) * nv + Math.max(a, b);
-      const list = edgeFaces.get(key);
-      if (list) list.push(f); else edgeFaces.set(key, [f]);
+      for (const g of vertexFaces(b)) {
+        if (g === f) continue;
+        for (let j = 0; j < 3; ++j) if (faces[3 * g + j] === b && faces[3 * g + (j + 1) % 3] === a) across[3 * f + k] = g;
+      }
     }
   }
-  const corner = (f, k) => positions.subarray(3 * faces[3 * f + k], 3 * faces[3 * f + k] + 3);
-  const faceArea = (f) => {
-    const a = corner(f, 0), b = corner(f, 1), c = corner(f, 2);
-    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-    return 0.5 * Math.hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+  const edgeFaces = (a, b) => {
+    const out = [];
+    for (const f of vertexFaces(a)) for (let k = 0; k < 3; ++k) if (faces[3 * f + k] === b) out.push(f);
+    return out;
   };
-  return { positions, faces, nv, nf, edgeFaces, vertexFaces, corner, faceArea,
-           edgeKey: (a, b) => Math.min(a, b) * nv + Math.max(a, b) };
+  const corner = (f, k) => positions.subarray(3 * faces[3 * f + k], 3 * faces[3 * f + k] + 3);
+  return { positions, faces, nv, nf, vertexFaces, edgeFaces, across, corner };
 }
 const M = meshIndex(data.mesh);
+const meshIndexed = performance.now();
 
 // Faces holding a docs/format.md point record.
 function facesOf(p) {
-  if (p.vertex !== undefined) return M.vertexFaces[p.vertex];
-  if (p.edge !== undefined) return M.edgeFaces.get(M.edgeKey(p.edge[0], p.edge[1])) || [];
+  if (p.vertex !== undefined) return M.vertexFaces(p.vertex);
+  if (p.edge !== undefined) return M.edgeFaces(p.edge[0], p.edge[1]);
   if (p.face !== undefined) return [p.face];
   return [];
 }
@@ -110,7 +125,7 @@ function faceRuns(curves) {
       for (let i = 0; i + 1 < polyline.length; ++i) {
         const p = polyline[i], q = polyline[i + 1];
         const qs = new Set(facesOf(q));
-        const shared = facesOf(p).filter((f) => qs.has(f));
+        const shared = [...facesOf(p)].filter((f) => qs.has(f));
         const next = new Map();
         for (const f of shared) {
           let run = open.get(f);
@@ -144,7 +159,7 @@ function stripSides(curves, strips) {
 // Face f cut along its runs: pieces (counter-clockwise cycles in face coordinates) each with
 // the strip it lies in, when a run bounds it.
 function cutFace(runs, stripOf) {
-  let pieces = [{ cycle: WHOLE, strip: undefined }];
+  let pieces = [{ cycle: WHOLE, strip: -1 }];
   const onBoundary = (q) => Math.min(q[0], q[1], 1 - q[0] - q[1]) < NEAR;
   const ordered = [...runs].sort((r, s) => {
     const rb = onBoundary(r.points[0]) && onBoundary(r.points[r.points.length - 1]);
@@ -175,30 +190,39 @@ function cutFace(runs, stripOf) {
   return pieces;
 }
 
-// Every face as pieces labelled by strip: faces cut by curves from their runs, the others
-// from a cut neighbour across an edge no curve crosses (breadth first).
+// Every face labelled by strip: the faces curves cut, as pieces from their runs; the others
+// whole, with the strip of a neighbour across an edge no curve crosses (breadth first).
+// `label[f]`: the strip of uncut face f (−1: none), CUT for a face in `cut`.
+const CUT = -3, UNSEEN = -2;
 function stripPieces(curves, strips) {
   const stripOf = stripSides(curves, strips);
-  const runs = faceRuns(curves);
-  const pieces = new Array(M.nf);
-  const queue = [];
-  for (const [f, list] of runs) { pieces[f] = cutFace(list, stripOf); queue.push(f); }
+  const cut = new Map();
+  const label = new Int32Array(M.nf).fill(UNSEEN), queue = new Int32Array(M.nf);
+  let tail = 0;
+  for (const [f, list] of faceRuns(curves)) {
+    cut.set(f, cutFace(list, (c, hand) => { const k = stripOf(c, hand); return k === undefined ? -1 : k; }));
+    label[f] = CUT;
+    queue[tail++] = f;
+  }
   const edgeCorners = [[0, 0], [1, 0], [0, 1]];
-  for (let head = 0; head < queue.length; ++head) {
+  for (let head = 0; head < tail; ++head) {
     const g = queue[head];
     for (let k = 0; k < 3; ++k) {
-      const a = M.faces[3 * g + k], b = M.faces[3 * g + (k + 1) % 3];
-      for (const f of M.edgeFaces.get(M.edgeKey(a, b))) {
-        if (pieces[f]) continue;
+      const f = M.across[3 * g + k];
+      if (f < 0 || label[f] !== UNSEEN) continue;
+      let strip = label[g];
+      if (strip === CUT) {
         const p = edgeCorners[k], q = edgeCorners[(k + 1) % 3];
         const probe = [0.999 * (p[0] + q[0]) / 2 + 0.001 / 3, 0.999 * (p[1] + q[1]) / 2 + 0.001 / 3];
-        const from = pieces[g].find((piece) => inside(piece.cycle, probe)) || pieces[g][0];
-        pieces[f] = [{ cycle: WHOLE, strip: from ? from.strip : undefined }];
-        queue.push(f);
+        const pieces = cut.get(g), from = pieces.find((piece) => inside(piece.cycle, probe)) || pieces[0];
+        strip = from ? from.strip : -1;
       }
+      label[f] = strip;
+      queue[tail++] = f;
     }
   }
-  return pieces;
+  for (let f = 0; f < M.nf; ++f) if (label[f] === UNSEEN) label[f] = -1;
+  return { cut, label };
 }
 
 // ---------------------------------------------------------------- the scene
@@ -285,68 +309,79 @@ function pieceColourer() {
   if (colourMode !== 'width') return (k) => colours[k];
   const inner = strips.map((s) => { const c = curves.find((x) => x.id === s.inner); return c ? curvePoints(c) : []; });
   const plain = new THREE.Color(COLOUR.plain);
-  return (k, centre) => {
+  return (k, centre) => {  // centre(): the piece's centre, asked for only here
     const profile = strips[k].width_profile || [];
     if (!profile.length || !inner[k].length) return plain;
-    return rampColour(profileAt(profile, arclengthNearest(inner[k], centre)) / delta);
+    return rampColour(profileAt(profile, arclengthNearest(inner[k], centre())) / delta);
   };
 }
 
 // The surface as unindexed triangles, each piece of a face its own, coloured by its strip;
-// triangleStrip maps a triangle to its strip (−1: none) for the hover.
+// triangleStrip maps a triangle to its strip (−1: none) for the hover. Flat shading from
+// the triangles themselves: no normals to store.
 function buildSurface() {
   const g = clearLayer('surface');
   const showStrips = layerOn('strips') && strips.length > 0;
   const tPieces = performance.now();
-  const pieces = strips.length > 0 ? stripPieces(curves, strips) : null;
+  const { cut, label } = strips.length > 0 ? stripPieces(curves, strips) : { cut: new Map(), label: null };
   view.secondsPieces = (performance.now() - tPieces) / 1000;
   const colourOf = pieceColourer();
   const plain = new THREE.Color(COLOUR.plain);
-  const pos = [], nor = [], col = [], tri = [];
+  let count = M.nf - cut.size;
+  const cutTriangles = new Map();
+  for (const [f, pieces] of cut) {
+    const list = pieces.map((piece) => {
+      const c = piece.cycle;
+      const t = c.length === 3 ? ONE_TRIANGLE : THREE.ShapeUtils.triangulateShape(c.map((q) => new THREE.Vector2(q[0], q[1])), []);
+      // ShapeUtils may hand triangles back clockwise; the face's orientation decides the winding.
+      return { piece, triangles: t.map((u) => (cross2(c[u[0]], c[u[1]], c[u[2]]) < 0 ? [u[0], u[2], u[1]] : u)) };
+    });
+    for (const { triangles } of list) count += triangles.length;
+    cutTriangles.set(f, list);
+  }
+  const pos = new Float32Array(9 * count), col = new Float32Array(9 * count), tri = new Int32Array(count);
   const stripArea = new Float64Array(strips.length);
   const P = M.positions, F = M.faces;
+  let t = 0;
   for (let f = 0; f < M.nf; ++f) {
     const i0 = 3 * F[3 * f], i1 = 3 * F[3 * f + 1], i2 = 3 * F[3 * f + 2];
     const ux = P[i1] - P[i0], uy = P[i1 + 1] - P[i0 + 1], uz = P[i1 + 2] - P[i0 + 2];
     const vx = P[i2] - P[i0], vy = P[i2 + 1] - P[i0 + 1], vz = P[i2 + 2] - P[i0 + 2];
-    let nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const twiceArea = Math.hypot(nx, ny, nz) || 1;
-    nx /= twiceArea; ny /= twiceArea; nz /= twiceArea;
-    const list = pieces ? pieces[f] : WHOLE_FACE;
-    for (const piece of list) {
+    const twiceArea = Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+    const put = (b1, b2, colour) => {
+      pos[3 * t] = P[i0] + b1 * ux + b2 * vx; pos[3 * t + 1] = P[i0 + 1] + b1 * uy + b2 * vy; pos[3 * t + 2] = P[i0 + 2] + b1 * uz + b2 * vz;
+      col[3 * t] = colour.r; col[3 * t + 1] = colour.g; col[3 * t + 2] = colour.b;
+    };
+    const colourAt = (k, c1, c2) => (k < 0 || !showStrips ? plain
+      : colourOf(k, () => [P[i0] + c1 * ux + c2 * vx, P[i0 + 1] + c1 * uy + c2 * vy, P[i0 + 2] + c1 * uz + c2 * vz]));
+    const list = cutTriangles.get(f);
+    if (!list) {
+      const k = label ? label[f] : -1, colour = colourAt(k, 1 / 3, 1 / 3);
+      tri[t / 3 | 0] = k;
+      for (const [b1, b2] of WHOLE) { put(b1, b2, colour); ++t; }
+      if (k >= 0) stripArea[k] += twiceArea / 2;
+      continue;
+    }
+    for (const { piece, triangles } of list) {
       const k = piece.strip, cycle = piece.cycle;
-      let colour = plain;
-      if (k !== undefined && showStrips) {
-        let c1 = 0, c2 = 0;
-        for (const q of cycle) { c1 += q[0]; c2 += q[1]; }
-        c1 /= cycle.length; c2 /= cycle.length;
-        colour = colourOf(k, [P[i0] + c1 * ux + c2 * vx, P[i0 + 1] + c1 * uy + c2 * vy, P[i0 + 2] + c1 * uz + c2 * vz]);
+      let c1 = 0, c2 = 0;
+      for (const q of cycle) { c1 += q[0]; c2 += q[1]; }
+      const colour = colourAt(k, c1 / cycle.length, c2 / cycle.length);
+      for (const u of triangles) {
+        tri[t / 3 | 0] = k;
+        for (const i of u) { put(cycle[i][0], cycle[i][1], colour); ++t; }
       }
-      const triangles = cycle.length === 3 ? ONE_TRIANGLE
-        : THREE.ShapeUtils.triangulateShape(cycle.map((q) => new THREE.Vector2(q[0], q[1])), []);
-      for (const t of triangles) {
-        // ShapeUtils may hand triangles back clockwise; the face's normal decides the winding.
-        const order = cross2(cycle[t[0]], cycle[t[1]], cycle[t[2]]) < 0 ? [t[0], t[2], t[1]] : t;
-        for (const i of order) {
-          const [b1, b2] = cycle[i];
-          pos.push(P[i0] + b1 * ux + b2 * vx, P[i0 + 1] + b1 * uy + b2 * vy, P[i0 + 2] + b1 * uz + b2 * vz);
-          nor.push(nx, ny, nz);
-          col.push(colour.r, colour.g, colour.b);
-        }
-        tri.push(k === undefined ? -1 : k);
-      }
-      if (k !== undefined) stripArea[k] += Math.abs(signedArea(cycle)) * twiceArea;
+      if (k >= 0) stripArea[k] += Math.abs(signedArea(cycle)) * twiceArea;
     }
   }
   const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
-  geometry.setAttribute('normal', new THREE.Float32BufferAttribute(nor, 3));
-  geometry.setAttribute('color', new THREE.Float32BufferAttribute(col, 3));
-  const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide,
+  geometry.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(col, 3));
+  const material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide, flatShading: true,
                                                    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
   surface = new THREE.Mesh(geometry, material);
   g.add(surface);
-  triangleStrip = Int32Array.from(tri);
+  triangleStrip = tri;
   // The strips' areas from the pieces against the file's: a check of this drawing, not of the tiling.
   let worst = 0;
   strips.forEach((s, k) => { if (s.area > 0) worst = Math.max(worst, Math.abs(stripArea[k] - s.area) / s.area); });
@@ -455,9 +490,19 @@ function buildExtras() {
     if (!(e.vertices || []).length) for (const f of e.faces || []) at.push(faceCentre(f));
   }
   if (at.length) events.add(points(at, COLOUR.event, 6));
-  const edges = clearLayer('edges');
+}
+
+// The mesh's edges, each once, made when the layer is first switched on.
+function buildEdges() {
+  const edges = layerGroup('edges');
+  if (edges.children.length) return;
   const pos = [];
-  for (const key of M.edgeFaces.keys()) { const a = Math.floor(key / M.nv), b = key % M.nv; pos.push(...vertexXyz(a), ...vertexXyz(b)); }
+  for (let h = 0; h < 3 * M.nf; ++h) {
+    const f = (h / 3) | 0;
+    if (M.across[h] >= 0 && M.across[h] < f) continue;
+    const a = M.faces[h], b = M.faces[3 * f + (h % 3 + 1) % 3];
+    for (const v of [a, b]) pos.push(M.positions[3 * v], M.positions[3 * v + 1], M.positions[3 * v + 2]);
+  }
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
   edges.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: COLOUR.edges, toneMapped: false })));
@@ -495,12 +540,13 @@ function setDocument(d) {
   timed('surface', buildSurface); timed('curves', buildCurves); timed('worst', buildWorst); timed('extras', buildExtras);
   summary(); legend();
   timed('render', applyLayers);
-  view.seconds = times;
+  view.seconds = { page: scriptStart / 1000, data: (dataParsed - scriptStart) / 1000, mesh: (meshIndexed - dataParsed) / 1000, ...times };
 }
 
 // ---------------------------------------------------------------- layers, colours, hover
 function layerOn(name) { const box = document.querySelector(`[data-layer="${name}"]`); return !box || box.checked; }
 function applyLayers() {
+  if (layerOn('edges')) buildEdges();
   for (const [name, group] of Object.entries(layers)) group.visible = name === 'surface' || name === 'edit' || layerOn(name);
   render();
 }
@@ -522,7 +568,7 @@ function hitAt(clientX, clientY) {
 function stripLabel(k) {
   const s = strips[k];
   const side = s.side > 0 ? '+1' : '-1';
-  return `strip ${k} (side ${side}, curves ${s.inner}\u2013${s.outer === null ? 'boundary' : s.outer})`;
+  return `strip ${k} (side ${side}, between curve ${s.inner} and ${s.outer === null ? 'the boundary' : `curve ${s.outer}`})`;
 }
 function stripText(k) {
   const s = strips[k];
