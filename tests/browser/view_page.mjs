@@ -63,7 +63,8 @@ try {
   const width = await shot(page, path.join(dir, 'view-width.png'));
   const worst = await page.evaluate(() => window.ssView.worstSpots);
   const widest = Math.max(...doc.strips.flatMap((t) => t.width_profile.map(([, w]) => w))) / doc.parameters.width;
-  assert.equal(worst[0].ratio, widest, 'the first marked spot is the widest sample of the file');
+  // The page reads the file's numbers to nine significant digits (docs/serve_api.md).
+  assert.ok(Math.abs(worst[0].ratio - widest) < 1e-8, `the first marked spot (w/δ ${worst[0].ratio}) is the widest sample of the file (${widest})`);
   assert.ok(countColour(width, WORST) > 0, 'the widest spots are marked on the canvas');
   await page.click('[data-layer="edges"]');
   await page.screenshot({ path: path.join(dir, 'view-edges.png') });
