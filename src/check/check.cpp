@@ -203,7 +203,8 @@ void check_structure(const CheckMesh& mesh, const Tiling& tiling, CheckReport& r
   }
   for (size_t c = 0; c < tiling.curves.size() && tiling.has_width; ++c) {
     const int expected = tiling.curves[c].parent < 0 ? 2 : 1;
-    if (inner_count[c] != expected)
+    // A partial file holds the strips made before a side stopped: at most the expected ones.
+    if (tiling.partial ? inner_count[c] > expected : inner_count[c] != expected)
       log.add(fmt("structure: curve %ld is the inner curve of %d strips (expected %d)",
                   tiling.curves[c].id, inner_count[c], expected));
   }
@@ -356,6 +357,12 @@ void check_usage(const CheckMesh& mesh, const Tiling& tiling, CheckReport& repor
       all_areas = false;
     }
   }
+  if (tiling.partial) {  // its strips cover part of the mesh, and it has no material usage
+    report.usage.summary = fmt("partial tiling: %zu strips' inner lengths and usages checked (Σ area %.9g of the "
+                               "mesh's %.9g; no material usage)",
+                               tiling.strips.size(), fig.strip_area_sum, mesh.area);
+    return;
+  }
   if (all_areas && relative_mismatch(fig.strip_area_sum, mesh.area, kUsageRelativeTolerance))
     log.add(fmt("usage: the strips' areas sum to %.12g but the mesh's area is %.12g (strips partition "
                 "the mesh)",
@@ -382,6 +389,8 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
   const CheckMesh m = make_check_mesh(mesh, topology);
   const Tiling tiling = read_tiling(m, tiling_json);
   CheckReport report;
+  report.partial = tiling.partial;
+  report.failure = tiling.failure;
   check_structure(m, tiling, report, options);
   check_geodesic(m, tiling, report, options);
   check_crossings(m, tiling, report, options);
@@ -420,6 +429,7 @@ nlohmann::json to_json(const CheckReport& r) {
   nlohmann::json j;
   j["format"] = "straightstrip.check.v1";
   j["passed"] = r.passed();
+  if (r.partial) j["partial"] = true;
   auto& checks = j["checks"];
   checks["structure"] = check_json(r.structure);
   checks["structure"]["figures"] = {{"curves", r.structure_figures.curves},
@@ -509,6 +519,9 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
     err << "straightstrip: error: " << tiling_path << ": " << e.what() << "\n";
     return 2;
   }
+  if (report.partial)
+    out << "partial: the file is a partial tiling (\"complete\": false), checked as far as it goes"
+        << (report.failure.empty() ? std::string() : "; it stopped with " + report.failure) << "\n";
   for (const CheckReport::Check* c : report.checks()) {
     for (const std::string& line : c->failures) out << line << "\n";
     const long unlisted = c->failure_count - static_cast<long>(c->failures.size());

@@ -122,6 +122,11 @@ struct CheckReport {
     double relative_tolerance = 0;
   } usage_figures;
 
+  // A partial tiling ("complete": false, tile --keep-partial): what it holds is checked, and the
+  // report says so first, with the file's failure class and message.
+  bool partial = false;
+  std::string failure;
+
   bool passed() const {
     return structure.passed && geodesic.passed && crossings.passed && width.passed &&
            usage.passed;

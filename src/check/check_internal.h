@@ -165,6 +165,7 @@ struct TStrip {
   long inner_id = -1, outer_id = -1;
   bool has_area = false, has_inner_length = false, has_usage = false;
   double area = 0, inner_length = 0, usage = 0;
+  int side = 0;  // `side` when present (partial files: which side of the source a last strip is on)
 };
 
 struct Tiling {
@@ -173,6 +174,11 @@ struct Tiling {
   bool has_width = true;
   double width = 0;
   bool severing = false;
+  // "complete": false (tile --keep-partial): the curves and strips before a side stopped. Each
+  // is checked; a side of a curve that no strip of the file closes has no neighbours yet and
+  // is not measured, and the strips need not cover the mesh (docs/algorithm.md §14).
+  bool partial = false;
+  std::string failure;  // the partial file's failure class and message, for the report
   std::vector<TCurve> curves;
   std::vector<TStrip> strips;
   double material_usage = 0;

@@ -98,6 +98,7 @@ struct Slot {  // one side of a curve
   std::vector<int> curves; // neighbour curves (indices)
   bool whole_boundary = true;
   double arc_from = 0, arc_to = 0;  // boundary part: loop positions, forward from → to
+  bool open = false;  // a partial file's side that no strip closes yet: not measured
 };
 
 struct Candidate {
@@ -324,6 +325,15 @@ class WidthChecker {
       slots[1].label = std::string("outward (side ") + (s > 0 ? "+1" : "-1") + ")";
       slots[0].curves.push_back(curve.parent);
       slots[1].curves = children;
+    }
+    if (tiling_.partial) {
+      for (Slot& slot : slots) {
+        const bool inward = curve.parent >= 0 && &slot == &slots[0];
+        slot.open = !inward && std::none_of(tiling_.strips.begin(), tiling_.strips.end(), [&](const TStrip& st) {
+          const int side = st.outer >= 0 ? tiling_.curves[st.outer].side : st.side;
+          return st.inner == c && (curve.parent >= 0 || side == slot.label_side);
+        });
+      }
     }
     // Delimit the boundary part of each side by the curve's two ends on the loop.
     std::optional<double> p0, p1;
@@ -592,6 +602,7 @@ void WidthChecker::run() {
         if (curve.parent >= 0 && !sides[0].beyond)
           fig.one_way_worst_ratio = std::max(fig.one_way_worst_ratio, sides[0].d / delta_);
         for (int s = 0; s < 2; ++s) {
+          if (slots[c][s].open) continue;
           const Result r{sides[s].d, sides[s].beyond, sides[s].group};
           if (r.d > worst) {
             worst = r.d;

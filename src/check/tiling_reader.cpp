@@ -233,9 +233,21 @@ Tiling read_tiling(const CheckMesh& mesh, const json& root) {
     optional_number("area", strip.has_area, strip.area);
     optional_number("inner_length", strip.has_inner_length, strip.inner_length);
     optional_number("usage", strip.has_usage, strip.usage);
+    if (js.contains("side") && !js["side"].is_null()) strip.side = static_cast<int>(integer(js["side"], child(p, "side")));
     tiling.strips.push_back(strip);
   }
-  if (tiling.has_width) tiling.material_usage = number(member(root, "", "material_usage"), "material_usage");
+  if (root.contains("complete") && !root["complete"].is_null()) {
+    if (!root["complete"].is_boolean()) fail("complete", "expected true or false");
+    tiling.partial = !root["complete"].get<bool>();
+  }
+  if (tiling.partial && root.contains("failure") && root["failure"].is_object()) {
+    const json& f = root["failure"];
+    if (f.contains("class") && f["class"].is_string()) tiling.failure = f["class"].get<std::string>();
+    if (f.contains("message") && f["message"].is_string()) tiling.failure += ": " + f["message"].get<std::string>();
+  }
+  // A partial file has no material usage (its strips do not cover the mesh).
+  if (tiling.has_width && !(tiling.partial && root.contains("material_usage") && root["material_usage"].is_null()))
+    tiling.material_usage = number(member(root, "", "material_usage"), "material_usage");
   return tiling;
 }
 

@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "output/atomic_file.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
@@ -269,6 +270,7 @@ struct TileArgs {
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = 1;            // 2: the two sides in two processes
+  std::string keep_partial;  // a file: the tiling so far when it cannot finish
 };
 
 // The progress line of a tiling run, for runs over a second: on a terminal one line rewritten
@@ -388,6 +390,7 @@ struct SideWork {
   const CheckpointFolder& folder;
   const std::string& fingerprint;
   std::array<long, 3> counted_here{0, 0, 0};  // by the sides run in this process
+  std::vector<ss::TilingSide<K>> ended;        // each side as its run left it, finished or stopped
 
   void operator()(ss::TilingSide<K>& s) {
     ss::TilingOptions side_options = options;
@@ -407,8 +410,14 @@ struct SideWork {
         count();  // `done` is `s`
         ss::write_checkpoint(folder.file(s.side), fingerprint, done);
       };
-    tile_side(mesh, walk, delta, s, side_options, save);
+    try {
+      tile_side(mesh, walk, delta, s, side_options, save);
+    } catch (...) {
+      ended.push_back(s);
+      throw;
+    }
     count();
+    ended.push_back(s);
   }
 };
 
@@ -455,11 +464,41 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
                  << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
 }
 
+// --keep-partial: the tiling as far as it got, when a side stopped (docs/format.md §2). Nothing
+// when no side says why it stopped (the sides finished and joining them failed). A file that
+// cannot be written is said on stderr; the tiling's own failure is the run's error.
+template <ss::Kernel K>
+void write_partial_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumber& width, bool severing,
+                          const ss::SourceGeodesic<K>& walk, const std::vector<ss::TilingSide<K>>& ended) {
+  std::array<ss::TilingSide<K>, 2> sides;
+  sides[0].side = +1;
+  sides[1].side = -1;
+  const ss::TilingSide<K>* failed = nullptr;
+  for (const ss::TilingSide<K>& s : ended) {
+    sides[s.side > 0 ? 0 : 1] = s;
+    if (s.failure) failed = &s;
+  }
+  if (!failed) return;
+  const ss::Tiling<K> tiling = ss::partial_tiling(walk, sides[0], sides[1]);
+  const int local = failed->failure->curve;  // side-local: 0 is S, side −1's follow side +1's
+  const int curve = local == 0 ? 0 : local + (failed->side > 0 ? 0 : static_cast<int>(sides[0].curves.size()));
+  try {
+    ss::write_json_file(args.keep_partial, ss::partial_tiling_document(in.mesh, in.input, width, severing, walk, tiling,
+                                                                      failed->side, curve, *failed->failure));
+    std::cerr << "straightstrip: wrote the partial tiling (" << tiling.strips.size() << " strips, failure class "
+              << failed->failure->failure_class << ") to " << args.keep_partial << "\n";
+  } catch (const ss::FileWriteError& e) {
+    std::cerr << "straightstrip: error: --keep-partial: " << e.what() << "\n";
+  }
+}
+
 // Each side from its checkpoint (when there is one) on to its end: here, or with --jobs 2 in
 // two child processes that hand their sides back through checkpoint files; then the tiling.
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
   const auto t0 = Clock::now();
+  if (!args.keep_partial.empty() && args.jobs > 1)
+    throw ss::InputError("--keep-partial needs --jobs 1 (a side's process hands back only a finished side)");
   const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
@@ -475,7 +514,7 @@ int run_tile(const TileArgs& args) {
                                       ? std::string()
                                       : tile_fingerprint(args, in.input.mesh_file, K::name.data());
   const CheckpointFolder folder(args.checkpoint, args.jobs > 1);
-  SideWork<K> work{in.mesh, walk, delta, options, progress, folder, fingerprint};
+  SideWork<K> work{in.mesh, walk, delta, options, progress, folder, fingerprint, {0, 0, 0}, {}};
   const bool resume = !args.checkpoint.empty();
   ss::SideJob<K> plus = side_job<K>(+1, resume, work);
   ss::SideJob<K> minus = side_job<K>(-1, resume, work);
@@ -487,6 +526,7 @@ int run_tile(const TileArgs& args) {
     tiling = ss::join_sides(in.mesh, walk, delta, sides[0], sides[1], log);
   } catch (...) {
     progress.finish();
+    if (!args.keep_partial.empty()) write_partial_tiling(args, in, width, options.severing, walk, work.ended);
     throw;
   }
   progress.finish();
@@ -620,6 +660,9 @@ CLI::App* add_tile(CLI::App& app, TileArgs& a) {
   tile->add_option("--jobs", a.jobs, "Processes: 2 computes the two sides at once")
       ->check(CLI::Range(1, 2))
       ->capture_default_str();
+  tile->add_option("--keep-partial", a.keep_partial,
+                   "When the tiling cannot finish, write the curves tiled so far, the failing curve's U and the "
+                   "failure class to this file (\"complete\": false; check accepts it)");
   tile->add_flag("--no-severing", a.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
   return tile;

@@ -72,19 +72,31 @@ nlohmann::json walk_document(const Mesh<K>& mesh, const RunInput& input, const S
   return doc;
 }
 
+namespace {
+
+// U's points in order, all components one after another, each with its component and
+// completion flag (docs/format.md §4).
 template <Kernel K>
-nlohmann::json bound_document(const Mesh<K>& mesh, const RunInput& input, const BoundRun<K>& run,
-                              const DegeneracyLog& log) {
-  const UpperBound<K>& bound = run.bound;
+nlohmann::json upper_bound_json(const Mesh<K>& mesh, const std::vector<std::vector<UpperBoundPoint<K>>>& polylines) {
   nlohmann::json upper = nlohmann::json::array();
-  for (size_t c = 0; c < bound.polylines.size(); ++c) {
-    for (const auto& p : bound.polylines[c]) {
+  for (size_t c = 0; c < polylines.size(); ++c) {
+    for (const auto& p : polylines[c]) {
       nlohmann::json j = point_json(mesh, p.point);
       j["component"] = c;
       j["completion"] = p.completion;
       upper.push_back(std::move(j));
     }
   }
+  return upper;
+}
+
+}  // namespace
+
+template <Kernel K>
+nlohmann::json bound_document(const Mesh<K>& mesh, const RunInput& input, const BoundRun<K>& run,
+                              const DegeneracyLog& log) {
+  const UpperBound<K>& bound = run.bound;
+  const nlohmann::json upper = upper_bound_json(mesh, bound.polylines);
   nlohmann::json corners = nlohmann::json::array();
   auto unit = [](const Vec3<K>& v) {
     auto d = v.to_double();
@@ -168,6 +180,21 @@ nlohmann::json tiling_document(const Mesh<K>& mesh, const RunInput& input, const
 }
 
 template <Kernel K>
+nlohmann::json partial_tiling_document(const Mesh<K>& mesh, const RunInput& input, const InputNumber& width,
+                                       bool severing, const SourceGeodesic<K>& walk, const Tiling<K>& tiling,
+                                       int side, int curve, const SideFailure<K>& failure) {
+  nlohmann::json doc = tiling_document(mesh, input, width, severing, walk, tiling);
+  doc["complete"] = false;
+  doc["material_usage"] = nullptr;
+  doc["failure"] = {{"class", failure.failure_class},
+                    {"message", failure.message},
+                    {"side", side},
+                    {"curve", curve},
+                    {"upper_bound", upper_bound_json(mesh, failure.upper_bound)}};
+  return doc;
+}
+
+template <Kernel K>
 void add_tiling_stats(nlohmann::json& doc, const Tiling<K>& tiling, const DegeneracyLog& log, double seconds,
                       const std::array<long, 3>& counted_in_sides) {
   // "seconds" is the whole run's; the sides' own time (over all their runs) is beside it.
@@ -208,6 +235,9 @@ std::vector<StripProfile> strip_profiles(const Tiling<K>& tiling) {
                                              const SourceGeodesic<K>&, const Tiling<K>&);                       \
   template void add_tiling_stats<K>(nlohmann::json&, const Tiling<K>&, const DegeneracyLog&, double,             \
                                     const std::array<long, 3>&);                                                \
+  template nlohmann::json partial_tiling_document<K>(const Mesh<K>&, const RunInput&, const InputNumber&, bool,  \
+                                                     const SourceGeodesic<K>&, const Tiling<K>&, int, int,      \
+                                                     const SideFailure<K>&);                                    \
   template NamedPolylines tiling_polylines<K>(const Tiling<K>&);                                                 \
   template std::vector<StripProfile> strip_profiles<K>(const Tiling<K>&);
 STRAIGHTSTRIP_INSTANTIATE_DOCUMENTS(DoubleKernel)

@@ -78,6 +78,14 @@ NamedPolylines bound_polylines(const SourceGeodesic<K>& walk, const UpperBound<K
 template <Kernel K>
 nlohmann::json tiling_document(const Mesh<K>& mesh, const RunInput& input, const InputNumber& width, bool severing,
                                const SourceGeodesic<K>& walk, const Tiling<K>& tiling);
+// A partial tiling file (docs/format.md §2, `tile --keep-partial`): tiling_document of the
+// curves and strips made before side `side` stopped, with "complete": false, "material_usage"
+// null and "failure": the class, the message, the side, the curve (its id in `tiling`) beyond
+// which no next curve was found, and that curve's U (points as `bound` writes them).
+template <Kernel K>
+nlohmann::json partial_tiling_document(const Mesh<K>& mesh, const RunInput& input, const InputNumber& width,
+                                       bool severing, const SourceGeodesic<K>& walk, const Tiling<K>& tiling,
+                                       int side, int curve, const SideFailure<K>& failure);
 // Its "stats" (the tiling's, then add_run_stats with `counted_in_sides`: the exact kernel's
 // counts this process made inside the sides, which the sides' stats hold already) and
 // "degeneracies".

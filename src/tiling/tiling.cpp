@@ -212,6 +212,21 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
   return out;
 }
 
+// Which class a failed search is (docs/algorithm.md §4.1): U closed off the boundary, every
+// candidate of the plain search refused for where its ends lie, or some other refusal.
+template <Kernel K>
+const char* failure_class(const Mesh<K>& mesh, const UpperBound<K>& U, const CandidateStats& plain) {
+  auto on_boundary = [&](const SurfacePoint<K>& p) {
+    return (p.kind == PointKind::edge && mesh.twin(p.halfedge) < 0) ||
+           (p.kind == PointKind::vertex && mesh.is_boundary_vertex(p.vertex));
+  };
+  const auto closed = std::any_of(U.polylines.begin(), U.polylines.end(), [&](const auto& line) {
+    return line.empty() || !on_boundary(line.front().point) || !on_boundary(line.back().point);
+  });
+  if (closed) return FailureClass::bound_closed;
+  return plain.not_spanning == plain.traced ? FailureClass::ends_beyond_bound : FailureClass::no_valid_candidate;
+}
+
 }  // namespace
 
 std::string side_curve_name(int side, int curve) {
@@ -234,7 +249,15 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     const auto t0 = std::chrono::steady_clock::now();
     const int cur = static_cast<int>(state.curves.size());  // the inner curve: the last one, or S
     const std::string cur_name = side_curve_name(side, cur);
+    // What a partial tiling file says of a stop (docs/format.md §2): set just before throwing.
+    const UpperBound<K>* traced = nullptr;  // this curve's U, once traced
+    auto stop = [&](const char* failure_class, const std::string& message) {
+      SideFailure<K> f{failure_class, message, cur, {}};
+      if (traced) f.upper_bound = traced->polylines;
+      state.failure = std::move(f);
+    };
     if (static_cast<int>(state.strips.size()) >= options.max_strips_per_side) {
+      stop(FailureClass::not_converging, "more than " + std::to_string(options.max_strips_per_side) + " strips");
       throw TilingError("more than " + std::to_string(options.max_strips_per_side) + " strips on side " +
                         std::to_string(side) + ": the tiling does not converge");
     }
@@ -255,10 +278,13 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       try {
         return run();
       } catch (const UndecidableSign& e) {
+        stop(FailureClass::exact_degenerate, where(e));
         throw UndecidableSign(where(e));
       } catch (const WalkError& e) {  // U's completion walk, which cannot be skipped as a candidate can
+        stop(FailureClass::walk_failed, where(e));
         throw WalkError(where(e));
       } catch (const UnsupportedVertex& e) {
+        stop(FailureClass::unsupported_vertex, where(e));
         throw UnsupportedVertex(where(e));
       }
     };
@@ -270,6 +296,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     stats.pseudo_sources += ws.pseudo_sources;
     const UpperBound<K> U =
         at_stage("upper bound", [&] { return trace_upper_bound(mesh, W, inner, side, delta, log, inner_levels); });
+    traced = &U;
     TilingStrip strip;
     strip.inner = cur;
     strip.side = side;
@@ -325,7 +352,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                (c.missed_joint > 0 ? ", " + std::to_string(c.missed_joint) + " pass farther than δ from a joint of S"
                                    : std::string());
       };
-      throw TilingError("no valid candidate neighbour beyond " + cur_name +
+      const std::string message = "no valid candidate neighbour beyond " + cur_name +
                         " (its upper bound has " + std::to_string(U.convex_corners.size()) + " convex corners; " +
                         std::to_string(cs.traced) + " candidates traced: " + refusals(cs) + ")" +
                         (options.severing
@@ -333,7 +360,9 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                                    " traced again, " + std::to_string(severed.cut_at_source) +
                                    " crossed S and were cut there, none into a valid piece (" + refusals(severed) +
                                    ")"
-                             : std::string(": severing (thesis 3.5) would be needed and is off")));
+                             : std::string(": severing (thesis 3.5) would be needed and is off"));
+      stop(failure_class(mesh, U, cs), message);
+      throw TilingError(message);
     }
     TilingCurve<K> next;
     next.id = cur + 1;
@@ -377,9 +406,13 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
   }
 }
 
+namespace {
+
+// The sides' curves and strips, numbered as the tiling numbers them (S first, then side +1's
+// curves, then side −1's), with their stats summed; finished or not.
 template <Kernel K>
-Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
-                     const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log) {
+Tiling<K> assemble_sides(const SourceGeodesic<K>& source, const TilingSide<K>& left, const TilingSide<K>& right,
+                         DegeneracyLog* log) {
   Tiling<K> T;
   TilingCurve<K> S;
   S.id = 0;
@@ -390,7 +423,6 @@ Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const
   S.origin = "source geodesic";
   T.curves.push_back(std::move(S));
   for (const TilingSide<K>* s : {&left, &right}) {
-    if (!s->finished) throw std::logic_error("join_sides: side " + std::to_string(s->side) + " is not finished");
     // Side-local numbers (0 = S, i = the i-th curve out) to the tiling's: S stays 0, the
     // side's curves follow those already there.
     const int base = static_cast<int>(T.curves.size()) - 1;
@@ -411,8 +443,25 @@ Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const
       T.strips.push_back(std::move(strip));
     }
     T.stats += s->stats;
-    for (const DegeneracyEvent& e : s->log.events()) log.record(e);
+    if (log)
+      for (const DegeneracyEvent& e : s->log.events()) log->record(e);
   }
+  return T;
+}
+
+}  // namespace
+
+template <Kernel K>
+Tiling<K> partial_tiling(const SourceGeodesic<K>& source, const TilingSide<K>& left, const TilingSide<K>& right) {
+  return assemble_sides(source, left, right, nullptr);
+}
+
+template <Kernel K>
+Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
+                     const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log) {
+  for (const TilingSide<K>* s : {&left, &right})
+    if (!s->finished) throw std::logic_error("join_sides: side " + std::to_string(s->side) + " is not finished");
+  Tiling<K> T = assemble_sides(source, left, right, &log);
   // The strips partition the mesh: their areas, each summed face by face in double, must add
   // up to its area (to the sums' rounding, 1e-15 relative per face over some thousands of
   // faces, far below this). A strip whose region was measured wrongly would have steered the
@@ -448,7 +497,8 @@ Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
   template void tile_side<K>(const Mesh<K>&, const SourceGeodesic<K>&, const K::FT&, TilingSide<K>&,                 \
                              const TilingOptions&, const std::function<void(const TilingSide<K>&)>&);                \
   template Tiling<K> join_sides<K>(const Mesh<K>&, const SourceGeodesic<K>&, const K::FT&, const TilingSide<K>&,    \
-                                   const TilingSide<K>&, DegeneracyLog&);
+                                   const TilingSide<K>&, DegeneracyLog&);                                          \
+  template Tiling<K> partial_tiling<K>(const SourceGeodesic<K>&, const TilingSide<K>&, const TilingSide<K>&);
 STRAIGHTSTRIP_INSTANTIATE_TILING(DoubleKernel)
 STRAIGHTSTRIP_INSTANTIATE_TILING(ExactKernel)
 

@@ -132,6 +132,30 @@ template <Kernel K>
 Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
                const TilingOptions& options = {});
 
+// Why a side stopped before it was finished (docs/format.md §2, partial tilings): the failure
+// class, the message, the curve (side-local number) beyond which no next curve was found, and
+// that curve's upper bound U when the failure came after U was traced.
+template <Kernel K>
+struct SideFailure {
+  std::string failure_class;  // kFailureClasses below
+  std::string message;
+  int curve = 0;
+  std::vector<std::vector<UpperBoundPoint<K>>> upper_bound;
+};
+
+// The failure classes (docs/algorithm.md §4.1): U closes off the boundary (a pocket that
+// severed chains nearly enclose), every candidate refused for where its ends lie (the last
+// curves near the boundary), any other refusal of every candidate, and the stages that throw.
+namespace FailureClass {
+inline constexpr const char* bound_closed = "bound_closed";
+inline constexpr const char* ends_beyond_bound = "ends_beyond_bound";
+inline constexpr const char* no_valid_candidate = "no_valid_candidate";
+inline constexpr const char* exact_degenerate = "exact_degenerate";
+inline constexpr const char* walk_failed = "walk_failed";
+inline constexpr const char* unsupported_vertex = "unsupported_vertex";
+inline constexpr const char* not_converging = "not_converging";
+}  // namespace FailureClass
+
 // One side of a tiling, finished or stopped after some of its strips. The two sides are
 // independent given S (each grows outward from S alone), so they can be computed apart, in
 // two processes, and a long run can stop after any strip and go on from there
@@ -145,6 +169,7 @@ struct TilingSide {
   TilingStats stats;  // seconds: spent on this side, over all the runs that made it
   DegeneracyLog log;  // what this side's stages recorded
   bool finished = false;
+  std::optional<SideFailure<K>> failure;  // set when tile_side stopped it by throwing
 };
 
 // Strips on `state.side` (set by the caller) from where `state` stopped until the side is
@@ -160,6 +185,11 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
 template <Kernel K>
 Tiling<K> join_sides(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
                      const TilingSide<K>& left, const TilingSide<K>& right, DegeneracyLog& log);
+
+// The curves and strips of both sides so far (finished or not), numbered as join_sides numbers
+// them, for a partial tiling file: no area check, material_usage 0 (nothing to measure it by).
+template <Kernel K>
+Tiling<K> partial_tiling(const SourceGeodesic<K>& source, const TilingSide<K>& left, const TilingSide<K>& right);
 
 // "curve 3 out from S on side -1", or "S on side 1": how messages name a side's curve.
 std::string side_curve_name(int side, int curve);
