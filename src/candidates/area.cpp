@@ -74,6 +74,90 @@ double polygon_area(const std::vector<P2>& poly) {
   return std::abs(a) / 2;
 }
 
+// A cut of a face by a segment of S or N: the region lies on its left.
+struct Cut {
+  std::array<double, 3> a, b;
+};
+
+// The fill's bookkeeping, per face: the cuts through it (in the order the curves lay them) and
+// whether the fill has reached it. The mesh-sized arrays are made once per thread and reset
+// face by face, so that a call costs the faces of its region, not the mesh's.
+class FillScratch {
+ public:
+  // Empties what the last call left (also when it ended in an exception) and fits the mesh.
+  void start(int faces) {
+    for (int f : touched_) head_[static_cast<size_t>(f)] = tail_[static_cast<size_t>(f)] = -1, seen_[static_cast<size_t>(f)] = 0;
+    touched_.clear();
+    cuts_.clear();
+    next_.clear();
+    if (head_.size() < static_cast<size_t>(faces)) {
+      head_.resize(static_cast<size_t>(faces), -1);
+      tail_.resize(static_cast<size_t>(faces), -1);
+      seen_.resize(static_cast<size_t>(faces), 0);
+    }
+  }
+  void add_cut(int f, const Cut& c) {
+    const int id = static_cast<int>(cuts_.size());
+    cuts_.push_back(c);
+    next_.push_back(-1);
+    const size_t i = static_cast<size_t>(f);
+    if (tail_[i] < 0) {
+      head_[i] = id;
+      touch(f);
+    } else {
+      next_[static_cast<size_t>(tail_[i])] = id;
+    }
+    tail_[i] = id;
+  }
+  // Face f's cuts, in the order they were added, into `out`.
+  void cuts_of(int f, std::vector<Cut>& out) const {
+    out.clear();
+    for (int id = head_[static_cast<size_t>(f)]; id >= 0; id = next_[static_cast<size_t>(id)]) out.push_back(cuts_[static_cast<size_t>(id)]);
+  }
+  bool seen(int f) const { return seen_[static_cast<size_t>(f)] != 0; }
+  void see(int f) {
+    seen_[static_cast<size_t>(f)] = 1;
+    touch(f);
+  }
+
+ private:
+  void touch(int f) { touched_.push_back(f); }
+  std::vector<int> head_, tail_, next_, touched_;
+  std::vector<char> seen_;
+  std::vector<Cut> cuts_;
+};
+
+// Face f's piece of the region: its triangle in chart ch, clipped by its cuts.
+template <Kernel K>
+std::vector<P2> region_piece(const Mesh<K>& mesh, int f, const Chart& ch, const std::vector<Cut>& cuts) {
+  std::vector<P2> poly;
+  for (int v : mesh.face(f)) poly.push_back(ch.map(mesh.point_xyz(v)));
+  for (const Cut& c : cuts) {
+    const P2 a = ch.map(c.a), b = ch.map(c.b);
+    if (std::hypot(b.x - a.x, b.y - a.y) < kNullCut) continue;
+    poly = clip_left(poly, a, b);
+    if (poly.empty()) break;
+  }
+  return poly;
+}
+
+// Does a stretch of halfedge h's edge longer than kEdgeStretch lie in the piece (the edge
+// clipped by the face's cuts)?
+template <Kernel K>
+bool edge_opens(const Mesh<K>& mesh, int h, const Chart& ch, const std::vector<Cut>& cuts) {
+  const P2 ea = ch.map(mesh.point_xyz(mesh.source(h))), eb = ch.map(mesh.point_xyz(mesh.target(h)));
+  double lo = 0, hi = 1;
+  for (const Cut& c : cuts) {
+    const P2 p = ch.map(c.a), q = ch.map(c.b);
+    const P2 d{q.x - p.x, q.y - p.y};
+    const double sa = cross2(d, {ea.x - p.x, ea.y - p.y}), sb = cross2(d, {eb.x - p.x, eb.y - p.y});
+    if (sa < 0 && sb < 0) hi = -1;
+    else if (sa < 0) lo = std::max(lo, sa / (sa - sb));
+    else if (sb < 0) hi = std::min(hi, sa / (sa - sb));
+  }
+  return hi - lo > kEdgeStretch;
+}
+
 }  // namespace
 
 // Flood fill over faces from S's side: faces not touched by S or N count whole, faces they
@@ -82,61 +166,36 @@ double polygon_area(const std::vector<P2>& poly) {
 // kEdgeStretch lies in the region.
 template <Kernel K>
 double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>& N, int side) {
-  struct Cut {
-    std::array<double, 3> a, b;  // a directed segment; the region lies on its left
-  };
-  std::vector<std::vector<Cut>> cuts(static_cast<size_t>(mesh.num_faces()));
+  thread_local FillScratch scratch;
+  scratch.start(mesh.num_faces());
   auto add = [&](const Polyline<K>& c, bool keep_left) {
     for (size_t i = 0; i + 1 < c.points.size(); ++i) {
       const auto a = c.points[i].xyz.to_double(), b = c.points[i + 1].xyz.to_double();
-      for (int f : common_faces(mesh, c.points[i], c.points[i + 1]))
-        cuts[static_cast<size_t>(f)].push_back(keep_left ? Cut{a, b} : Cut{b, a});
+      for (int f : common_faces(mesh, c.points[i], c.points[i + 1])) scratch.add_cut(f, keep_left ? Cut{a, b} : Cut{b, a});
     }
   };
   add(S, side > 0);
   add(N, false);
-  auto piece = [&](int f, const Chart& ch) {
-    const auto& t = mesh.face(f);
-    std::vector<P2> poly;
-    for (int v : t) poly.push_back(ch.map(mesh.point_xyz(v)));
-    for (const Cut& c : cuts[static_cast<size_t>(f)]) {
-      const P2 a = ch.map(c.a), b = ch.map(c.b);
-      if (std::hypot(b.x - a.x, b.y - a.y) < kNullCut) continue;
-      poly = clip_left(poly, a, b);
-      if (poly.empty()) break;
-    }
-    return poly;
-  };
-  std::vector<char> seen(static_cast<size_t>(mesh.num_faces()), 0);
   std::queue<int> todo;
   for (size_t i = 0; i + 1 < S.points.size(); ++i)
     for (int f : common_faces(mesh, S.points[i], S.points[i + 1]))
-      if (!seen[static_cast<size_t>(f)]) seen[static_cast<size_t>(f)] = 1, todo.push(f);
+      if (!scratch.seen(f)) scratch.see(f), todo.push(f);
   double area = 0;
+  std::vector<Cut> cuts;
   while (!todo.empty()) {
     const int f = todo.front();
     todo.pop();
     const Chart ch = chart_of(mesh, f);
-    const std::vector<P2> poly = piece(f, ch);
+    scratch.cuts_of(f, cuts);
+    const std::vector<P2> poly = region_piece(mesh, f, ch, cuts);
     area += polygon_area(poly);
     if (poly.empty()) continue;
     for (int i = 0; i < 3; ++i) {
       const int h = 3 * f + i;
       const int g = mesh.twin(h);
-      if (g < 0 || seen[static_cast<size_t>(Mesh<K>::face_of(g))]) continue;
-      // Does some stretch of the edge lie in the piece? (Clip the edge by the cuts.)
-      const P2 ea = ch.map(mesh.point_xyz(mesh.source(h))), eb = ch.map(mesh.point_xyz(mesh.target(h)));
-      double lo = 0, hi = 1;
-      for (const Cut& c : cuts[static_cast<size_t>(f)]) {
-        const P2 p = ch.map(c.a), q = ch.map(c.b);
-        const P2 d{q.x - p.x, q.y - p.y};
-        const double sa = cross2(d, {ea.x - p.x, ea.y - p.y}), sb = cross2(d, {eb.x - p.x, eb.y - p.y});
-        if (sa < 0 && sb < 0) hi = -1;
-        else if (sa < 0) lo = std::max(lo, sa / (sa - sb));
-        else if (sb < 0) hi = std::min(hi, sa / (sa - sb));
-      }
-      if (hi - lo <= kEdgeStretch) continue;
-      seen[static_cast<size_t>(Mesh<K>::face_of(g))] = 1;
+      if (g < 0 || scratch.seen(Mesh<K>::face_of(g))) continue;
+      if (!edge_opens(mesh, h, ch, cuts)) continue;
+      scratch.see(Mesh<K>::face_of(g));
       todo.push(Mesh<K>::face_of(g));
     }
   }

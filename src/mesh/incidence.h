@@ -7,19 +7,55 @@
 #include "mesh/surface_point.h"
 
 #include <algorithm>
+#include <array>
+#include <initializer_list>
 #include <vector>
 
 namespace straightstrip {
 
+// The faces of one point, in the order incident_faces lists them. Curves ask this of every
+// pair of consecutive points, so it lives on the stack: a vertex's fan spills to the heap only
+// past kInline faces.
+class FaceList {
+ public:
+  static constexpr size_t kInline = 12;
+  FaceList() = default;
+  FaceList(std::initializer_list<int> faces) {
+    for (int f : faces) push_back(f);
+  }
+  void push_back(int f) {
+    if (size_ < kInline) inline_[size_] = f;
+    else {
+      if (size_ == kInline) spill_.assign(inline_.begin(), inline_.end());
+      spill_.push_back(f);
+    }
+    ++size_;
+  }
+  const int* begin() const { return size_ > kInline ? spill_.data() : inline_.data(); }
+  const int* end() const { return begin() + size_; }
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  int operator[](size_t i) const { return begin()[i]; }
+  int front() const { return *begin(); }
+  bool contains(int f) const { return std::find(begin(), end(), f) != end(); }
+  operator std::vector<int>() const { return {begin(), end()}; }  // for callers that keep the list
+  friend bool operator==(const FaceList& a, const FaceList& b) { return std::equal(a.begin(), a.end(), b.begin(), b.end()); }
+
+ private:
+  std::array<int, kInline> inline_{};
+  std::vector<int> spill_;
+  size_t size_ = 0;
+};
+
 template <Kernel K>
-std::vector<int> incident_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
+FaceList incident_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
   if (p.kind == PointKind::face) return {p.face};
   if (p.kind == PointKind::edge) {
-    std::vector<int> r{Mesh<K>::face_of(p.halfedge)};
+    FaceList r{Mesh<K>::face_of(p.halfedge)};
     if (mesh.twin(p.halfedge) >= 0) r.push_back(Mesh<K>::face_of(mesh.twin(p.halfedge)));
     return r;
   }
-  std::vector<int> r;
+  FaceList r;
   const int start = mesh.vertex_halfedge(p.vertex);
   for (int h = start;;) {
     r.push_back(Mesh<K>::face_of(h));
@@ -29,14 +65,24 @@ std::vector<int> incident_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p) {
   return r;
 }
 
-// The faces holding both points (one, or two when the segment between them runs along an
-// edge); empty when they share none.
+// Does face f hold point p (is f among incident_faces(p))? A vertex's faces are those it is a
+// corner of, since every vertex is one fan (mesh/topology.h).
 template <Kernel K>
-std::vector<int> common_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
-  const std::vector<int> a = incident_faces(mesh, p), b = incident_faces(mesh, q);
-  std::vector<int> common;
-  for (int f : a)
-    if (std::find(b.begin(), b.end(), f) != b.end()) common.push_back(f);
+bool face_holds(const Mesh<K>& mesh, int f, const SurfacePoint<K>& p) {
+  if (p.kind == PointKind::face) return p.face == f;
+  if (p.kind == PointKind::edge)
+    return Mesh<K>::face_of(p.halfedge) == f || (mesh.twin(p.halfedge) >= 0 && Mesh<K>::face_of(mesh.twin(p.halfedge)) == f);
+  const auto& corners = mesh.face(f);
+  return corners[0] == p.vertex || corners[1] == p.vertex || corners[2] == p.vertex;
+}
+
+// The faces holding both points (one, or two when the segment between them runs along an
+// edge), in p's order; empty when they share none.
+template <Kernel K>
+FaceList common_faces(const Mesh<K>& mesh, const SurfacePoint<K>& p, const SurfacePoint<K>& q) {
+  FaceList common;
+  for (int f : incident_faces(mesh, p))
+    if (face_holds(mesh, f, q)) common.push_back(f);
   return common;
 }
 

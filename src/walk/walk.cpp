@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace straightstrip {
@@ -141,15 +143,17 @@ double box_distance2_lower_bound(const Mesh<K>& mesh, int f, const std::array<do
 
 // Segments of the walk already laid in each face, to refuse a walk that crosses or touches
 // itself. `order` numbers segments along the curve (forward half 0, 1, 2, ..., backward half
-// −1, −2, ...), so that the two segments meeting at a shared point are not reported.
+// −1, −2, ...), so that the two segments meeting at a shared point are not reported. A walk
+// meets O(√F) faces: the guard keeps only those, so that a walk costs its length, not the mesh's.
 template <Kernel K>
 class SelfIntersectionGuard {
  public:
   explicit SelfIntersectionGuard(const Mesh<K>& mesh)
-      : mesh_(mesh), segments_(mesh.num_faces()), visited_(mesh.num_vertices(), 0) {}
+      : mesh_(mesh) {}
 
   void add(int face, const Vec3<K>& a, const Vec3<K>& b, long order) {
-    for (const Segment& s : segments_[face]) {
+    std::vector<Segment>& laid = segments_[face];
+    for (const Segment& s : laid) {
       if (s.order == order + 1 || s.order == order - 1) continue;
       if (intersect(face, a, b, s.a, s.b)) {
         throw WalkError("the source geodesic crosses itself in face " + std::to_string(face) +
@@ -157,15 +161,14 @@ class SelfIntersectionGuard {
                         ": choose another point or direction");
       }
     }
-    segments_[face].push_back({a, b, order});
+    laid.push_back({a, b, order});
   }
 
   void visit_vertex(int v) {
-    if (visited_[v]) {
+    if (!visited_.insert(v).second) {
       throw WalkError("the source geodesic passes through vertex " + std::to_string(v) +
                       " twice: choose another point or direction");
     }
-    visited_[v] = 1;
   }
 
  private:
@@ -196,8 +199,8 @@ class SelfIntersectionGuard {
   }
 
   const Mesh<K>& mesh_;
-  std::vector<std::vector<Segment>> segments_;
-  std::vector<char> visited_;
+  std::unordered_map<int, std::vector<Segment>> segments_;  // by face
+  std::unordered_set<int> visited_;                          // vertices
 };
 
 // Where the walk is. The geodesic inside `face` is the line through `anchor` along

@@ -2,11 +2,13 @@
 
 #include "kernel/predicates.h"
 #include "mesh/incidence.h"
+#include "tiling/memory_budget.h"
 
 #include "windows/windows_instantiations.h"
 
 #include <algorithm>
 #include <map>
+#include <unordered_map>
 #include <tuple>
 #include <cmath>
 #include <stdexcept>
@@ -62,12 +64,13 @@ struct WindowPropagation<K>::Impl {
   WindowStats& stats;
   std::vector<int> pending;  // ≥ 0: window id; < 0: −1 − vertex event index
   std::vector<VertexEvent> events;
-  std::vector<std::vector<Emitted>> emitted;
+  std::unordered_map<int, std::vector<Emitted>> emitted;  // by vertex: the pseudo-sources it gave
   const std::vector<SurfacePoint<K>>* source = nullptr;
   const Polyline<K>* source_curve = nullptr;  // S itself (with out.joints_, for source_bends_at)
   std::vector<int> source_vertices;  // the mesh vertices S passes through, sorted
   const std::vector<char>* region = nullptr;  // point-source mode: the faces windows may enter
   int max_bends = -1;                          // point-source mode: see PointSource
+  bool orders_windows = true;                  // false in point-source mode: see child_key
   int point_edge = -1;                         // point-source mode: PointSource::on_edge
   std::int64_t outer_rays[2] = {-1, -1};
 
@@ -319,7 +322,6 @@ struct WindowPropagation<K>::Impl {
                                " windows: δ is far too large for this mesh, or the propagation runs away");
     }
     w.id = static_cast<int>(out.windows_.size());
-    out.by_face_[w.face].push_back(w.id);
     out.windows_.push_back(std::move(w));
     ++stats.windows_created;
     pending.push_back(out.windows_.back().id);
@@ -402,7 +404,11 @@ struct WindowPropagation<K>::Impl {
     add(std::move(c));
   }
 
-  static Key child_key(const Key& parent, int rank) {
+  // A child's key: its parent's with its rank appended. A point source's windows go unkeyed
+  // (orders_windows): no stage orders a butterfly's windows, and keys grow with the depth of
+  // the propagation, so copying them into every window would cost more than the windows.
+  Key child_key(const Key& parent, int rank) const {
+    if (!orders_windows) return {};
     Key k = parent;
     k.push_back(rank);
     return k;
@@ -439,10 +445,10 @@ struct WindowPropagation<K>::Impl {
   // (WindowPropagation::non_flat_keys, spherical_split_keys).
   void note_vertex(const Key& key, VertexKind kind) {
     if (kind == VertexKind::flat || kind == VertexKind::boundary) return;
-    out.non_flat_keys_.push_back(key);
+    if (orders_windows) out.non_flat_keys_.push_back(key);
     if (kind != VertexKind::spherical) return;
     ++stats.spherical_splits;
-    out.spherical_keys_.push_back(key);
+    if (orders_windows) out.spherical_keys_.push_back(key);
   }
 
   void queue_event(VertexEvent ev) {
@@ -824,10 +830,10 @@ struct WindowPropagation<K>::Impl {
   }
 
   // --- S --------------------------------------------------------------------------------------
-  std::vector<int> incident_faces(const SurfacePoint<K>& p) const { return straightstrip::incident_faces(mesh, p); }
+  FaceList incident_faces(const SurfacePoint<K>& p) const { return straightstrip::incident_faces(mesh, p); }
 
   int segment_face(const SurfacePoint<K>& p, const SurfacePoint<K>& q) const {
-    const std::vector<int> common = common_faces(mesh, p, q);
+    const FaceList common = common_faces(mesh, p, q);
     if (common.empty()) throw std::invalid_argument("window propagation: consecutive points of S share no face");
     if (common.size() == 1) return common[0];
     // S runs along an edge: the face on the chosen side.
@@ -862,7 +868,8 @@ struct WindowPropagation<K>::Impl {
   }
 
   void run_point(const PointSource<K>& ps) {
-    emitted.assign(mesh.num_vertices(), {});
+    emitted.clear();
+    orders_windows = false;
     region = ps.faces;
     max_bends = ps.max_bends;
     point_edge = ps.on_edge;
@@ -888,7 +895,7 @@ struct WindowPropagation<K>::Impl {
   }
 
   void run(const Polyline<K>& S) {
-    emitted.assign(mesh.num_vertices(), {});
+    emitted.clear();
     source = &S.points;
     source_curve = &S;
     for (const auto& X : S.points)
@@ -976,20 +983,36 @@ struct WindowPropagation<K>::Impl {
 template <Kernel K>
 WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const Polyline<K>& source, int side, const FT& delta,
                                         DegeneracyLog& log, WindowStats& stats, std::span<const std::size_t> joints)
-    : mesh_(&mesh), by_face_(mesh.num_faces()), joints_(joints.begin(), joints.end()) {
+    : mesh_(&mesh), joints_(joints.begin(), joints.end()) {
   if (side != 1 && side != -1) throw std::invalid_argument("window propagation: side must be +1 or -1");
   if (K::sign(delta, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: δ must be positive");
+  const InMemoryStage stage(MemoryStage::windows);
   Impl impl(*this, mesh, side, delta, log, stats);
   impl.run(source);
+  index_by_face();
 }
 
 template <Kernel K>
 WindowPropagation<K>::WindowPropagation(const Mesh<K>& mesh, const PointSource<K>& source, const FT& reach,
                                         DegeneracyLog& log, WindowStats& stats)
-    : mesh_(&mesh), by_face_(mesh.num_faces()) {
+    : mesh_(&mesh) {
   if (K::sign(reach, 1.0) != Sign::positive) throw std::invalid_argument("window propagation: reach must be positive");
+  const InMemoryStage stage(MemoryStage::butterflies);
   Impl impl(*this, mesh, 1, reach, log, stats);
   impl.run_point(source);
+  index_by_face();
+}
+
+// One array of window ids grouped by face (in id order) and each face's start in it: a
+// butterfly reaches few of the faces, and a list per face would cost every face.
+template <Kernel K>
+void WindowPropagation<K>::index_by_face() {
+  face_start_.assign(static_cast<size_t>(mesh_->num_faces()) + 1, 0);
+  for (const Window<K>& w : windows_) ++face_start_[static_cast<size_t>(w.face) + 1];
+  for (size_t f = 1; f < face_start_.size(); ++f) face_start_[f] += face_start_[f - 1];
+  face_windows_.resize(windows_.size());
+  std::vector<int> next(face_start_.begin(), face_start_.end() - 1);
+  for (const Window<K>& w : windows_) face_windows_[static_cast<size_t>(next[static_cast<size_t>(w.face)]++)] = w.id;
 }
 
 template <Kernel K>
@@ -1023,7 +1046,7 @@ std::optional<typename K::FT> WindowPropagation<K>::distance(int face, const Vec
   WindowStats unused_stats;
   const Impl view(const_cast<WindowPropagation<K>&>(*this), *mesh_, 1, FT(1), unused, unused_stats);
   std::optional<FT> best;
-  for (int id : by_face_[face]) {
+  for (int id : windows_in_face(face)) {
     const Window<K>& w = windows_[id];
     if (!view.covers(w, x)) continue;
     const FT d = view.distance_in(w, x);

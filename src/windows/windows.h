@@ -215,7 +215,10 @@ class WindowPropagation {
                     WindowStats& stats);
 
   const std::vector<Window<K>>& windows() const { return windows_; }
-  const std::vector<int>& windows_in_face(int f) const { return by_face_[f]; }
+  std::span<const int> windows_in_face(int f) const {
+    const auto at = static_cast<size_t>(f);
+    return {face_windows_.data() + face_start_[at], static_cast<size_t>(face_start_[at + 1] - face_start_[at])};
+  }
   const std::vector<PseudoSource<K>>& pseudo_sources() const { return pseudo_sources_; }
   // The joints of the source the windows were propagated from (empty for a geodesic or a
   // point source): later stages ask source_bends_at with them.
@@ -244,7 +247,9 @@ class WindowPropagation {
   friend struct Impl;
   const Mesh<K>* mesh_;
   std::vector<Window<K>> windows_;
-  std::vector<std::vector<int>> by_face_;
+  void index_by_face();
+  std::vector<int> face_start_;    // windows_in_face(f) is face_windows_[face_start_[f], face_start_[f + 1])
+  std::vector<int> face_windows_;
   std::vector<PseudoSource<K>> pseudo_sources_;
   std::vector<std::size_t> joints_;
   std::vector<std::vector<std::int32_t>> spherical_keys_;
