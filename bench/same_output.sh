@@ -2,8 +2,8 @@
 # Writes every file a set of runs produces, so that two builds of the program can be compared
 # byte for byte (a change that means to keep behaviour keeps these files): the double
 # kernel's 1K-10K rungs of tile_table.sh, the 288-face hat off its mirror planes and the 1K
-# fuselage under the exact kernel, and every degeneracy case under both kernels. Timing
-# fields ("seconds*") are removed from the JSON files; nothing else is touched.
+# fuselage under the exact kernel, and every degeneracy case under both kernels. Measurements
+# (the fields "seconds*" and "peak_*") are removed from the JSON files; nothing else is touched.
 #   STRAIGHTSTRIP_BIN=build/straightstrip bench/same_output.sh OUTDIR [quick]
 #   diff -r BEFORE AFTER    # or cmp file by file
 # "quick" leaves out the 5K and 10K rungs and the exact rows (a few seconds instead of
@@ -21,7 +21,7 @@ strip_timings() {  # json files...
 import json, sys
 def strip(x):
     if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if not k.startswith("seconds")}
+        return {k: strip(v) for k, v in x.items() if not k.startswith(("seconds", "peak_"))}
     if isinstance(x, list):
         return [strip(v) for v in x]
     return x

@@ -7,6 +7,7 @@
 #include "candidates/sampling.h"
 #include "kernel/predicates.h"
 #include "mesh/incidence.h"
+#include "tiling/memory_budget.h"
 #include "walk/walk.h"
 
 #include <algorithm>
@@ -310,6 +311,7 @@ typename K::FT butterfly_reach(const SearchContext<K>& ctx) {
 
 template <Kernel K>
 void search_butterflies(SearchContext<K>& ctx, const std::vector<Apex<K>>& apexes, ButterflyCache<K>* cache) {
+  const InMemoryStage stage(MemoryStage::candidates);
   const Mesh<K>& mesh = ctx.mesh;
   const typename K::FT reach = butterfly_reach(ctx);
   const std::vector<char> near_region = faces_near_region(ctx);

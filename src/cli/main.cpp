@@ -13,6 +13,7 @@
 #include "output/width_profile_svg.h"
 #include "output/window_svg.h"
 #include "tiling/checkpoint.h"
+#include "tiling/memory_budget.h"
 #include "tiling/side_runner.h"
 #include "tiling/tiling.h"
 #include "upper_bound/upper_bound.h"
@@ -33,9 +34,11 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <new>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace ss = straightstrip;
@@ -257,6 +260,16 @@ int run_bound(const BoundArgs& args) {
   return 0;
 }
 
+// All the machine's cores.
+int default_jobs() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
+
+// Most of the machine's memory, in MB: nine tenths, leaving room for the system and the pages
+// the count does not see (memory_budget.h).
+long default_max_memory_mb() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? static_cast<long>(0.9 * static_cast<double>(pages) * static_cast<double>(page) / (1 << 20)) : 0;
+}
+
 struct TileArgs {
   std::string mesh;
   std::string point, direction;
@@ -268,7 +281,8 @@ struct TileArgs {
   bool triangulate = false;
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
-  int jobs = 1;            // 2: the two sides in two processes
+  int jobs = default_jobs();  // more than 1: the two sides at once (threads; processes under the exact kernel)
+  long max_memory_mb = default_max_memory_mb();  // 0: no budget
 };
 
 // The progress line of a tiling run, for runs over a second: on a terminal one line rewritten
@@ -288,6 +302,7 @@ class Progress {
 
  private:
   void show(int side, int done, int estimate) {
+    const std::lock_guard<std::mutex> one_line_at_a_time(mutex_);  // two sides' threads share it
     done_by_side_[side > 0 ? 0 : 1] = done;
     const double elapsed = seconds_between(t0_, Clock::now());
     if (elapsed < 1.0) return;
@@ -309,6 +324,7 @@ class Progress {
   double last_logged_ = -1;
   std::array<int, 2> done_by_side_{0, 0};
   bool shown_ = false;
+  std::mutex mutex_;
 };
 
 // What a checkpoint belongs to: the mesh file's bytes, every option that changes the tiling,
@@ -432,6 +448,14 @@ ss::SideJob<K> side_job(int side, bool resume, SideWork<K>& work) {
 
 int report_failure(const std::exception_ptr& failure);
 
+// The most memory held while each stage ran (this process's sides; a side run in a process of
+// its own is not in them), as stats "peak_mb_<stage>".
+void add_memory_peaks(nlohmann::json& doc) {
+  const auto peaks = ss::memory_peaks();
+  for (size_t i = 0; i < peaks.size(); ++i)
+    doc["stats"]["peak_mb_" + std::string(ss::kMemoryStageNames[i])] = static_cast<double>(peaks[i]) / (1 << 20);
+}
+
 template <ss::Kernel K>
 void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumber& width, bool severing,
                   const ss::SourceGeodesic<K>& walk, const ss::Tiling<K>& tiling, const ss::DegeneracyLog& log,
@@ -440,6 +464,7 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
   const std::vector<ss::StripProfile> profiles = ss::strip_profiles(tiling);
   nlohmann::json doc = ss::tiling_document(in.mesh, in.input, width, severing, walk, tiling);
   ss::add_tiling_stats<K>(doc, tiling, log, seconds, counted_in_sides);
+  add_memory_peaks(doc);
   const std::string obj = ss::sibling_path(args.output, ".obj");
   const std::string svg = ss::sibling_path(args.output, ".svg");
   write_outputs(args.output, doc, {obj}, [&] {
@@ -455,7 +480,16 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
                  << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
 }
 
-// Each side from its checkpoint (when there is one) on to its end: here, or with --jobs 2 in
+// How --jobs runs the two sides: one after the other, or at once in two threads sharing the
+// mesh; the exact kernel's numbers share state between copies (exact_real.h), so its sides run
+// in two processes instead.
+template <ss::Kernel K>
+ss::Parallelism parallelism_for(int jobs) {
+  if (jobs == 1) return ss::Parallelism::sequential;
+  return K::is_exact ? ss::Parallelism::processes : ss::Parallelism::threads;
+}
+
+// Each side from its checkpoint (when there is one) on to its end: here, in two threads, or in
 // two child processes that hand their sides back through checkpoint files; then the tiling.
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
@@ -470,11 +504,14 @@ int run_tile(const TileArgs& args) {
   options.candidates.directions_per_corner = args.directions;
   options.candidates.max_bends = args.max_bends;
   options.severing = !args.no_severing;
+  ss::set_memory_budget(static_cast<std::size_t>(args.max_memory_mb) << 20);
+  const ss::Parallelism parallelism = parallelism_for<K>(args.jobs);
+  const bool processes = parallelism == ss::Parallelism::processes;
   Progress progress(t0, args.jobs);
-  const std::string fingerprint = args.checkpoint.empty() && args.jobs == 1
+  const std::string fingerprint = args.checkpoint.empty() && !processes
                                       ? std::string()
                                       : tile_fingerprint(args, in.input.mesh_file, K::name.data());
-  const CheckpointFolder folder(args.checkpoint, args.jobs > 1);
+  const CheckpointFolder folder(args.checkpoint, processes);
   SideWork<K> work{in.mesh, walk, delta, options, progress, folder, fingerprint};
   const bool resume = !args.checkpoint.empty();
   ss::SideJob<K> plus = side_job<K>(+1, resume, work);
@@ -482,8 +519,7 @@ int run_tile(const TileArgs& args) {
 
   ss::Tiling<K> tiling;
   try {
-    const auto parallelism = args.jobs == 1 ? ss::Parallelism::sequential : ss::Parallelism::processes;
-    const auto sides = ss::run_sides(std::move(plus), std::move(minus), parallelism, report_failure);
+    const auto sides = ss::run_sides(in.mesh, std::move(plus), std::move(minus), parallelism, report_failure);
     tiling = ss::join_sides(in.mesh, walk, delta, sides[0], sides[1], log);
   } catch (...) {
     progress.finish();
@@ -520,7 +556,10 @@ int report_failure(const std::exception_ptr& failure) {
   } catch (const ss::UnsupportedVertex& e) {
     return error(e, 1);
   } catch (const std::bad_alloc&) {
-    std::cerr << "straightstrip: error: out of memory; no file written (memory per process: README, \"Long runs\")\n";
+    std::cerr << "straightstrip: error: out of memory; no file written";
+    if (const std::string_view* stage = ss::memory_exhausted_in())
+      std::cerr << ": the " << *stage << " stage would hold more than --max-memory " << ss::memory_budget() / (1 << 20) << " MB";
+    std::cerr << " (memory per process: README, \"Long runs\")\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "straightstrip: internal error: " << e.what() << "\n";
@@ -617,8 +656,15 @@ CLI::App* add_tile(CLI::App& app, TileArgs& a) {
   tile->add_option("--checkpoint", a.checkpoint,
                    "Folder for each side's state after every strip; a run given a folder with a checkpoint of the "
                    "same computation goes on from it");
-  tile->add_option("--jobs", a.jobs, "Processes: 2 computes the two sides at once")
-      ->check(CLI::Range(1, 2))
+  tile->add_option("--jobs", a.jobs,
+                   "Cores: more than 1 computes the two sides at once (in threads; in processes under the exact "
+                   "kernel); default all of them")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  tile->add_option("--max-memory", a.max_memory_mb,
+                   "MB the run may hold; a stage that would hold more stops the run (exit 1, naming the stage); "
+                   "default nine tenths of the machine's memory, 0 no limit")
+      ->check(CLI::Range(0L, 1L << 40))
       ->capture_default_str();
   tile->add_flag("--no-severing", a.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");

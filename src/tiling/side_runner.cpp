@@ -1,5 +1,5 @@
-// The sides of a tiling (thesis 3.2-3.4) one after the other, or in two processes joined
-// through their checkpoints (checkpoint.h).
+// The sides of a tiling (thesis 3.2-3.4) one after the other, in two threads, or in two
+// processes joined through their checkpoints (checkpoint.h).
 #include "tiling/side_runner.h"
 
 #include "kernel/double_kernel.h"
@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <csignal>
 #include <iostream>
+#include <optional>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -23,6 +26,31 @@ template <Kernel K>
 std::array<TilingSide<K>, 2> run_sequentially(SideJob<K>& plus, SideJob<K>& minus) {
   plus.run(plus.state);
   minus.run(minus.state);
+  return {std::move(plus.state), std::move(minus.state)};
+}
+
+template <Kernel K>
+std::array<TilingSide<K>, 2> run_in_threads(const Mesh<K>& mesh, SideJob<K>& plus, SideJob<K>& minus) {
+  compute_lazy_values(mesh);
+  std::array<std::exception_ptr, 2> failure;
+  auto run = [](SideJob<K>& job, std::exception_ptr& failed) {
+    try {
+      if (!job.state.finished) job.run(job.state);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  };
+  {
+    std::optional<std::jthread> minus_side;
+    try {
+      minus_side.emplace(run, std::ref(minus), std::ref(failure[1]));
+    } catch (const std::system_error&) {  // no thread to be had: the sides one after the other
+    }
+    run(plus, failure[0]);
+    if (!minus_side) run(minus, failure[1]);
+  }
+  for (const std::exception_ptr& failed : failure)
+    if (failed) std::rethrow_exception(failed);
   return {std::move(plus.state), std::move(minus.state)};
 }
 
@@ -93,15 +121,35 @@ std::array<TilingSide<K>, 2> run_in_processes(SideJob<K>& plus, SideJob<K>& minu
 }  // namespace
 
 template <Kernel K>
-std::array<TilingSide<K>, 2> run_sides(SideJob<K> plus, SideJob<K> minus, Parallelism parallelism,
+void compute_lazy_values(const Mesh<K>& mesh) {
+  for (int h = 0; h < 3 * mesh.num_faces(); ++h) {
+    mesh.corner(h);
+    if (mesh.twin(h) >= 0) mesh.unfold_factor(h);
+  }
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    mesh.total_turn(v);
+    mesh.kind(v);
+  }
+}
+
+template <Kernel K>
+std::array<TilingSide<K>, 2> run_sides(const Mesh<K>& mesh, SideJob<K> plus, SideJob<K> minus, Parallelism parallelism,
                                        const std::function<int(std::exception_ptr)>& report_failure) {
   if (parallelism == Parallelism::sequential) return run_sequentially(plus, minus);
+  if (parallelism == Parallelism::threads) {
+    if constexpr (K::is_exact) throw std::logic_error("run_sides: the exact kernel's sides run in processes, not threads");
+    else return run_in_threads(mesh, plus, minus);
+  }
   return run_in_processes(plus, minus, report_failure);
 }
 
 template std::array<TilingSide<DoubleKernel>, 2> run_sides<DoubleKernel>(
-    SideJob<DoubleKernel>, SideJob<DoubleKernel>, Parallelism, const std::function<int(std::exception_ptr)>&);
+    const Mesh<DoubleKernel>&, SideJob<DoubleKernel>, SideJob<DoubleKernel>, Parallelism,
+    const std::function<int(std::exception_ptr)>&);
 template std::array<TilingSide<ExactKernel>, 2> run_sides<ExactKernel>(
-    SideJob<ExactKernel>, SideJob<ExactKernel>, Parallelism, const std::function<int(std::exception_ptr)>&);
+    const Mesh<ExactKernel>&, SideJob<ExactKernel>, SideJob<ExactKernel>, Parallelism,
+    const std::function<int(std::exception_ptr)>&);
+template void compute_lazy_values<DoubleKernel>(const Mesh<DoubleKernel>&);
+template void compute_lazy_values<ExactKernel>(const Mesh<ExactKernel>&);
 
 }  // namespace straightstrip
