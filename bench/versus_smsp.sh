@@ -24,7 +24,12 @@ mkdir -p bench/results
 out="bench/results/versus_smsp-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-bench_header mesh faces status tile_seconds smsp_seconds ratio strips usage tile_peak_mb > "$out"
+{
+  # Wall times on a shared machine: the load says how much of them was others' (the ratio,
+  # made in the same minutes, suffers less).
+  echo "# load average at the start: $(cut -d' ' -f1-3 /proc/loadavg)"
+  bench_header mesh faces status tile_seconds smsp_seconds ratio strips usage tile_peak_mb
+} > "$out"
 for mesh in $meshes; do
   for faces in $ladder; do
     "$bin" gen "$mesh" --faces "$faces" -o "$tmp/m.off" > /dev/null
