@@ -21,6 +21,8 @@ a, b = (json.load(open(f)) for f in sys.argv[1:3])
 for d in (a, b):
     for k in ("seconds", "seconds_tiling_sides", "exact_refined_signs", "exact_field_zeros", "exact_core_signs"):
         d["stats"].pop(k, None)
+    for k in [k for k in d["stats"] if k.startswith("peak_")]:  # memory peaks: measurements
+        d["stats"].pop(k)
     d["mesh"].pop("file", None)
 sys.exit(0 if a == b else 1)
 PY
