@@ -5,7 +5,8 @@
 # strips made so far, "complete": false, the failure class and the failing curve's U; `check`
 # accepts it and says it is partial. The same file claiming to be complete fails the check
 # (its strips do not cover the mesh, and its last curve has no outer neighbour). Without the
-# flag nothing is written; with --jobs 2 the flag is refused (exit 2).
+# flag nothing is written. Under the exact kernel with --jobs 2 (its sides in processes, which
+# hand back only finished sides) the flag is refused (exit 2).
 #   keep_partial.sh STRAIGHTSTRIP_BINARY
 . "$(dirname "$0")/common.bash"
 "$bin" gen roof --faces 1000 --undulation 0.15 -o roof.off > /dev/null || fail "gen"
@@ -32,8 +33,8 @@ grep -q "^structure: FAIL" check_c.txt || fail "claimed complete: structure pass
 # Without the flag: nothing written, as before.
 "$bin" tile roof.off --no-severing -o u.json > /dev/null 2>&1
 [ ! -e u.json ] && [ "$(ls | grep -c '\.json$')" -eq 2 ] || fail "without --keep-partial a file was written"
-"$bin" tile roof.off --no-severing --jobs 2 -o v.json --keep-partial q.json > /dev/null 2> err2.txt
+"$bin" tile roof.off --no-severing --kernel exact --jobs 2 -o v.json --keep-partial q.json > /dev/null 2> err2.txt
 code=$?
-[ $code -eq 2 ] && [ ! -e q.json ] || fail "--keep-partial --jobs 2: exit $code, expected 2: $(cat err2.txt)"
+[ $code -eq 2 ] && [ ! -e q.json ] || fail "--keep-partial --kernel exact --jobs 2: exit $code, expected 2: $(cat err2.txt)"
 [ "$failures" -eq 0 ] && echo "ok --keep-partial writes a partial tiling that check accepts"
 exit "$failures"
