@@ -77,29 +77,84 @@ TEST_CASE("a sign the double interval cannot decide is decided by MPFR, not CORE
 
 TEST_CASE("an enclosure MPFR narrowed decides later signs in double, and output is the nearest double",
           "[kernel]") {
-  // (1, 0) turned by 45° (cos = sin = √2/2) 200 times, a whole number of turns: exactly (1, 0)
-  // again. Each turn widens the double intervals by up to √2 (the wrapping effect), so after
-  // 200 they say nothing, and the first sign needs MPFR.
+  // (√3, 0) turned by 45° (cos = sin = √2/2) 200 times, a whole number of turns: exactly (√3, 0)
+  // again. √3 and √2 are two radicals, so the values are expression nodes (one radical alone
+  // would keep them in Q(√2), decided exactly without intervals). Each turn widens the double
+  // intervals by up to √2 (the wrapping effect), so after 200 they say nothing, and the first
+  // sign needs MPFR.
   const FT half_r2 = K::sqrt_of_rational(mpq_class(2)) / FT(2);
-  FT x = FT(1), y = FT(0);
+  const FT r3 = K::sqrt_of_rational(mpq_class(3));
+  FT x = r3, y = FT(0);
   for (int i = 0; i < 200; ++i) {
     const FT nx = half_r2 * x - half_r2 * y, ny = half_r2 * x + half_r2 * y;
     x = nx;
     y = ny;
   }
+  REQUIRE_FALSE(x.is_quadratic());
   const long refined = FT::refined_signs();
   CHECK(K::sign(x - K::from_rational(mpq_class(1, 2)), 0) == Sign::positive);
   CHECK(FT::refined_signs() == refined + 1);
   // x's enclosure is now an ulp or two wide, so a value made from it is decided in double.
   CHECK(K::sign(FT(3) * x - FT(2), 0) == Sign::positive);
   CHECK(FT::refined_signs() == refined + 1);
-  // The nearest double, whatever was asked of the node before: exactly 1, and exactly 0 (not
-  // a tiny or negative zero) for y.
-  CHECK(K::to_double(x) == 1.0);
+  // The nearest double, whatever was asked of the node before: √3's (std::sqrt is correctly
+  // rounded), and exactly 0 (not a tiny or negative zero) for y.
+  CHECK(K::to_double(x) == std::sqrt(3.0));
   CHECK(K::to_double(y) == 0.0);
   CHECK_FALSE(std::signbit(K::to_double(y)));
-  const FT x45 = half_r2 * x - half_r2 * y;  // one more turn: √2/2, its nearest double std::sqrt(0.5)
-  CHECK(K::to_double(x45) == std::sqrt(0.5));
+  const FT x45 = half_r2 * x - half_r2 * y;  // one more turn: √6/2, its nearest double std::sqrt(1.5)
+  CHECK(K::to_double(x45) == std::sqrt(1.5));
+}
+
+TEST_CASE("values of one quadratic field Q(√r) stay a + b√r, and their signs are exact", "[kernel]") {
+  // The unit direction of (1, 0.2, 0) is (5, 1, 0)/√26: a flat mesh walked along it keeps every
+  // value in Q(√26). Products, quotients and sums stay there, and a sign is exact: a zero is
+  // only ever a + b√r with a = b = 0, since r is not a square.
+  const FT r26 = K::sqrt_of_rational(mpq_class(26));
+  const FT u = FT(5) / r26, v = FT(1) / r26;  // 5√26/26, √26/26
+  REQUIRE(u.is_quadratic());
+  const FT one = u * u + v * v;
+  REQUIRE(one.is_rational());
+  CHECK(one.rational() == 1);
+  const FT w = (FT(mpq_class(3, 7)) + u) / (FT(2) - v);
+  REQUIRE(w.is_quadratic());
+  CHECK(K::sign(w * (FT(2) - v) - FT(mpq_class(3, 7)) - u, 0) == Sign::zero);
+  // a and b√r of opposite signs, |a| and |b|√r within 2^-200 of each other: decided by a²
+  // against b²r, not by the double filter. 1/(x + y√26) for the convergent x/y of √26 close to
+  // it: x = 51, y = 10 (51² − 26·10² = 1), so 51 − 10√26 = 1/(51 + 10√26) > 0.
+  mpq_class x = 51, y = 10;
+  for (int i = 0; i < 4; ++i) {  // (x + y√26)² is another solution of x² − 26y² = 1
+    const mpq_class nx = x * x + 26 * y * y, ny = 2 * x * y;
+    x = nx, y = ny;
+  }
+  const FT gap = FT(x) - FT(y) * r26;
+  REQUIRE(gap.is_quadratic());
+  CHECK(K::sign(gap, 0) == Sign::positive);
+  CHECK(K::sign(-gap, 0) == Sign::negative);
+  CHECK(K::to_double(gap) == Approx(1.0 / (K::to_double(FT(x)) * 2)).epsilon(1e-9));
+  // Two radicals are two fields: their combination is an expression node.
+  CHECK_FALSE((r26 + K::sqrt_of_rational(mpq_class(2))).is_quadratic());
+}
+
+TEST_CASE("a zero behind the square root of a non-rational is decided in the tower of fields", "[kernel]") {
+  // A squared distance in Q(√26) whose root lies in Q(√26) again: 27 + 2√26 = (1 + √26)².
+  // The field denests the root, so √(27 + 2√26) − 1 − √26 is proved zero without CORE.
+  const FT r26 = K::sqrt_of_rational(mpq_class(26));
+  const FT d2 = FT(27) + FT(2) * r26;
+  REQUIRE(d2.is_quadratic());
+  const FT d = K::sqrt(d2);
+  REQUIRE_FALSE(d.is_quadratic());
+  const long core_before = FT::core_signs(), field_before = FT::field_zeros();
+  CHECK(K::sign(d - FT(1) - r26, 0) == Sign::zero);
+  CHECK(FT::field_zeros() == field_before + 1);
+  // A root outside the field (3 + √26 is not a square there: 3² − 26 < 0): a tower symbol t
+  // with t² = 3 + √26 still proves t·t − (3 + √26) zero, and a non-zero difference is not
+  // called zero.
+  const FT e2 = FT(3) + r26, e = K::sqrt(e2);
+  CHECK(K::sign(e * e - e2, 0) == Sign::zero);
+  CHECK(FT::field_zeros() == field_before + 2);
+  CHECK(K::sign(e * e - e2 + FT(mpq_class(1, 1000000)), 0) == Sign::positive);
+  CHECK(FT::core_signs() == core_before);
 }
 
 TEST_CASE("an exact zero behind nested radicals is decided by CORE", "[kernel]") {

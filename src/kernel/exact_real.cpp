@@ -379,6 +379,10 @@ struct MultiQuadratic {
   std::unordered_map<const Node*, Form> forms;
   size_t all_terms = 0;
   bool failed = false;
+  // The tower's roots (QuadraticTower): their bits in a term's mask, and their squares α_j
+  // by bit. None here.
+  std::uint64_t tower_bits = 0;
+  std::vector<Poly> square_of;
 
   static Poly constant(const mpq_class& q) {
     Poly p;
@@ -408,6 +412,24 @@ struct MultiQuadratic {
       }
   }
 
+  // Adds c·√B_ma·√B_mb to r: √B_ma·√B_mb = √B_(ma xor mb) times, for each shared bit j,
+  // b_j (an integer) or α_j (a polynomial in lower bits, multiplied in).
+  void add_product(Poly& r, std::uint64_t ma, std::uint64_t mb, mpq_class c) {
+    Poly term;
+    std::vector<size_t> towers;
+    for (std::uint64_t both = ma & mb; both; both &= both - 1) {
+      const size_t j = static_cast<size_t>(__builtin_ctzll(both));
+      if (j < base.size()) c *= base[j];
+      else towers.push_back(j);
+    }
+    term.emplace(ma ^ mb, std::move(c));
+    for (size_t j : towers) {
+      if (failed) return;
+      term = mul(term, square_of[j]);
+    }
+    r = add(r, term, 1);
+  }
+
   Poly mul(const Poly& a, const Poly& b) {
     if (a.size() * b.size() > kMaxTerms * 4) {
       failed = true;
@@ -416,8 +438,12 @@ struct MultiQuadratic {
     Poly r;
     for (const auto& [ma, ca] : a)
       for (const auto& [mb, cb] : b) {
+        if (ma & mb & tower_bits) {  // a tower root squared: a polynomial, not a term
+          add_product(r, ma, mb, ca * cb);
+          if (failed) return {};
+          continue;
+        }
         mpq_class c = ca * cb;
-        // √B_ma · √B_mb = √B_(ma xor mb) · Π over the shared elements b_j.
         for (std::uint64_t both = ma & mb; both; both &= both - 1) c *= base[static_cast<size_t>(__builtin_ctzll(both))];
         auto [it, fresh] = r.emplace(ma ^ mb, c);
         if (!fresh) {
@@ -502,15 +528,20 @@ struct MultiQuadratic {
     return Poly{{mask, c}};
   }
 
-  // num of the root's form, or nullopt past the budget or outside the field.
-  std::optional<Poly> numerator(const Node& root) {
+  // The DAG's integer radicands; nullopt past kMaxNodes, for a radicand that is not a positive
+  // integer, or (unless `roots`) for a square root of a non-rational; `has_root` says whether
+  // there was one.
+  std::optional<std::vector<mpz_class>> radicands_of(const Node& root, bool roots) {
     std::vector<mpz_class> radicands;
     std::vector<const Node*> stack{&root};
     std::unordered_set<const Node*> seen{&root};
     while (!stack.empty()) {
       const Node* n = stack.back();
       stack.pop_back();
-      if (n->op == Op::sqrt) return std::nullopt;  // a nested radical: outside this field
+      if (n->op == Op::sqrt) {
+        if (!roots) return std::nullopt;
+        has_root = true;
+      }
       if (n->op == Op::radical) {
         if (n->q->get_den() != 1 || sgn(*n->q) <= 0) return std::nullopt;
         radicands.push_back(n->q->get_num());
@@ -519,7 +550,14 @@ struct MultiQuadratic {
         if (c && seen.insert(c).second) stack.push_back(c);
       if (seen.size() > kMaxNodes) return std::nullopt;
     }
-    if (!make_base(std::move(radicands))) return std::nullopt;
+    return radicands;
+  }
+  bool has_root = false;
+
+  // num of the root's form, or nullopt past the budget or outside the field.
+  std::optional<Poly> numerator(const Node& root) {
+    auto radicands = radicands_of(root, false);  // a nested radical: outside this field
+    if (!radicands || !make_base(std::move(*radicands))) return std::nullopt;
     post_order(
         root, [&](const Node& n) { return failed || forms.count(&n) > 0; },
         [&](const Node& n) {
@@ -565,6 +603,124 @@ struct MultiQuadratic {
   }
 };
 
+// The field extended by square roots of its own values (a tower), for DAGs with such roots
+// over at most kMaxTowerBase integer radicands: a flat mesh walked in a direction of irrational
+// length, whose vertex-window distances √|x − q|² are roots of values of Q(√r). Bits
+// 0 … base.size()−1 of a term's mask stand for the integer base, later bits for the roots
+// t_j = √α_j of the DAG's sqrt nodes, α_j a polynomial in earlier bits. Curved meshes (many
+// radicands) are left to MPFR and CORE as before: there the expansion would only cost.
+constexpr size_t kMaxTowerBase = 2;
+
+struct QuadraticTower : MultiQuadratic {
+  bool unique = true;            // no root of a non-rational: the normal form is unique
+  std::unordered_map<const Node*, Poly> polys;
+
+  // a / b with a rational denominator: b's highest root is cleared by its conjugate,
+  // (b0 + b1·√x)(b0 − b1·√x) = b0² − b1²·x, until b is a rational. The denominator's value is
+  // not zero (division asked its sign); a polynomial that still reduces to 0 means the
+  // tower's roots are dependent (an α_j that is a square below it): the field gives up.
+  Poly divide(Poly a, Poly b) {
+    while (!failed && !b.empty() && b.rbegin()->first != 0) {
+      const int j = 63 - __builtin_clzll(b.rbegin()->first);
+      const std::uint64_t bit = std::uint64_t{1} << j;
+      Poly conjugate;
+      for (const auto& [m, c] : b) conjugate.emplace(m, (m & bit) ? mpq_class(-c) : c);
+      a = mul(a, conjugate);
+      b = mul(b, conjugate);
+    }
+    if (failed || b.empty()) {
+      failed = true;
+      return {};
+    }
+    const mpq_class d = b.begin()->second;
+    for (auto& [m, c] : a) c /= d;
+    return a;
+  }
+
+  // √x of a polynomial x ≥ 0 (the node's value): a new tower root t with t² = x. The map
+  // sending each t to the non-negative root of its α's value is a ring homomorphism from the
+  // polynomials reduced by t² = α onto the DAG's values, so a value whose polynomial reduces
+  // to 0 is zero; a non-zero polynomial proves nothing (α may be a square below it).
+  Poly tower_root(Poly x) {
+    if (x.empty()) return {};
+    if (auto root = denested_root(x)) return *root;
+    if (square_of.size() >= 64) {
+      failed = true;
+      return {};
+    }
+    unique = false;
+    square_of.push_back(std::move(x));
+    return Poly{{std::uint64_t{1} << (square_of.size() - 1), mpq_class(1)}};
+  }
+
+  // √x when x = A + B·√b (b an integer of the base, or B = 0) is the square of some
+  // u + v·√b with rational u, v: u² + b·v² = A and 2uv = B give u² = (A ± N)/2 with
+  // N² = A² − b·B². The sign is then chosen to make the root non-negative. Such squares are
+  // common: a squared distance between two points of Q(√b)³ along one line.
+  std::optional<Poly> denested_root(const Poly& x) {
+    std::uint64_t mask = 0;
+    for (const auto& [m, c] : x) mask |= m;
+    if (mask != 0 && (__builtin_popcountll(mask) != 1 || (mask & tower_bits))) return std::nullopt;
+    const mpq_class A = x.count(0) ? x.at(0) : mpq_class(0);
+    if (mask == 0) {
+      const auto u = rational_root(A);
+      return u ? std::optional<Poly>(constant(*u)) : std::nullopt;
+    }
+    const mpz_class& b = base[static_cast<size_t>(__builtin_ctzll(mask))];
+    const mpq_class& B = x.at(mask);
+    const auto N = rational_root(A * A - B * B * b);
+    if (!N) return std::nullopt;
+    for (const mpq_class& u2 : {mpq_class((A + *N) / 2), mpq_class((A - *N) / 2)}) {
+      const auto u = rational_root(u2);
+      if (!u || sgn(*u) == 0) continue;
+      mpq_class v = B / (2 * *u), w = *u;
+      // u + v√b ≥ 0: as u > 0, negative only if v < 0 and v²·b > u².
+      if (sgn(v) < 0 && cmp(v * v * b, w * w) > 0) w = -w, v = -v;
+      Poly r = constant(w);
+      r.emplace(mask, v);
+      return r;
+    }
+    return std::nullopt;
+  }
+  static std::optional<mpq_class> rational_root(const mpq_class& q) {
+    if (sgn(q) < 0) return std::nullopt;
+    if (!mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t())) return std::nullopt;
+    mpz_class n, d;
+    mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
+    mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
+    return mpq_class(n, d);
+  }
+
+  // The root's polynomial, or nullopt past the budget.
+  std::optional<Poly> numerator(const Node& root) {
+    auto radicands = radicands_of(root, true);
+    if (!radicands || !has_root || !make_base(std::move(*radicands)) || base.size() > kMaxTowerBase) return std::nullopt;
+    square_of.assign(base.size(), Poly{});
+    tower_bits = base.size() >= 64 ? 0 : ~std::uint64_t{0} << base.size();
+    post_order(
+        root, [&](const Node& n) { return failed || polys.count(&n) > 0; },
+        [&](const Node& n) {
+          Poly f;
+          auto child = [&](const std::shared_ptr<const Node>& c) -> const Poly& { return polys.at(c.get()); };
+          switch (n.op) {
+            case Op::rational: f = constant(*n.q); break;
+            case Op::radical: f = radical(n.q->get_num()); break;
+            case Op::neg: f = add({}, child(n.a), -1); break;
+            case Op::add: f = add(child(n.a), child(n.b), 1); break;
+            case Op::sub: f = add(child(n.a), child(n.b), -1); break;
+            case Op::mul: f = mul(child(n.a), child(n.b)); break;
+            case Op::div: f = divide(child(n.a), child(n.b)); break;
+            case Op::sqrt: f = tower_root(child(n.a)); break;
+          }
+          all_terms += f.size();
+          if (all_terms > kMaxAllTerms) failed = true;
+          polys.emplace(&n, std::move(f));
+        });
+    if (failed) return std::nullopt;
+    return polys.at(&root);
+  }
+};
+
 long g_refined_signs = 0;
 long g_core_signs = 0;
 long g_field_zeros = 0;
@@ -589,21 +745,82 @@ const mpq_class& ExactReal::q() const {
   return q_ ? *q_ : zero;
 }
 
-std::shared_ptr<const Node> ExactReal::as_node() const {
-  if (node_) return node_;
+const mpq_class& ExactReal::b() const {
+  static const mpq_class zero;
+  return b_ ? *b_ : zero;
+}
+
+namespace {
+std::shared_ptr<const Node> rational_node(const mpq_class& q) {
   auto n = std::make_shared<Node>();
   n->op = Op::rational;
-  n->q = q();
+  n->q = q;
   exact_detail::compute_double_interval(*n);
   return n;
 }
 
-ExactReal ExactReal::radical(const mpz_class& radicand) {
+// One leaf per radicand, for the program's lifetime: quadratic values point at it, and the
+// nodes made from them share it (the field and CORE count one radical once).
+std::shared_ptr<const Node> radical_leaf(const mpz_class& radicand) {
+  static std::map<mpz_class, std::shared_ptr<const Node>> leaves;
+  auto it = leaves.find(radicand);
+  if (it != leaves.end()) return it->second;
   auto n = std::make_shared<Node>();
   n->op = Op::radical;
   n->q = mpq_class(radicand);
   exact_detail::compute_double_interval(*n);
-  return ExactReal(std::shared_ptr<const Node>(std::move(n)));
+  return leaves.emplace(radicand, std::move(n)).first->second;
+}
+
+std::shared_ptr<const Node> leaf_of(const Node* root) { return radical_leaf(root->q->get_num()); }
+}  // namespace
+
+ExactReal ExactReal::quadratic(mpq_class a, mpq_class b, const Node* root) {
+  ExactReal x(std::move(a));
+  if (root && sgn(b) != 0) {
+    x.b_ = std::move(b);
+    x.root_ = root;
+  }
+  return x;
+}
+
+// a + b·√r as the nodes it would have been made of: b·leaf, plus a.
+std::shared_ptr<const Node> ExactReal::as_node() const {
+  if (node_) return node_;
+  if (!root_) return rational_node(q());
+  if (memo_) return memo_;
+  std::shared_ptr<const Node> surd = leaf_of(root_);
+  if (b() != 1) surd = exact_detail::make(Op::mul, rational_node(b()), std::move(surd));
+  memo_ = sgn(q()) == 0 ? std::move(surd) : exact_detail::make(Op::add, rational_node(q()), std::move(surd));
+  return memo_;
+}
+
+ExactReal ExactReal::radical(const mpz_class& radicand) {
+  if (sgn(radicand) <= 0) throw std::domain_error("a radicand is a positive integer");
+  if (mpz_perfect_square_p(radicand.get_mpz_t())) {
+    mpz_class root;
+    mpz_sqrt(root.get_mpz_t(), radicand.get_mpz_t());
+    return ExactReal(mpq_class(root));
+  }
+  return quadratic(mpq_class(0), mpq_class(1), radical_leaf(radicand).get());
+}
+
+// The sign of a + b·√r (b ≠ 0, r not a square): a double filter first, then exactly, by
+// comparing a² with b²·r when the two terms have opposite signs. Never zero: a² = b²·r would
+// make r the square of a/b.
+int ExactReal::quadratic_sign() const {
+  const int sa = sgn(q()), sb = sgn(b());
+  if (sa == 0 || sa == sb) return sb;
+  // Each of da, dt is within a few ulps of its term (get_d truncates; the root and the
+  // product round once each), far inside the margin, unless a term under- or overflows.
+  const double da = q().get_d(), dt = b().get_d() * std::sqrt(root_->q->get_d());
+  if (std::isfinite(da) && std::isfinite(dt) && da != 0 && dt != 0) {
+    const double sum = da + dt, margin = 1e-12 * (std::abs(da) + std::abs(dt));
+    if (sum > margin) return 1;
+    if (sum < -margin) return -1;
+  }
+  const int c = cmp(q() * q(), b() * b() * *root_->q);
+  return c > 0 ? sa : sb;
 }
 
 namespace {
@@ -620,7 +837,7 @@ int refined_sign(const exact_detail::Node& n, long from, long to) {
 }  // namespace
 
 std::optional<int> ExactReal::sign_if_apart() const {
-  if (!node_) return sgn(q());
+  if (!node_) return root_ ? quadratic_sign() : sgn(q());
   if (node_->lo > 0) return 1;
   if (node_->hi < 0) return -1;
   ++exact_detail::g_refined_signs;
@@ -635,6 +852,7 @@ int ExactReal::sign() const {
   // cost of one expansion where the remaining MPFR steps would cost the most.
   {
     exact_detail::MultiQuadratic field;
+    exact_detail::QuadraticTower tower;
     if (const auto num = field.numerator(*node_)) {
       if (num->empty()) {
         ++exact_detail::g_field_zeros;
@@ -642,6 +860,9 @@ int ExactReal::sign() const {
       }
       // Proved non-zero: enough precision separates it from zero.
       if (const int s = refine(2 * exact_detail::kFieldBits, exact_detail::kLastFieldBits)) return s;
+    } else if (const auto poly = tower.numerator(*node_); poly && poly->empty()) {
+      ++exact_detail::g_field_zeros;
+      return 0;
     } else if (const int s = refine(2 * exact_detail::kFieldBits, exact_detail::kLastBits)) {
       return s;
     }
@@ -668,13 +889,14 @@ double ExactReal::nearest(const mpq_class& q) {
 }
 
 double ExactReal::approx() const {
-  if (!node_) return q().get_d();
+  if (!node_) return root_ ? q().get_d() + b().get_d() * std::sqrt(root_->q->get_d()) : q().get_d();
   if (std::isfinite(node_->lo) && std::isfinite(node_->hi)) return 0.5 * (node_->lo + node_->hi);
   return to_double();
 }
 
 double ExactReal::to_double() const {
-  if (!node_) return nearest(q());
+  if (!node_ && !root_) return nearest(q());
+  if (!node_) return ExactReal(as_node()).to_double();
   if (node_->lo == node_->hi) return node_->lo;
   // The double nearest to the value, whatever this node's history: its double enclosure
   // narrows as signs are asked of it, and output must not depend on which were.
@@ -689,45 +911,70 @@ double ExactReal::to_double() const {
 }
 
 ExactReal ExactReal::sqrt() const {
-  if (node_ && node_->hi < 0) throw std::domain_error("square root of a negative number");
-  if (!node_ && sgn(q()) < 0) throw std::domain_error("square root of a negative number");
+  if (node_ ? node_->hi < 0 : *sign_if_apart() < 0) throw std::domain_error("square root of a negative number");
   return ExactReal(exact_detail::make(Op::sqrt, as_node(), nullptr));
 }
 
+// Values of one field Q(√r) (or rationals) combine there; others become nodes.
 ExactReal operator+(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() + b.q()));
-  if (!a.node_ && sgn(a.q()) == 0) return b;
-  if (!b.node_ && sgn(b.q()) == 0) return a;
+  if (same_field(a, b)) return ExactReal::quadratic(a.q() + b.q(), a.b() + b.b(), a.root_ ? a.root_ : b.root_);
+  if (a.is_zero_rational()) return b;
+  if (b.is_zero_rational()) return a;
   return ExactReal(exact_detail::make(Op::add, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() - b.q()));
-  if (!b.node_ && sgn(b.q()) == 0) return a;
+  if (same_field(a, b)) return ExactReal::quadratic(a.q() - b.q(), a.b() - b.b(), a.root_ ? a.root_ : b.root_);
+  if (b.is_zero_rational()) return a;
   return ExactReal(exact_detail::make(Op::sub, a.as_node(), b.as_node()));
 }
 ExactReal operator*(const ExactReal& a, const ExactReal& b) {
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() * b.q()));
+  if (same_field(a, b)) {
+    // (p + q√r)(s + t√r) = (ps + qt·r) + (pt + qs)√r
+    const Node* root = a.root_ ? a.root_ : b.root_;
+    if (!root) return ExactReal(mpq_class(a.q() * b.q()));
+    mpq_class rational = a.q() * b.q();
+    if (a.root_ && b.root_) rational += a.b() * b.b() * *root->q;
+    return ExactReal::quadratic(std::move(rational), a.q() * b.b() + a.b() * b.q(), root);
+  }
   // 0 · anything is 0, and keeping it rational keeps later sums rational.
-  if ((!a.node_ && sgn(a.q()) == 0) || (!b.node_ && sgn(b.q()) == 0)) return ExactReal(0);
-  if (!a.node_ && a.q() == 1) return b;
-  if (!b.node_ && b.q() == 1) return a;
+  if (a.is_zero_rational() || b.is_zero_rational()) return ExactReal(0);
+  if (a.is_one_rational()) return b;
+  if (b.is_one_rational()) return a;
   return ExactReal(exact_detail::make(Op::mul, a.as_node(), b.as_node()));
 }
 ExactReal operator/(const ExactReal& a, const ExactReal& b) {
   if (b.sign() == 0) throw std::domain_error("division by zero");
-  if (!a.node_ && !b.node_) return ExactReal(mpq_class(a.q() / b.q()));
-  if (!a.node_ && sgn(a.q()) == 0) return ExactReal(0);
+  if (same_field(a, b)) {
+    if (!b.root_) return ExactReal::quadratic(a.q() / b.q(), a.b() / b.q(), a.root_);
+    // a / (s + t√r) = a · (s − t√r) / (s² − t²·r); the norm is not zero (r is not a square).
+    const mpq_class norm = b.q() * b.q() - b.b() * b.b() * *b.root_->q;
+    const ExactReal p = a * ExactReal::quadratic(b.q(), -b.b(), b.root_);
+    return ExactReal::quadratic(p.q() / norm, p.b() / norm, p.root_);
+  }
+  if (a.is_zero_rational()) return ExactReal(0);
   return ExactReal(exact_detail::make(Op::div, a.as_node(), b.as_node()));
 }
 ExactReal operator-(const ExactReal& a) {
-  if (!a.node_) return ExactReal(mpq_class(-a.q()));
+  if (!a.node_) return ExactReal::quadratic(-a.q(), -a.b(), a.root_);
   return ExactReal(exact_detail::make(Op::neg, a.node_, nullptr));
 }
 
 std::size_t ExactRealTable::add(const ExactReal& x) {
-  if (!x.node_) {
+  if (x.is_rational()) {
     lines_.push_back("q " + x.q().get_str());
     return lines_.size() - 1;
+  }
+  if (x.is_quadratic()) {
+    // The lines of as_node()'s nodes, in the order they would be listed (a, b, the radical,
+    // then the product and the sum), the radical's leaf once per table.
+    std::optional<std::size_t> a, b;
+    if (sgn(x.q()) != 0) a = entry("q " + x.q().get_str());
+    if (x.b() != 1) b = entry("q " + x.b().get_str());
+    auto leaf = index_.find(x.root_);
+    if (leaf == index_.end()) leaf = index_.emplace(x.root_, entry("r " + x.root_->q->get_str())).first;
+    std::size_t surd = leaf->second;
+    if (b) surd = entry("* " + std::to_string(*b) + " " + std::to_string(surd));
+    return a ? entry("+ " + std::to_string(*a) + " " + std::to_string(surd)) : surd;
   }
   // Post-order without recursion: the DAGs of a long walk are far deeper than the stack.
   std::vector<std::pair<const Node*, bool>> stack{{x.node_.get(), false}};

@@ -20,7 +20,12 @@
 // every non-zero sign of a long walk in a few hundred bits; step 4 is left with true zeros,
 // which occur at symmetric configurations whose expressions are shallow.
 // GMP rationals are reduced after every operation, so on flat meshes (and wherever unfolding
-// stays rational) no DAG is built at all.
+// stays rational) no DAG is built at all. Nor is one where the values lie in one quadratic
+// field Q(√r): a flat mesh walked in a direction of irrational length (the unit direction of
+// (1, 0.2, 0) is (5, 1, 0)/√26) keeps every value as a + b·√r with GMP rationals a and b, whose
+// sign is exact without intervals (a and b·√r of opposite signs compare as a² against b²·r,
+// never equal since r is not a square). Only values combining two different radicals, or a
+// root of a non-rational, become expression nodes.
 #pragma once
 
 #include <gmpxx.h>
@@ -46,15 +51,20 @@ class ExactReal {
   explicit ExactReal(const mpq_class& q) : q_(q) {}
   explicit ExactReal(mpq_class&& q) : q_(std::move(q)) {}
 
-  bool is_rational() const { return node_ == nullptr; }
+  bool is_rational() const { return node_ == nullptr && root_ == nullptr; }
   const mpq_class& rational() const { return q(); }  // only when is_rational()
+  // Whether the value is held as a + b·√r (rationals a, b ≠ 0, one shared radical √r), with
+  // no expression node: see the class comment.
+  bool is_quadratic() const { return node_ == nullptr && root_ != nullptr; }
   int sign() const;                                 // exact
   // The sign when the double interval or MPFR (up to 2^-512) separates the value from zero;
   // nullopt when it lies closer to zero than that, where only sign()'s proof decides.
   std::optional<int> sign_if_apart() const;
   // Whether this and o are one value without deciding a sign: the same expression node, or
   // both rational and equal. False says nothing (two expressions may still be equal).
-  bool same_as(const ExactReal& o) const { return node_ ? node_ == o.node_ : !o.node_ && q() == o.q(); }
+  bool same_as(const ExactReal& o) const {
+    return node_ ? node_ == o.node_ : !o.node_ && root_ == o.root_ && q() == o.q() && b() == o.b();
+  }
   double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
   ExactReal sqrt() const;    // of a non-negative value
@@ -65,8 +75,8 @@ class ExactReal {
   friend ExactReal operator/(const ExactReal& a, const ExactReal& b);
   friend ExactReal operator-(const ExactReal& a);
 
-  // The square root of a positive integer as a shared leaf (exact_kernel.cpp keeps one per
-  // square-free radicand).
+  // The square root of a positive integer, √r (rational when r is a square). One leaf is kept
+  // per radicand, so values with the same radicand share it and stay in Q(√r).
   static ExactReal radical(const mpz_class& radicand);
 
   // The double nearest to q (ties to even).
@@ -82,12 +92,29 @@ class ExactReal {
 
  private:
   explicit ExactReal(std::shared_ptr<const exact_detail::Node> n) : node_(std::move(n)) {}
+  // a + b·√r with r the radicand of `root`: rational when b is zero.
+  static ExactReal quadratic(mpq_class a, mpq_class b, const exact_detail::Node* root);
   std::shared_ptr<const exact_detail::Node> as_node() const;
+  // For values without a node: a and b of a + b·√r (b zero for a rational).
+  const mpq_class& b() const;
+  bool is_zero_rational() const { return is_rational() && sgn(q()) == 0; }
+  bool is_one_rational() const { return is_rational() && q() == 1; }
+  int quadratic_sign() const;
+  friend bool same_field(const ExactReal& x, const ExactReal& y) {
+    return !x.node_ && !y.node_ && (!x.root_ || !y.root_ || x.root_ == y.root_);
+  }
 
   // The value when node_ is null, empty meaning 0; empty too when node_ is set (an mpq_class
   // allocates when made, and most numbers of a long computation are DAG nodes).
   std::optional<mpq_class> q_;
   const mpq_class& q() const;
+  // Quadratic values: the coefficient b and the radical's leaf (owned by the table of leaves
+  // in exact_real.cpp, which lives as long as the program).
+  std::optional<mpq_class> b_;
+  const exact_detail::Node* root_ = nullptr;
+  // A quadratic value's nodes, made once (as_node) and shared by the copies made after, so
+  // that a value of the mesh (an unfolding factor) used in many expressions is one subtree.
+  mutable std::shared_ptr<const exact_detail::Node> memo_;
   std::shared_ptr<const exact_detail::Node> node_;
 };
 
@@ -112,6 +139,10 @@ class ExactRealTable {
   std::size_t size() const { return values_.size(); }
 
  private:
+  std::size_t entry(std::string line) {
+    lines_.push_back(std::move(line));
+    return lines_.size() - 1;
+  }
   std::unordered_map<const exact_detail::Node*, std::size_t> index_;
   std::vector<std::string> lines_;
   std::vector<ExactReal> values_;
