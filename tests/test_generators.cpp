@@ -24,12 +24,18 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-const std::vector<std::string> kShapes = {"grid", "jittered_grid", "hat", "taller_hat", "hull",
-                                          "fuselage", "hood", "cylinder", "cone", "saddle", "roof"};
+const std::vector<std::string> kShapes = {"grid",     "jittered_grid", "hat",     "taller_hat", "hull",
+                                          "fuselage", "hood",          "cylinder", "cone",       "saddle",
+                                          "roof",     "paraboloid",    "mushroom", "terrain",    "lshape",
+                                          "scan",     "refined"};
 
-// Shapes whose grid is forced square (the concentric square-to-disk map needs m = k), so
-// their face count is the nearest 2m²: within half the gap 4m + 2 between neighbours.
-bool square_grid_only(const std::string& shape) { return shape == "hat" || shape == "taller_hat"; }
+// Shapes whose grid is forced square (the concentric square-to-disk map needs m = k; the
+// refined tensor grid is square too), so their face count is the nearest 2m²: within half
+// the gap 4m + 2 between neighbours.
+bool square_grid_only(const std::string& shape) {
+  return shape == "hat" || shape == "taller_hat" || shape == "mushroom" || shape == "refined" ||
+         shape == "paraboloid";
+}
 
 struct Vec {
   double x, y, z;
@@ -155,7 +161,7 @@ void require_valid_disk(const RawMesh& mesh, bool exact_areas = true) {
 // A direction that points outside (curved shapes) or up (graphs over the plane) at point c:
 // every face normal must have a positive component along it.
 Vec outside(const std::string& shape, Vec c, double top) {
-  if (shape == "hat" || shape == "taller_hat") return c;           // away from the centre
+  if (shape == "hat" || shape == "taller_hat" || shape == "mushroom") return c;  // away from the centre
   if (shape == "cylinder" || shape == "cone") return {c.x, c.y, 0};  // away from the z axis
   if (shape == "fuselage") return {0, c.y, c.z};                     // away from the x axis
   if (shape == "hull") return {0, c.y, c.z - top};                   // down and out, into the water
@@ -239,7 +245,14 @@ TEST_CASE("face counts are within the stated tolerance of the target", "[generat
       INFO("shape " << shape << ", target " << target);
       const RawMesh mesh = generate(shape, target);
       const double faces = static_cast<double>(mesh.faces.size());
-      if (target == 8) {
+      if (shape == "lshape") {
+        // 6n² faces: within half the gap 12n + 6 between neighbours, n ≈ √(N/6).
+        CHECK(std::fabs(faces - static_cast<double>(target)) <= 6 * std::sqrt(static_cast<double>(target) / 6) + 3);
+        const long n = std::lround(std::sqrt(faces / 6));
+        CHECK(static_cast<long>(mesh.faces.size()) == 6 * n * n);
+      } else if (target == 8 && shape == "refined") {
+        CHECK(mesh.faces.size() == 18);  // three cells a side: a coarse, a fine and a coarse one
+      } else if (target == 8) {
         CHECK(mesh.faces.size() == 8);
         CHECK(mesh.points.size() == 9);
       } else if (square_grid_only(shape)) {
@@ -639,4 +652,158 @@ TEST_CASE("bad shape names, parameters and values are refused with the choices",
   CHECK_NOTHROW(generate("fuselage", 100, 1, {{"nose", 0}}));
   CHECK_NOTHROW(generate("fuselage", 100, 1, {{"nose", 1}}));
   CHECK_NOTHROW(generate("roof", 100, 1, {{"bays_x", 1}}));
+}
+
+// ------------------------------------------------------------------------------------------
+// The corpus of hard shapes (issue 21)
+
+namespace {
+
+// The interior angle of the mesh at each boundary vertex: the sum of its faces' corner angles.
+std::map<int, double> boundary_angles(const RawMesh& mesh) {
+  const std::set<int> boundary = examine(mesh, false).boundary_vertices;
+  std::map<int, double> angle;
+  for (const auto& f : mesh.faces) {
+    for (size_t i = 0; i < 3; ++i) {
+      const int v = f[i];
+      if (!boundary.count(v)) continue;
+      const Vec a = sub(nearest(mesh, f[(i + 1) % 3]), nearest(mesh, v));
+      const Vec b = sub(nearest(mesh, f[(i + 2) % 3]), nearest(mesh, v));
+      angle[v] += std::acos(dot(a, b) / std::sqrt(dot(a, a) * dot(b, b)));
+    }
+  }
+  return angle;
+}
+
+double face_area(const RawMesh& mesh, const std::vector<int>& f) {
+  const Vec n = cross(sub(nearest(mesh, f[1]), nearest(mesh, f[0])), sub(nearest(mesh, f[2]), nearest(mesh, f[0])));
+  return std::sqrt(dot(n, n)) / 2;
+}
+
+}  // namespace
+
+TEST_CASE("the paraboloid's vertices are on z = 1.5 (x^2 + y^2) over [-1, 1]^2", "[generators][corpus]") {
+  const RawMesh mesh = generate("paraboloid", 2048);
+  CHECK(mesh.faces.size() == 2048);
+  CHECK(mesh.points.size() == 33 * 33);
+  long off = 0;
+  for (const auto& p : mesh.points) {
+    // x and y are exact grid values (k/16); z is their formula in double rounded to 17 digits.
+    const mpq_class z = mpq_class(3, 2) * (p[0].exact * p[0].exact + p[1].exact * p[1].exact);
+    if (abs(p[2].exact - z) > mpq_class(1, mpz_class("100000000000000"))) ++off;
+    CHECK(abs(p[0].exact) <= 1);
+    CHECK(abs(p[1].exact) <= 1);
+  }
+  CHECK(off == 0);
+}
+
+TEST_CASE("the mushroom's rim turns down below its widest circle", "[generators][corpus]") {
+  const RawMesh mesh = generate("mushroom", 2000);
+  const std::set<int> boundary = examine(mesh, false).boundary_vertices;
+  double widest = 0, rim_radius = 0, lowest_rim = 1e300, top = -1e300;
+  for (size_t v = 0; v < mesh.points.size(); ++v) {
+    const Vec p = nearest(mesh, static_cast<int>(v));
+    const double r = std::hypot(p.x, p.y);
+    widest = std::max(widest, r);
+    top = std::max(top, p.z);
+    if (boundary.count(static_cast<int>(v))) {
+      rim_radius = std::max(rim_radius, r);
+      lowest_rim = std::min(lowest_rim, p.z);
+    }
+    // On the ellipsoid (x² + y²) + (z / 0.6)² = 1, to rounding.
+    CHECK(std::fabs(r * r + (p.z / 0.6) * (p.z / 0.6) - 1) < 1e-14);
+  }
+  CHECK(top == Approx(0.6));
+  CHECK(widest == Approx(1).epsilon(5e-3));  // rings 0.14 rad apart: one within 0.07 rad of the equator
+  CHECK(rim_radius < 0.9 * widest);          // the rim has turned in ...
+  CHECK(lowest_rim < -0.3);                  // ... and down, below the widest circle at z = 0
+}
+
+TEST_CASE("the terrain has peaks and pits placed by the seed", "[generators][corpus]") {
+  const RawMesh a = generate("terrain", 2000, 1), b = generate("terrain", 2000, 2);
+  double high = -1e300, low = 1e300;
+  for (const auto& p : a.points) {
+    high = std::max(high, p[2].nearest);
+    low = std::min(low, p[2].nearest);
+  }
+  // Three peaks and two pits of 0.25 each: the extremes come near ± 0.25 (bumps may overlap).
+  CHECK(high > 0.15);
+  CHECK(low < -0.15);
+  // Another seed moves them: same grid (x, y), other heights.
+  long moved = 0;
+  REQUIRE(a.points.size() == b.points.size());
+  for (size_t v = 0; v < a.points.size(); ++v) {
+    CHECK(a.points[v][0].exact == b.points[v][0].exact);
+    if (a.points[v][2].exact != b.points[v][2].exact) ++moved;
+  }
+  CHECK(moved > static_cast<long>(a.points.size()) / 2);
+}
+
+TEST_CASE("the L shape has one reflex boundary corner, at the origin", "[generators][corpus]") {
+  for (long target : {8L, 600L, 2400L}) {
+    INFO("target " << target);
+    const RawMesh mesh = generate("lshape", target);
+    require_valid_disk(mesh);
+    long reflex = 0;
+    for (const auto& [v, angle] : boundary_angles(mesh)) {
+      if (angle > std::numbers::pi * 1.25) {
+        ++reflex;
+        CHECK(mesh.points[static_cast<size_t>(v)][0].exact == 0);
+        CHECK(mesh.points[static_cast<size_t>(v)][1].exact == 0);
+        CHECK(angle == Approx(1.5 * std::numbers::pi).epsilon(0.02));  // gently curved: nearly 3π/2
+      }
+    }
+    CHECK(reflex == 1);
+    // No vertex in the removed quadrant.
+    for (const auto& p : mesh.points) CHECK(!(p[0].exact > 0 && p[1].exact > 0));
+  }
+}
+
+TEST_CASE("the scan is irregular, noisy and seeded", "[generators][corpus]") {
+  const RawMesh scan = generate("scan", 2000, 4);
+  const RawMesh plain = generate("scan", 2000, 4, {{"jitter", 0}, {"flips", 0}, {"noise", 0}});
+  require_valid_disk(scan);
+  CHECK(inward_faces(scan, "scan") == 0);
+  // Edge flips change the connectivity: vertex degrees are no longer the grid's.
+  auto degrees = [](const RawMesh& m) {
+    std::map<int, int> count;
+    for (const auto& f : m.faces)
+      for (int v : f) ++count[v];
+    std::map<int, long> histogram;
+    for (const auto& [v, n] : count) ++histogram[n];
+    return histogram;
+  };
+  CHECK(degrees(scan) != degrees(plain));
+  CHECK(scan.faces != plain.faces);
+  // Noise: heights off the smooth formula by up to 0.1 spacing, and not all on it.
+  long off = 0;
+  for (const auto& p : scan.points) {
+    const double x = p[0].nearest, y = p[1].nearest;
+    const double smooth = 0.4 * std::exp(-2 * (x * x + y * y)) + 0.08 * std::sin(3 * x) * std::cos(2 * y);
+    const double spacing = 2.0 / 32;  // 2000 faces: a 32 × 31 or 31 × 32 grid, spacing ≤ 2/31
+    CHECK(std::fabs(p[2].nearest - smooth) <= 0.1 * 2.0 / 31 + 1e-15);
+    if (std::fabs(p[2].nearest - smooth) > 0.01 * spacing) ++off;
+  }
+  CHECK(off > static_cast<long>(scan.points.size()) / 2);
+  CHECK(!same_mesh(scan, generate("scan", 2000, 5)));
+}
+
+TEST_CASE("the refined mesh has small triangles beside large ones", "[generators][corpus]") {
+  const RawMesh mesh = generate("refined", 2000);
+  double smallest = 1e300, largest = 0;
+  for (const auto& f : mesh.faces) {
+    smallest = std::min(smallest, face_area(mesh, f));
+    largest = std::max(largest, face_area(mesh, f));
+  }
+  // Refinement 4: fine cells 16 times smaller than coarse ones (the bump stretches both).
+  CHECK(largest / smallest > 10);
+  // And they are neighbours: some edge is shared by faces whose areas differ by 3 or more.
+  std::map<std::pair<int, int>, std::vector<double>> edge_areas;
+  for (const auto& f : mesh.faces)
+    for (size_t i = 0; i < 3; ++i)
+      edge_areas[std::minmax(f[i], f[(i + 1) % 3])].push_back(face_area(mesh, f));
+  double jump = 0;
+  for (const auto& [e, areas] : edge_areas)
+    if (areas.size() == 2) jump = std::max(jump, std::max(areas[0], areas[1]) / std::min(areas[0], areas[1]));
+  CHECK(jump >= 3);
 }

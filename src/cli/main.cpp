@@ -16,6 +16,7 @@
 #include "tiling/side_runner.h"
 #include "tiling/tiling.h"
 #include "upper_bound/upper_bound.h"
+#include "walk/direction_search.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
 
@@ -127,7 +128,8 @@ Input read_input(const std::string& mesh, const std::string& output, bool triang
   in.topology = ss::build_disk_topology(in.raw, validation, &notes);
   for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
   in.run.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
-  in.run.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
+  in.run.direction = direction.empty() || direction == "auto" ? parse_triple("1,0,0", "--direction")
+                                                               : parse_triple(direction, "--direction");
   return in;
 }
 
@@ -141,6 +143,20 @@ struct Loaded {
 template <ss::Kernel K>
 Loaded<K> load(Input in) {
   return {std::move(in.run), ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+}
+
+// `--direction auto`: among the directions every 5° in the tangent plane at the point, the
+// one whose S does not cross itself and is longest (direction_search.h); said on stdout.
+template <ss::Kernel K>
+void choose_direction(Loaded<K>& in) {
+  const auto trials = ss::scan_directions(in.mesh, in.input.point, parse_triple("1,0,0", "--direction"));
+  const auto best = ss::longest_good_direction(trials);
+  if (!best) throw ss::WalkError("--direction auto: " + ss::good_directions_text(trials));
+  const long good = std::count_if(trials.begin(), trials.end(), [](const ss::DirectionTrial& t) { return !t.crosses; });
+  for (int k = 0; k < 3; ++k) in.input.direction[k] = ss::InputNumber::from_double(best->direction[k]);
+  std::cout << "direction auto: " << triple_text(best->direction) << ", " << best->degrees
+            << " degrees from x in the tangent plane at the point: the longest S (length " << best->length
+            << ") of the " << good << " of " << trials.size() << " directions whose S does not cross itself\n";
 }
 
 // The document, then the files drawn beside it; when one of those fails, `doc`'s file and the
@@ -166,12 +182,13 @@ std::ostream& print_mesh(const Loaded<K>& in) {
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  if (args.direction == "auto") choose_direction(in);
   ss::DegeneracyLog log;
   ss::WalkOptions options;
   options.max_steps = args.max_steps;
   const ss::SourceGeodesic<K> walk =
-      ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log, options);
+      ss::trace_source_geodesic_or_suggest(in.mesh, in.input.point, in.input.direction, log, options);
   const double seconds = seconds_between(t0, Clock::now());
 
   const nlohmann::json doc = ss::walk_document(in.mesh, in.input, walk, log, seconds);
@@ -215,7 +232,7 @@ int run_bound(const BoundArgs& args) {
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, in.input.point, in.input.direction, log);
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic_or_suggest(mesh, in.input.point, in.input.direction, log);
   const auto t1 = Clock::now();
   ss::WindowStats wstats;
   const ss::WindowPropagation<K> windows = ss::propagate_from_source(mesh, walk.curve, args.side, delta, log, wstats);
@@ -460,12 +477,14 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  if (args.direction == "auto") choose_direction(in);
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log);
+  const ss::SourceGeodesic<K> walk =
+      ss::trace_source_geodesic_or_suggest(in.mesh, in.input.point, in.input.direction, log);
   ss::TilingOptions options;
   options.candidates.directions_per_corner = args.directions;
   options.candidates.max_bends = args.max_bends;
@@ -543,7 +562,7 @@ CLI::App* add_gen(CLI::App& app, GenArgs& a) {
   for (const auto& info : ss::shape_catalogue()) shape_help += " " + info.name;
   gen->add_option("shape", a.shape, shape_help);
   gen->add_option("--faces", a.faces, "Target face count (the grid gets as close as it can)")->capture_default_str();
-  gen->add_option("--seed", a.seed, "Seed for shapes with random parts (jittered_grid)")->capture_default_str();
+  gen->add_option("--seed", a.seed, "Seed for shapes with random parts (jittered_grid, terrain, scan)")->capture_default_str();
   gen->add_option("-o,--output", a.output, "Output OFF file (default: SHAPE.off)");
   gen->add_flag("--list", a.list, "List the shapes and their parameters");
   std::set<std::string> seen;
@@ -591,7 +610,9 @@ void add_kernel_option(CLI::App* command, std::string& kernel) {
 
 CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
   auto* walk = app.add_subcommand("walk", "Trace the straightest source geodesic through a point (thesis 3.1)");
-  add_input_options(walk, a, "Direction x,y,z (projected to the surface); default: 1,0,0");
+  add_input_options(walk, a,
+                    "Direction x,y,z (projected to the surface), or auto: the longest S that does not cross "
+                    "itself among directions every 5 degrees; default: 1,0,0");
   add_kernel_option(walk, a.kernel);
   walk->add_option("-o,--output", a.output, "Output tiling JSON (an OBJ polyline is written beside it)")
       ->capture_default_str();
@@ -602,7 +623,9 @@ CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
 
 CLI::App* add_tile(CLI::App& app, TileArgs& a) {
   auto* tile = app.add_subcommand("tile", "The straight strip tiling (thesis 3.2-3.4): curves, strips, usage");
-  add_input_options(tile, a, "Direction x,y,z; default: 1,0,0");
+  add_input_options(tile, a,
+                    "Direction x,y,z, or auto: the longest S that does not cross itself among directions every "
+                    "5 degrees; default: 1,0,0");
   tile->add_option("--width", a.width, "Material width delta (read exactly)")->capture_default_str();
   add_kernel_option(tile, a.kernel);
   tile->add_option("-o,--output", a.output, "Output tiling JSON (OBJ and SVG written beside it)")->capture_default_str();

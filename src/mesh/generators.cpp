@@ -30,6 +30,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <unordered_map>
 #include <utility>
 
 namespace straightstrip {
@@ -357,19 +358,19 @@ RawMesh build_grid(const std::string& shape, long target, std::uint64_t, const P
 constexpr double kMinimumAreaFraction = 0.1;
 constexpr int kJitterHalvings = 6;
 
-RawMesh build_jittered_grid(const std::string& shape, long target, std::uint64_t seed,
-                            const Parameters& p) {
-  RawMesh mesh = build_grid(shape, target, seed, p);
-  const double jitter = p["jitter"];
-  if (jitter == 0) return mesh;
-  const GridSize size = size_grid(target, p["width"] / p["height"]);
-  const double hx = p["width"] / size.m, hy = p["height"] / size.k;
+// Moves every interior vertex of the (m+1)×(k+1) grid `mesh`, in vertex order, by up to
+// jitter × (hx, hy) in x and y, keeping each incident triangle's (x, y) area above
+// kMinimumAreaFraction of its grid area (see above). Returns the new x and y as doubles; the
+// mesh's x and y coordinates are replaced by their 17-digit texts.
+std::pair<std::vector<double>, std::vector<double>> jitter_interior(RawMesh& mesh, const GridSize& size, double hx,
+                                                                    double hy, double jitter, SplitMix64& random) {
   const size_t n = mesh.points.size();
   std::vector<double> x(n), y(n);
   for (size_t v = 0; v < n; ++v) {
     x[v] = mesh.points[v][0].nearest;
     y[v] = mesh.points[v][1].nearest;
   }
+  if (jitter == 0) return {x, y};
   // Faces around each vertex (compressed rows).
   std::vector<int> first(n + 1, 0), incident;
   for (const auto& f : mesh.faces)
@@ -391,7 +392,6 @@ RawMesh build_jittered_grid(const std::string& shape, long target, std::uint64_t
     return true;
   };
 
-  SplitMix64 random(seed);
   const int row = size.m + 1;
   for (int j = 1; j < size.k; ++j) {
     for (int i = 1; i < size.m; ++i) {
@@ -416,6 +416,15 @@ RawMesh build_jittered_grid(const std::string& shape, long target, std::uint64_t
       mesh.points[sv][1] = curved_coordinate(y[sv]);
     }
   }
+  return {x, y};
+}
+
+RawMesh build_jittered_grid(const std::string& shape, long target, std::uint64_t seed,
+                            const Parameters& p) {
+  RawMesh mesh = build_grid(shape, target, seed, p);
+  const GridSize size = size_grid(target, p["width"] / p["height"]);
+  SplitMix64 random(seed);
+  jitter_interior(mesh, size, p["width"] / size.m, p["height"] / size.k, p["jitter"], random);
   return mesh;
 }
 
@@ -659,6 +668,218 @@ RawMesh build_roof(const std::string& shape, long target, std::uint64_t, const P
 }
 
 // ------------------------------------------------------------------------------------------
+// The corpus of hard shapes (issue 21): surfaces a user brings, on which the tiling must
+// finish wherever the thesis' method can. Graphs over [−1, 1]² (so that the widths one
+// picks are comparable across them) unless said otherwise; counter-clockwise from above.
+
+// z(x, y) at every vertex of a grid whose x and y are exact linear ticks.
+template <class Height>
+std::vector<Point> graph_points(const std::vector<InputNumber>& xs, const std::vector<InputNumber>& ys,
+                                Height height) {
+  const GridSize size{static_cast<int>(xs.size()) - 1, static_cast<int>(ys.size()) - 1};
+  return grid_points(size, [&](int i, int j) {
+    const InputNumber& x = xs[static_cast<size_t>(i)];
+    const InputNumber& y = ys[static_cast<size_t>(j)];
+    return Point{x, y, curved_coordinate(height(x.nearest, y.nearest))};
+  });
+}
+
+// The bowl z = curvature·(x² + y²) over [−1, 1]² (issue 21's paraboloid: at 2,000 or 2,048
+// faces a 33 × 33 vertex grid), every quad split along the same diagonal; square, so that
+// it is the bowl the issue describes.
+RawMesh build_paraboloid(const std::string& shape, long target, std::uint64_t, const Parameters& p) {
+  const double curvature = p["curvature"];
+  const GridSize size = size_square_grid(target);
+  const auto xs = linear_ticks(-1, 2, size.m), ys = linear_ticks(-1, 2, size.k);
+  return assemble(shape, size, Diagonal::uniform,
+                  graph_points(xs, ys, [&](double x, double y) { return curvature * (x * x + y * y); }));
+}
+
+// A mushroom cap: the ellipsoid with semi-axes (radius, radius, height) from its top down to
+// the polar angle rim_angle > π/2, so that the rim turns down and in below the widest circle
+// (built like the hat: concentric square-to-disk map, polar angle linear in the ring).
+RawMesh build_mushroom(const std::string& shape, long target, std::uint64_t, const Parameters& p) {
+  const GridSize size = size_square_grid(target);
+  const int m = size.m;
+  const double radius = p["radius"], height = p["height"], rim = p["rim_angle"];
+  auto point = [&](int i, int j) {
+    const int a = 2 * i - m, b = 2 * j - m;
+    if (a == 0 && b == 0) return curved_point(0, 0, height);
+    const long ring = std::max(std::abs(a), std::abs(b));
+    long n;
+    if (a == ring) n = b;
+    else if (b == ring) n = 2 * ring - a;
+    else if (a == -ring) n = 4 * ring - b;
+    else n = 6 * ring + a;
+    const auto [cos_theta, sin_theta] = turn(n, 8 * ring);
+    const double phi = static_cast<double>(ring) / m * rim;
+    return curved_point(radius * std::sin(phi) * cos_theta, radius * std::sin(phi) * sin_theta,
+                        height * std::cos(phi));
+  };
+  return assemble(shape, size, Diagonal::radial, grid_points(size, point));
+}
+
+// Several smooth peaks and pits: z = Σ ± amplitude·exp(−|(x, y) − c_n|² / s²) over [−1, 1]²,
+// peaks and pits alternating, the centres c_n drawn from the seed within [−0.7, 0.7]², and
+// s = spread. Checkerboard split, as for the roof.
+RawMesh build_terrain(const std::string& shape, long target, std::uint64_t seed, const Parameters& p) {
+  const long count = std::lround(p["peaks"]);
+  const double amplitude = p["amplitude"], spread = p["spread"];
+  SplitMix64 random(seed);
+  std::vector<std::array<double, 3>> bumps;  // x, y, signed height
+  for (long n = 0; n < count; ++n) {
+    const double cx = 1.4 * random.uniform01() - 0.7, cy = 1.4 * random.uniform01() - 0.7;
+    bumps.push_back({cx, cy, n % 2 == 0 ? amplitude : -amplitude});
+  }
+  const GridSize size = size_grid(target, 1.0);
+  const auto xs = linear_ticks(-1, 2, size.m), ys = linear_ticks(-1, 2, size.k);
+  auto height = [&](double x, double y) {
+    double z = 0;
+    for (const auto& b : bumps) z += b[2] * std::exp(-((x - b[0]) * (x - b[0]) + (y - b[1]) * (y - b[1])) / (spread * spread));
+    return z;
+  };
+  return assemble(shape, size, Diagonal::checkerboard, graph_points(xs, ys, height));
+}
+
+// The faces of `mesh` for which keep(face) holds, with the vertices no kept face uses
+// dropped and the rest renumbered in their old order.
+template <class Keep>
+RawMesh keep_faces(RawMesh mesh, Keep keep) {
+  std::vector<std::vector<int>> faces;
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    if (keep(f)) faces.push_back(mesh.faces[f]);
+  std::vector<int> renumbered(mesh.points.size(), -1);
+  for (const auto& f : faces)
+    for (int v : f) renumbered[static_cast<size_t>(v)] = 0;
+  std::vector<Point> points;
+  for (size_t v = 0; v < mesh.points.size(); ++v) {
+    if (renumbered[v] < 0) continue;
+    renumbered[v] = static_cast<int>(points.size());
+    points.push_back(mesh.points[v]);
+  }
+  for (auto& f : faces)
+    for (int& v : f) v = renumbered[static_cast<size_t>(v)];
+  mesh.points = std::move(points);
+  mesh.faces = std::move(faces);
+  mesh.point_line.assign(mesh.points.size(), 0);
+  mesh.face_line.assign(mesh.faces.size(), 0);
+  return mesh;
+}
+
+// A gently curved L: the square [−1, 1]² without its quadrant x > 0, y > 0, so that the
+// boundary turns by −π/2 (a reflex corner, interior angle 3π/2) at the origin, lifted to
+// z = curvature·(x² − y²/2). The grid is 2n × 2n quads of which the L keeps 3n²: 6n² faces,
+// n ≥ 1. Uniform diagonal.
+RawMesh build_lshape(const std::string& shape, long target, std::uint64_t, const Parameters& p) {
+  const int n = std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target) / 6))));
+  const GridSize size{2 * n, 2 * n};
+  const double curvature = p["curvature"];
+  const auto xs = linear_ticks(-1, 2, size.m), ys = linear_ticks(-1, 2, size.k);
+  RawMesh square = assemble(shape, size, Diagonal::uniform,
+                            graph_points(xs, ys, [&](double x, double y) { return curvature * (x * x - y * y / 2); }));
+  // grid_faces emits two faces per quad, quad (i, j) at 2(j·m + i) and the next.
+  return keep_faces(std::move(square), [&](size_t f) {
+    const int quad = static_cast<int>(f / 2), i = quad % size.m, j = quad / size.m;
+    return i < n || j < n;
+  });
+}
+
+// Flips interior edges of a triangulation that is a graph over (x, y): `attempts` times an
+// edge drawn from the seed is flipped when both new triangles keep an (x, y) area of at least
+// kMinimumAreaFraction of a grid triangle's (so orientation and validity are kept, and no
+// sliver appears), and the new edge is not already an edge.
+void flip_random_edges(RawMesh& mesh, const std::vector<double>& x, const std::vector<double>& y, double hx,
+                       double hy, long attempts, SplitMix64& random) {
+  std::unordered_map<std::uint64_t, int> face_of_edge;  // directed (from, to) → face
+  auto key = [](int a, int b) {
+    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32 | static_cast<std::uint32_t>(b);
+  };
+  auto set_face = [&](int f) {
+    const auto& t = mesh.faces[static_cast<size_t>(f)];
+    for (int i = 0; i < 3; ++i) face_of_edge[key(t[i], t[(i + 1) % 3])] = f;
+  };
+  auto unset_face = [&](int f) {
+    const auto& t = mesh.faces[static_cast<size_t>(f)];
+    for (int i = 0; i < 3; ++i) face_of_edge.erase(key(t[i], t[(i + 1) % 3]));
+  };
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) set_face(f);
+  auto twice_area = [&](int a, int b, int c) {
+    const size_t sa = static_cast<size_t>(a), sb = static_cast<size_t>(b), sc = static_cast<size_t>(c);
+    return (x[sb] - x[sa]) * (y[sc] - y[sa]) - (y[sb] - y[sa]) * (x[sc] - x[sa]);
+  };
+  const double minimum_twice_area = kMinimumAreaFraction * hx * hy;
+  const auto faces = static_cast<std::uint64_t>(mesh.faces.size());
+  for (long attempt = 0; attempt < attempts; ++attempt) {
+    const int f = static_cast<int>(random.next() % faces);
+    const int i = static_cast<int>(random.next() % 3);
+    const auto t = mesh.faces[static_cast<size_t>(f)];
+    const int a = t[static_cast<size_t>(i)], b = t[static_cast<size_t>((i + 1) % 3)], c = t[static_cast<size_t>((i + 2) % 3)];
+    const auto across = face_of_edge.find(key(b, a));
+    if (across == face_of_edge.end()) continue;  // a boundary edge
+    const int g = across->second;
+    const auto& u = mesh.faces[static_cast<size_t>(g)];
+    int d = -1;
+    for (int v : u)
+      if (v != a && v != b) d = v;
+    // (a, b, c) and (b, a, d) become (a, d, c) and (d, b, c): the quad a, d, b, c split the other way.
+    if (face_of_edge.count(key(c, d)) || face_of_edge.count(key(d, c))) continue;
+    if (twice_area(a, d, c) < minimum_twice_area || twice_area(d, b, c) < minimum_twice_area) continue;
+    unset_face(f);
+    unset_face(g);
+    mesh.faces[static_cast<size_t>(f)] = {a, d, c};
+    mesh.faces[static_cast<size_t>(g)] = {d, b, c};
+    set_face(f);
+    set_face(g);
+  }
+}
+
+// A scan: a sculpted graph over [−1, 1]² (a dome with ripples, z = 0.4·exp(−2(x² + y²)) +
+// 0.08·sin(3x)·cos(2y)) sampled at a jittered grid (up to jitter × spacing in x and y, as in
+// jittered_grid), then triangulated irregularly (flips × interior-edge-count random edge
+// flips), then given vertex noise in z (up to noise × spacing). Seeded and deterministic.
+RawMesh build_scan(const std::string& shape, long target, std::uint64_t seed, const Parameters& p) {
+  const GridSize size = size_grid(target, 1.0);
+  const auto xs = linear_ticks(-1, 2, size.m), ys = linear_ticks(-1, 2, size.k);
+  RawMesh mesh = assemble(shape, size, Diagonal::uniform, graph_points(xs, ys, [](double, double) { return 0.0; }));
+  const double hx = 2.0 / size.m, hy = 2.0 / size.k;
+  SplitMix64 random(seed);
+  const auto [x, y] = jitter_interior(mesh, size, hx, hy, p["jitter"], random);
+  const long interior_edges = 3L * size.m * size.k - size.m - size.k;
+  flip_random_edges(mesh, x, y, hx, hy, std::lround(p["flips"] * static_cast<double>(interior_edges)), random);
+  const double noise = p["noise"] * std::min(hx, hy);
+  for (size_t v = 0; v < mesh.points.size(); ++v) {
+    const double z = 0.4 * std::exp(-2 * (x[v] * x[v] + y[v] * y[v])) + 0.08 * std::sin(3 * x[v]) * std::cos(2 * y[v]);
+    mesh.points[v][2] = curved_coordinate(z + noise * (2 * random.uniform01() - 1));
+  }
+  return mesh;
+}
+
+// Small triangles beside large ones, as in a locally refined FE mesh: a tensor grid over
+// [−1, 1]² whose spacing is `refinement` times finer in the central band |x|, |y| ≤ band
+// than outside it (cells there are refinement² smaller; cells where one band crosses the
+// coarse part of the other are refinement:1 rectangles), lifted to the bump
+// z = height·exp(−(x² + y²)/0.3) whose curvature is greatest where the mesh is finest.
+std::vector<InputNumber> refined_ticks(int cells, double refinement, const mpq_class& band) {
+  // fine : coarse cell counts as their lengths times their densities, each part at least one cell
+  const double fine_share = 2 * band.get_d() * refinement / (2 * band.get_d() * refinement + 2 * (1 - band.get_d()));
+  const int fine = std::clamp(static_cast<int>(std::lround(cells * fine_share)), 1, cells - 2);
+  const int coarse_low = (cells - fine) / 2, coarse_high = cells - fine - coarse_low;
+  std::vector<InputNumber> ticks = linear_ticks(-1, 1 - band, coarse_low);
+  for (const auto& part : {linear_ticks(-band, 2 * band, fine), linear_ticks(band, 1 - band, coarse_high)})
+    ticks.insert(ticks.end(), part.begin() + 1, part.end());
+  return ticks;
+}
+
+RawMesh build_refined(const std::string& shape, long target, std::uint64_t, const Parameters& p) {
+  const int cells = std::max(3, static_cast<int>(std::lround(std::sqrt(static_cast<double>(target) / 2))));
+  const GridSize size{cells, cells};
+  const auto ticks = refined_ticks(cells, p["refinement"], p.decimal("band"));
+  const double height = p["height"];
+  return assemble(shape, size, Diagonal::checkerboard,
+                  graph_points(ticks, ticks, [&](double x, double y) { return height * std::exp(-(x * x + y * y) / 0.3); }));
+}
+
+// ------------------------------------------------------------------------------------------
 // The catalogue
 
 using Builder = RawMesh (*)(const std::string&, long, std::uint64_t, const Parameters&);
@@ -745,6 +966,45 @@ const std::vector<ShapeSpec>& specs() {
         {"bays_x", 3, "domes along x (integer, 1..1000)", 1, true, 1000, true, true},
         {"bays_y", 4, "domes along y (integer, 1..1000)", 1, true, 1000, true, true}},
        build_roof},
+      // The corpus of hard shapes (issue 21).
+      {"paraboloid",
+       "the bowl z = curvature (x^2 + y^2) over [-1,1]^2, one diagonal throughout (2048 faces: a 33 x 33 "
+       "vertex grid)",
+       {positive("curvature", 1.5, "coefficient of x^2 + y^2")},
+       build_paraboloid},
+      {"mushroom",
+       "mushroom cap: the ellipsoid with semi-axes (radius, radius, height) from its top down to the polar "
+       "angle rim_angle, so that the rim turns down and in below the widest circle",
+       {positive("radius", 1, "equatorial radius"), positive("height", 0.6, "polar semi-axis"),
+        {"rim_angle", 2.2, "polar angle of the rim, radians (pi/2 < rim_angle < 2.8)", kPi / 2, false, 2.8, false}},
+       build_mushroom},
+      {"terrain",
+       "several smooth peaks and pits over [-1,1]^2: z = sum of +-amplitude exp(-|(x,y) - c|^2 / spread^2), "
+       "peaks and pits alternating, the centres c drawn from --seed",
+       {{"peaks", 5, "peaks and pits together (integer, 1..100)", 1, true, 100, true, true},
+        positive("amplitude", 0.25, "height of each peak and depth of each pit"),
+        positive("spread", 0.3, "radius of each peak or pit")},
+       build_terrain},
+      {"lshape",
+       "gently curved L: [-1,1]^2 without the quadrant x > 0, y > 0 (a reflex boundary corner at the "
+       "origin), z = curvature (x^2 - y^2/2); 6n^2 faces",
+       {{"curvature", 0.15, "coefficient of the lift (any finite value; 0 is flat)", -kInf, false, kInf, false}},
+       build_lshape},
+      {"scan",
+       "a scan-like mesh: a dome with ripples over [-1,1]^2 sampled at a jittered grid, triangulated "
+       "irregularly by random edge flips, with vertex noise in z; all drawn from --seed",
+       {{"jitter", 0.3, "largest xy offset as a fraction of the grid spacing (0 <= jitter < 0.5)", 0, true, 0.5,
+         false},
+        {"flips", 0.3, "edge flips attempted per interior edge (0 <= flips <= 10)", 0, true, 10, true},
+        {"noise", 0.1, "largest z offset as a fraction of the grid spacing (0 <= noise <= 1)", 0, true, 1, true}},
+       build_scan},
+      {"refined",
+       "locally refined: a tensor grid over [-1,1]^2, refinement times finer in the band |x|, |y| <= band, "
+       "on a bump z = height exp(-(x^2 + y^2)/0.3)",
+       {{"refinement", 4, "fine / coarse spacing ratio (1 <= refinement <= 20)", 1, true, 20, true},
+        {"band", 0.3, "half-width of the refined band (0 < band < 1)", 0, false, 1, false},
+        {"height", 0.3, "height of the bump (any finite value)", -kInf, false, kInf, false}},
+       build_refined},
   };
   return all;
 }

@@ -152,9 +152,10 @@ class SelfIntersectionGuard {
     for (const Segment& s : segments_[face]) {
       if (s.order == order + 1 || s.order == order - 1) continue;
       if (intersect(face, a, b, s.a, s.b)) {
-        throw WalkError("the source geodesic crosses itself in face " + std::to_string(face) +
-                        " near " + xyz_text(b.to_double()) +
-                        ": choose another point or direction");
+        const auto at = crossing_point(face, s.a, s.b, a, b);
+        throw SelfCrossing("the source geodesic crosses itself in face " + std::to_string(face) + " at " +
+                               xyz_text(at),
+                           face, at, {s.a.to_double(), s.b.to_double()}, {a.to_double(), b.to_double()});
       }
     }
     segments_[face].push_back({a, b, order});
@@ -162,8 +163,10 @@ class SelfIntersectionGuard {
 
   void visit_vertex(int v) {
     if (visited_[v]) {
-      throw WalkError("the source geodesic passes through vertex " + std::to_string(v) +
-                      " twice: choose another point or direction");
+      const auto at = mesh_.point(v).to_double();
+      throw SelfCrossing("the source geodesic passes through vertex " + std::to_string(v) + " " + xyz_text(at) +
+                             " twice",
+                         -1, at, {at, at}, {at, at});
     }
     visited_[v] = 1;
   }
@@ -173,6 +176,36 @@ class SelfIntersectionGuard {
     Vec3<K> a, b;
     long order;
   };
+
+  // Where segment cd meets segment ab of the same face: a + s (b − a) with s from the two
+  // lines' equation in the face's plane, (c − a + s (b − a) − t (d − c)) × (d − c) · n = 0; for
+  // collinear overlapping segments, the first point of cd on ab. In double: it is reported,
+  // and nothing is decided by it.
+  std::array<double, 3> crossing_point(int face, const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c,
+                                       const Vec3<K>& d) const {
+    const auto ad = a.to_double(), bd = b.to_double(), cd = c.to_double(), dd = d.to_double();
+    const auto n = mesh_.normal(face).to_double();
+    auto minus = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+      return std::array<double, 3>{x[0] - y[0], x[1] - y[1], x[2] - y[2]};
+    };
+    auto triple = [&](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+      return (x[1] * y[2] - x[2] * y[1]) * n[0] + (x[2] * y[0] - x[0] * y[2]) * n[1] + (x[0] * y[1] - x[1] * y[0]) * n[2];
+    };
+    const auto ab = minus(bd, ad), dc = minus(dd, cd), ac = minus(cd, ad);
+    const double denominator = triple(ab, dc);
+    double s;
+    if (denominator != 0) {
+      s = triple(ac, dc) / denominator;
+    } else {  // parallel: the first point of cd inside ab
+      const double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+      const double sc = (ac[0] * ab[0] + ac[1] * ab[1] + ac[2] * ab[2]) / ab2;
+      const auto ad_ = minus(dd, ad);
+      const double sd = (ad_[0] * ab[0] + ad_[1] * ab[1] + ad_[2] * ab[2]) / ab2;
+      s = (sc >= 0 && sc <= 1) ? sc : sd;
+    }
+    s = std::clamp(s, 0.0, 1.0);
+    return {ad[0] + s * ab[0], ad[1] + s * ab[1], ad[2] + s * ab[2]};
+  }
 
   Sign orient(int face, const Vec3<K>& p, const Vec3<K>& q, const Vec3<K>& r) const {
     return orientation<K>(p, q, r, mesh_.normal(face));
@@ -648,8 +681,15 @@ SourceGeodesic<K> trace_source_geodesic(const Mesh<K>& mesh, const std::array<In
   }
 
   std::vector<SurfacePoint<K>> ahead, behind;
-  if (forward.face >= 0) half_walk(mesh, state_at(forward), +1, guard, ahead, result.stats, max_steps, log);
-  if (backward.face >= 0) half_walk(mesh, state_at(backward), -1, guard, behind, result.stats, max_steps, log);
+  try {
+    if (forward.face >= 0) half_walk(mesh, state_at(forward), +1, guard, ahead, result.stats, max_steps, log);
+    if (backward.face >= 0) half_walk(mesh, state_at(backward), -1, guard, behind, result.stats, max_steps, log);
+  } catch (SelfCrossing& e) {
+    for (auto p = behind.rbegin(); p != behind.rend(); ++p) e.walked.push_back(p->xyz.to_double());
+    e.walked.push_back(start.xyz.to_double());
+    for (const auto& p : ahead) e.walked.push_back(p.xyz.to_double());
+    throw;
+  }
 
   auto& pts = result.curve.points;
   pts.assign(behind.rbegin(), behind.rend());

@@ -18,6 +18,8 @@
 
 #include <array>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace straightstrip {
 
@@ -38,6 +40,23 @@ inline constexpr DegeneracyKindValue walk_along_edge{3, "walk_along_edge"};
 class WalkError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// The walk met itself: two passes of the curve share a point of one face (or a vertex). The
+// crossing point is the intersection of the two passes' segments there, and `walked` holds
+// the curve as far as it got (from the end of the backward half through the user point to
+// the end of the forward half, whichever halves were walked), in double, for messages and
+// for the direction search (direction_search.h).
+class SelfCrossing : public WalkError {
+ public:
+  SelfCrossing(const std::string& what, int in_face, const std::array<double, 3>& at,
+               std::array<std::array<double, 3>, 2> first, std::array<std::array<double, 3>, 2> second)
+      : WalkError(what), face(in_face), crossing(at), first_pass(first), second_pass(second) {}
+  int face;                                          // the face of the crossing (-1 at a vertex)
+  std::array<double, 3> crossing;                    // the point both passes go through
+  std::array<std::array<double, 3>, 2> first_pass;   // the segment laid first in that face
+  std::array<std::array<double, 3>, 2> second_pass;  // the segment that met it
+  std::vector<std::array<double, 3>> walked;
 };
 
 // How a walk leaves an interior non-flat vertex it meets: by Polthier–Schmies' straightest
