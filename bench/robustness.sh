@@ -52,15 +52,22 @@ classify() {  # stderr file -> class
     if grep -qE "traced again, [1-9][0-9]* crossed S and were cut there" "$err"; then echo pocket; else echo boundary; fi
   else echo other; fi
 }
+# Every shape's mesh and second point first; then the cases with the shape innermost, so
+# that a run stopped early still covers every shape.
+declare -A second_point faces_of
 for shape in $shapes; do
-  mesh="$tmp/$shape.off"
-  $bin gen "$shape" --faces "$faces" -o "$mesh" > /dev/null
-  nf=$(sed -n 2p "$mesh" | cut -d' ' -f2)
-  for point in centre "$(off_point "$mesh")"; do
-    for width in $widths; do
-      for direction in $directions; do
+  $bin gen "$shape" --faces "$faces" -o "$tmp/$shape.off" > /dev/null
+  faces_of[$shape]=$(sed -n 2p "$tmp/$shape.off" | cut -d' ' -f2)
+  second_point[$shape]=$(off_point "$tmp/$shape.off")
+done
+for point_kind in centre face; do
+  for width in $widths; do
+    for direction in $directions; do
+      for shape in $shapes; do
+        mesh="$tmp/$shape.off"
+        point=centre
         args=(--width "$width" --direction "$direction")
-        [ "$point" != centre ] && args+=(--point "$point")
+        if [ "$point_kind" = face ]; then point=${second_point[$shape]}; args+=(--point "$point"); fi
         rm -f "$tmp/t.json"
         start=$(date +%s.%N)
         rc=0
@@ -78,8 +85,8 @@ for shape in $shapes; do
           if [ "$class" = self-crossing ]; then status=refused-self-crossing; else status=failed; fi
           error=$(tail -1 "$tmp/err.txt" | sed 's/^straightstrip: error: //' | cut -c1-160 | tr '\t' ' ')
         fi
-        printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$shape" "$nf" "$width" "$direction" "$point" \
-          "$status" "$class" "$seconds" "$usage" "$check" "$error" >> "$out"
+        printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$shape" "${faces_of[$shape]}" "$width" "$direction" \
+          "$point" "$status" "$class" "$seconds" "$usage" "$check" "$error" >> "$out"
         echo "$shape w=$width d=$direction p=$point: $status $class ${seconds}s $check" >&2
       done
     done
