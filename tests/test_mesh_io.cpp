@@ -346,9 +346,11 @@ TEST_CASE("read_mesh dispatches on the extension and names unreadable paths", "[
   TempDir dir;
   write_text(dir.file("m.Obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   CHECK(read_mesh(dir.file("m.Obj")).faces.size() == 1);
-  write_text(dir.file("m.stl"), "solid x\n");
-  CHECK_THAT(message_of([&] { read_mesh(dir.file("m.stl")); }),
-             Catch::Contains("unknown mesh format '.stl'"));
+  write_text(dir.file("m.stp"), "solid x\n");
+  CHECK_THAT(message_of([&] { read_mesh(dir.file("m.stp")); }),
+             Catch::Contains("unknown mesh format '.stp'") && Catch::Contains(".stl"));
+  write_text(dir.file("m.STL"), "solid x\n");  // STL, case-insensitively, and read as such
+  CHECK_THAT(message_of([&] { read_mesh(dir.file("m.STL")); }), Catch::Contains("ends inside the solid"));
   CHECK_THAT(message_of([&] { read_mesh(dir.file("missing.off")); }),
              Catch::Contains(dir.file("missing.off") + ": cannot open the file"));
   fs::create_directory(dir.file("dir.off"));

@@ -4,6 +4,7 @@
 #include "check/check.h"
 
 #include "check/check_internal.h"
+#include "mesh/repair.h"
 #include "output/atomic_file.h"
 
 #include <algorithm>
@@ -481,9 +482,10 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
   Topology topology;
   try {
     mesh = read_mesh(mesh_path);
+    if (options.repair) mesh = repair_mesh_reporting(mesh, err);
     ValidationOptions validation;
     validation.triangulate_polygons = options.triangulate_polygons;
-    topology = build_disk_topology(mesh, validation);
+    topology = build_disk_topology_suggesting_repair(mesh, validation);
   } catch (const std::exception& e) {
     err << "straightstrip: error: " << e.what() << "\n";
     return 2;

@@ -47,6 +47,8 @@ struct CheckOptions {
   bool run_width = true;
   // Load the mesh as `walk --triangulate` did, so face ids match a tiling made that way.
   bool triangulate_polygons = false;
+  // Repair the mesh first (mesh/repair.h), as `tile --repair` did.
+  bool repair = false;
 };
 
 struct CheckReport {

@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "mesh/repair.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
@@ -80,6 +81,7 @@ struct WalkArgs {
   std::string kernel = "double";
   std::string output = "walk.json";
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
   long max_steps = 0;
 };
 
@@ -118,14 +120,15 @@ struct Input {
 };
 
 Input read_input(const std::string& mesh, const std::string& output, bool triangulate, const std::string& point,
-                 const std::string& direction) {
+                 const std::string& direction, bool repair) {
   Input in;
   in.run.mesh_file = mesh;
   in.raw = mesh.empty() ? default_mesh(output, in.run.mesh_file) : ss::read_mesh(mesh);
+  if (repair) in.raw = ss::repair_mesh_reporting(in.raw, std::cerr);
   ss::ValidationOptions validation;
   validation.triangulate_polygons = triangulate;
   std::vector<std::string> notes;
-  in.topology = ss::build_disk_topology(in.raw, validation, &notes);
+  in.topology = ss::build_disk_topology_suggesting_repair(in.raw, validation, &notes);
   for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
   in.run.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
   in.run.direction = direction.empty() || direction == "auto" ? parse_triple("1,0,0", "--direction")
@@ -182,7 +185,7 @@ std::ostream& print_mesh(const Loaded<K>& in) {
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = Clock::now();
-  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
   if (args.direction == "auto") choose_direction(in);
   ss::DegeneracyLog log;
   ss::WalkOptions options;
@@ -214,6 +217,7 @@ struct BoundArgs {
   int svg_face = -1;
   int svg_rings = 6;
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
 };
 
 ss::InputNumber parse_width(const std::string& text) {
@@ -225,7 +229,7 @@ ss::InputNumber parse_width(const std::string& text) {
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
   const ss::Mesh<K>& mesh = in.mesh;
   const ss::InputNumber width = parse_width(args.width);
@@ -283,6 +287,7 @@ struct TileArgs {
   int directions = 16;
   int max_bends = 1;
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = 1;            // 2: the two sides in two processes
@@ -345,7 +350,8 @@ std::string tile_fingerprint(const TileArgs& args, const std::string& mesh_file,
   file("/proc/self/exe");
   for (const std::string& field : {args.point, args.direction, args.width, std::string(kernel),
                                    std::to_string(args.directions), std::to_string(args.max_bends),
-                                   std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f")})
+                                   std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f"),
+                                   std::string(args.repair ? "t" : "f")})
     mix(field);
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -477,7 +483,7 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
   const auto t0 = Clock::now();
-  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
   if (args.direction == "auto") choose_direction(in);
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
@@ -595,10 +601,15 @@ int run_gen(const GenArgs& a) {
   return 0;
 }
 
+constexpr const char* kRepairHelp =
+    "Repair the mesh first (CGAL polygon-soup repair: merge duplicate and nearly coincident vertices, drop "
+    "degenerate faces, orient, keep the largest component); each change is said on stderr";
+
 // The options every geometric command shares: the mesh, the point and direction, the kernel.
 template <class Args>
 void add_input_options(CLI::App* command, Args& a, const char* direction_help) {
-  command->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  command->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY, STL); default: the built-in synthetic roof");
+  command->add_flag("--repair", a.repair, kRepairHelp);
   command->add_option("--point", a.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
   command->add_option("--direction", a.direction, direction_help);
 }
@@ -670,7 +681,8 @@ struct CheckArgs {
 CLI::App* add_check(CLI::App& app, CheckArgs& a) {
   auto* check = app.add_subcommand(
       "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
-  check->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  check->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY, STL)")->required();
+  check->add_flag("--repair", a.options.repair, std::string(kRepairHelp) + ", as the tiling's command did");
   check->add_option("tiling", a.tiling, "Tiling JSON (docs/format.md)")->required();
   check->add_option("--json", a.report, "Also write the report as JSON here");
   check->add_flag("--triangulate", a.options.triangulate_polygons,

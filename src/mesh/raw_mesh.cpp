@@ -1,4 +1,4 @@
-// Mesh file readers and the exact OFF writer (docs/algorithm.md §0: bad input is refused with a
+// Mesh file readers (OFF, OBJ, PLY, STL) and the exact OFF writer (docs/algorithm.md §0: bad input is refused with a
 // message naming the element and the file line; §7: coordinates are read exactly).
 //
 // The readers only parse: they check what the file format itself requires (counts, index
@@ -25,8 +25,10 @@
 #include <istream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -680,6 +682,169 @@ RawMesh read_ply(std::istream& in, const std::string& name) {
   return mesh;
 }
 
+// ------------------------------------------------------------------------------------------
+// STL: a list of triangles ("facets"), each with its own three corners and a normal that is
+// ignored (the corners' order gives the orientation). Corners with exactly equal coordinates
+// are one vertex: the first corner at a point gives it its id and line; nearly equal ones
+// stay apart (merging them is --repair's, repair.h). Faces are the facets in file order, so
+// face k is facet k.
+
+namespace {
+
+// Vertex ids by exact coordinates, in the order the points first occur.
+class StlVertices {
+ public:
+  explicit StlVertices(RawMesh& mesh) : mesh_(mesh) {}
+  int id(std::array<InputNumber, 3> p, long line) {
+    const std::array<mpq_class, 3> key{p[0].exact, p[1].exact, p[2].exact};
+    const auto [it, fresh] = ids_.emplace(key, static_cast<int>(mesh_.points.size()));
+    if (fresh) {
+      mesh_.points.push_back(std::move(p));
+      mesh_.point_line.push_back(line);
+    }
+    return it->second;
+  }
+
+ private:
+  RawMesh& mesh_;
+  std::map<std::array<mpq_class, 3>, int> ids_;
+};
+
+RawMesh read_ascii_stl(std::istream& in, const std::string& name) {
+  RawMesh mesh;
+  mesh.file = name;
+  StlVertices vertices(mesh);
+  LineReader reader(in, name);
+  std::string line;
+  std::vector<std::string_view> tokens;
+  // The grammar as the keyword expected next: "solid", then per facet "facet normal", "outer
+  // loop", three "vertex" and "endloop", "endfacet"; then "endsolid" (another solid may follow).
+  enum class Expect { solid, facet_or_end, outer_loop, vertex, endfacet } expect = Expect::solid;
+  std::vector<int> corners;
+  long facet_line = 0;
+  bool ended = false;
+  auto facet = [&] { return "facet " + std::to_string(mesh.faces.size()) + ": "; };
+  while (reader.next(line)) {
+    tokens = tokens_of(line);
+    if (tokens.empty()) continue;
+    const std::string_view keyword = tokens[0];
+    const long line_no = reader.number();
+    switch (expect) {
+      case Expect::solid:
+        if (keyword != "solid") fail(name, line_no, "expected 'solid', found " + quote_token(keyword));
+        expect = Expect::facet_or_end;
+        ended = false;
+        break;
+      case Expect::facet_or_end:
+        if (keyword == "endsolid") {
+          expect = Expect::solid;
+          ended = true;
+          break;
+        }
+        if (keyword != "facet")
+          fail(name, line_no, facet() + "expected 'facet normal' or 'endsolid', found " + quote_token(keyword));
+        facet_line = line_no;
+        corners.clear();
+        expect = Expect::outer_loop;
+        break;
+      case Expect::outer_loop:
+        if (keyword != "outer" || tokens.size() < 2 || tokens[1] != "loop")
+          fail(name, line_no, facet() + "expected 'outer loop', found " + quote_token(keyword));
+        expect = Expect::vertex;
+        break;
+      case Expect::vertex:
+        if (keyword == "endloop") {
+          if (corners.size() != 3)
+            fail(name, line_no, facet() + "has " + std::to_string(corners.size()) + " vertices; STL facets have 3");
+          expect = Expect::endfacet;
+          break;
+        }
+        if (keyword != "vertex") fail(name, line_no, facet() + "expected 'vertex', found " + quote_token(keyword));
+        if (corners.size() == 3) fail(name, line_no, facet() + "has more than 3 vertices; STL facets have 3");
+        corners.push_back(vertices.id(parse_point(tokens, 1, name, line_no, static_cast<int>(mesh.points.size())), line_no));
+        break;
+      case Expect::endfacet:
+        if (keyword != "endfacet") fail(name, line_no, facet() + "expected 'endfacet', found " + quote_token(keyword));
+        mesh.faces.push_back(corners);
+        mesh.face_line.push_back(facet_line);
+        expect = Expect::facet_or_end;
+        break;
+    }
+  }
+  if (expect == Expect::solid && !ended) fail(name, 0, "the file is empty (expected 'solid')");
+  if (expect != Expect::solid)
+    fail(name, reader.number(), "the file ends inside " +
+                                    (expect == Expect::facet_or_end ? std::string("the solid (no 'endsolid')")
+                                                                    : "facet " + std::to_string(mesh.faces.size())));
+  return mesh;
+}
+
+// Binary STL: an 80-byte header, the facet count (uint32, little endian), then per facet
+// 12 float32 (normal, three corners) and a 2-byte attribute count, 50 bytes in all.
+constexpr size_t kStlHeader = 84, kStlFacet = 50;
+
+std::uint32_t little_endian_u32(const unsigned char* b) {
+  return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+         static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+}
+
+RawMesh read_binary_stl(const std::string& bytes, const std::string& name) {
+  RawMesh mesh;
+  mesh.file = name;
+  if (bytes.size() < kStlHeader)
+    fail(name, 0, "the binary STL file has " + std::to_string(bytes.size()) +
+                      " bytes, fewer than its 84-byte header (and it does not start with 'solid')");
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::uint32_t count = little_endian_u32(data + 80);
+  const std::uint64_t expected = kStlHeader + static_cast<std::uint64_t>(kStlFacet) * count;
+  if (bytes.size() != expected)
+    fail(name, 0, "the binary STL header announces " + std::to_string(count) + " facets (" +
+                      std::to_string(expected) + " bytes), but the file has " + std::to_string(bytes.size()) +
+                      " bytes" + (bytes.size() < expected ? ": it is truncated" : ""));
+  StlVertices vertices(mesh);
+  mesh.faces.reserve(std::min<size_t>(count, max_reserve));
+  for (std::uint32_t f = 0; f < count; ++f) {
+    const unsigned char* record = data + kStlHeader + static_cast<size_t>(kStlFacet) * f;
+    std::vector<int> corners;
+    for (int c = 0; c < 3; ++c) {
+      std::array<InputNumber, 3> p;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t bits = little_endian_u32(record + 12 + 12 * c + 4 * k);
+        float value;
+        std::memcpy(&value, &bits, 4);
+        if (!std::isfinite(value))
+          fail(name, 0, "facet " + std::to_string(f) + ": vertex " + std::to_string(c) + " has a coordinate '" +
+                            (std::isnan(value) ? "nan" : "inf") + "' that is not a finite number (data byte " +
+                            std::to_string(kStlHeader + static_cast<size_t>(kStlFacet) * f + 12 + 12 * c + 4 * k) + ")");
+        p[k] = InputNumber::from_double(value);
+      }
+      corners.push_back(vertices.id(std::move(p), 0));
+    }
+    mesh.faces.push_back(std::move(corners));
+    mesh.face_line.push_back(0);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+RawMesh read_stl(std::istream& in, const std::string& name) {
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) fail(name, 0, "cannot read the file (I/O error)");
+  // Binary files may also begin with "solid"; a size that matches the binary layout decides.
+  if (bytes.size() >= kStlHeader) {
+    const std::uint32_t count = little_endian_u32(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
+    if (bytes.size() == kStlHeader + static_cast<std::uint64_t>(kStlFacet) * count) return read_binary_stl(bytes, name);
+  }
+  size_t first = 0;
+  while (first < bytes.size() && is_space(bytes[first])) ++first;
+  if (bytes.compare(first, 5, "solid") == 0) {
+    std::istringstream text(bytes);
+    return read_ascii_stl(text, name);
+  }
+  return read_binary_stl(bytes, name);
+}
+
 RawMesh read_mesh(const std::string& path) {
   std::string extension = std::filesystem::path(path).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -688,10 +853,11 @@ RawMesh read_mesh(const std::string& path) {
   if (extension == ".off") reader = read_off;
   else if (extension == ".obj") reader = read_obj;
   else if (extension == ".ply") reader = read_ply;
+  else if (extension == ".stl") reader = read_stl;
   else
     throw InputError(path + ": unknown mesh format " +
                      (extension.empty() ? std::string("(no file extension)") : quote_token(extension)) +
-                     "; expected .off, .obj or .ply");
+                     "; expected .off, .obj, .ply or .stl");
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);

@@ -34,13 +34,18 @@ struct RawMesh {
   std::string face_name(int f) const;
 };
 
-// Reads OFF, OBJ or PLY (ASCII or binary little/big endian), chosen by the file extension
-// (case-insensitive). Throws InputError for unreadable, truncated or malformed files,
-// naming the file and line. Polygons are returned as read; see topology.h.
+// Reads OFF, OBJ, PLY (ASCII or binary little/big endian) or STL (ASCII or binary), chosen
+// by the file extension (case-insensitive). Throws InputError for unreadable, truncated or
+// malformed files, naming the file and line (binary files: the facet or record and byte).
+// Polygons are returned as read; see topology.h.
 RawMesh read_mesh(const std::string& path);
 RawMesh read_off(std::istream& in, const std::string& name);
 RawMesh read_obj(std::istream& in, const std::string& name);
 RawMesh read_ply(std::istream& in, const std::string& name);
+// STL has no shared vertices: corners with exactly equal coordinates become one vertex (in
+// the order they first occur), and face k is facet k. Binary when the size is that of the
+// binary layout its header announces, else ASCII when it starts with "solid".
+RawMesh read_stl(std::istream& in, const std::string& name);
 
 // Writes an ASCII OFF whose coordinates are the exact values of `points` (shortest exact
 // decimal when one exists, which it does for every value produced by parse_decimal).
