@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The robustness ladder of issue 21: does `tile` finish on the meshes a user brings? Every
+# The robustness ladder (README, "Robustness"): does `tile` finish on the meshes a user brings? Every
 # shape of the hard corpus (gen: paraboloid, mushroom, terrain, lshape, scan, refined) and the
 # taller hat, at about 2K faces, × 4 widths × 4 directions × 2 points, double kernel; `check`
 # on every tiling written. One row per case:
@@ -18,9 +18,33 @@
 # compiler and commit. Not part of the test suite (over an hour on 2 cores); the ctest
 # tests/cli/robustness_subset.sh runs a few ~300-face cases that tile.
 #   bench/robustness.sh [faces]            (STRAIGHTSTRIP_BIN: the binary; default build/straightstrip)
+#   bench/robustness.sh --summary FILE    (the summary of a run stopped early)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . bench/lib.sh
+# The closing comment lines: "tiled N of M, check passes on all tiled" (or how many fail
+# check), the counts by outcome and per shape. `bench/robustness.sh --summary FILE` appends
+# them to the file of a run that was stopped before its end.
+summary() {
+  python3 - "$1" <<'PY' | tee -a "$1" >&2
+import collections, sys
+rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if not l.startswith("#")][1:]
+tiled = [r for r in rows if r[5] == "tiled"]
+failing = sum(1 for r in tiled if r[9] != "pass")
+by_class = collections.Counter(r[6] or r[5] for r in rows)
+print("# tiled %d of %d, %s" % (len(tiled), len(rows),
+      "check passes on all tiled" if failing == 0 else "check fails on %d of the tiled" % failing))
+print("# by outcome: " + ", ".join("%s %d" % kv for kv in sorted(by_class.items())))
+for shape in dict.fromkeys(r[0] for r in rows):
+    mine = [r for r in rows if r[0] == shape]
+    print("# %s: tiled %d of %d" % (shape, sum(1 for r in mine if r[5] == "tiled"), len(mine)))
+PY
+}
+if [ "${1:-}" = --summary ]; then
+  [ -f "${2:-}" ] || { echo "--summary needs a results file" >&2; exit 2; }
+  summary "$2"
+  exit 0
+fi
 bin=${STRAIGHTSTRIP_BIN:-build/straightstrip}
 faces=${1:-2000}
 [[ "$faces" =~ ^[1-9][0-9]*$ ]] || { echo "faces: '$faces' is not a face count" >&2; exit 2; }
@@ -92,17 +116,5 @@ for point_kind in centre face; do
     done
   done
 done
-python3 - "$out" <<'PY' | tee -a "$out" >&2
-import collections, sys
-rows = [l.rstrip("\n").split("\t") for l in open(sys.argv[1]) if not l.startswith("#")][1:]
-tiled = [r for r in rows if r[5] == "tiled"]
-failing = sum(1 for r in tiled if r[9] != "pass")
-by_class = collections.Counter(r[6] or r[5] for r in rows)
-print("# tiled %d of %d, %s" % (len(tiled), len(rows),
-      "check passes on all tiled" if failing == 0 else "check fails on %d of the tiled" % failing))
-print("# by outcome: " + ", ".join("%s %d" % kv for kv in sorted(by_class.items())))
-for shape in dict.fromkeys(r[0] for r in rows):
-    mine = [r for r in rows if r[0] == shape]
-    print("# %s: tiled %d of %d" % (shape, sum(1 for r in mine if r[5] == "tiled"), len(mine)))
-PY
+summary "$out"
 echo "wrote $out" >&2

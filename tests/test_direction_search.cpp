@@ -132,7 +132,7 @@ TEST_CASE("the directions suggested give an S that does not cross itself, and no
   }
 }
 
-TEST_CASE("--direction auto's pick is the longest S that does not cross itself", "[walk][direction]") {
+TEST_CASE("the automatic direction is the longest S that does not cross itself", "[walk][direction]") {
   const RawMesh raw = peaked_terrain();
   const auto mesh = make_mesh<DoubleKernel>(raw);
   const auto p = box_centre(raw);

@@ -655,7 +655,7 @@ TEST_CASE("bad shape names, parameters and values are refused with the choices",
 }
 
 // ------------------------------------------------------------------------------------------
-// The corpus of hard shapes (issue 21)
+// The corpus of hard shapes (README, "Robustness")
 
 namespace {
 

@@ -173,7 +173,7 @@ TEST_CASE("bad STL files are refused naming the facet, line or byte", "[io][stl]
   }
 }
 
-TEST_CASE("--repair mends a soup with duplicate vertices, flipped faces, a degenerate face and a stray piece",
+TEST_CASE("repair mends a soup with duplicate vertices, flipped faces, a degenerate face and a stray piece",
           "[repair]") {
   const RawMesh disk = generate("jittered_grid", 200, 2);
   long flipped = 0;

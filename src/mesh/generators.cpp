@@ -1,10 +1,12 @@
 // Mesh generators: analogues of the thesis' test meshes (thesis Table 5.1: hood, hat, taller
 // hat, ship hull, plane fuselage, synthetic roof; Fig. 1.2 and Fig. 5.1 / section 5.1 for the
-// roof after Southern Cross Station) and the analytic shapes whose oracles docs/algorithm.md §14.2 gives
-// in closed form (plane, cylinder, cone, sphere cap, saddle).
+// roof after Southern Cross Station), the analytic shapes whose oracles docs/algorithm.md §14.2 gives
+// in closed form (plane, cylinder, cone, sphere cap, saddle), and the corpus of hard shapes a
+// user brings (README, "Robustness": bowl, mushroom cap, terrain, L-shaped sheet, scan, refined mesh).
 //
-// Every shape is a structured grid of (m+1)×(k+1) vertices, each quad split into two
-// triangles, mapped onto the surface: an open topological disk with one boundary loop (the
+// Every shape is a structured grid of (m+1)×(k+1) vertices (the L keeps three quarters of
+// it, the scan flips some of its edges), each quad split into two triangles, mapped onto the
+// surface: an open topological disk with one boundary loop (the
 // grid's outer ring). Grid parameter u runs with the vertex index i (0..m), v with j (0..k);
 // vertex (i, j) has id j·(m+1) + i. Each shape's map is chosen so that the (u, v) frame is
 // right-handed seen from outside (curved shapes) or from above (graphs over the plane), and
@@ -668,7 +670,7 @@ RawMesh build_roof(const std::string& shape, long target, std::uint64_t, const P
 }
 
 // ------------------------------------------------------------------------------------------
-// The corpus of hard shapes (issue 21): surfaces a user brings, on which the tiling must
+// The corpus of hard shapes (README, "Robustness"): surfaces a user brings, on which the tiling must
 // finish wherever the thesis' method can. Graphs over [−1, 1]² (so that the widths one
 // picks are comparable across them) unless said otherwise; counter-clockwise from above.
 
@@ -684,9 +686,9 @@ std::vector<Point> graph_points(const std::vector<InputNumber>& xs, const std::v
   });
 }
 
-// The bowl z = curvature·(x² + y²) over [−1, 1]² (issue 21's paraboloid: at 2,000 or 2,048
-// faces a 33 × 33 vertex grid), every quad split along the same diagonal; square, so that
-// it is the bowl the issue describes.
+// The bowl z = curvature·(x² + y²) over [−1, 1]², every quad split along the same diagonal;
+// the grid is square, so that 2,000 or 2,048 faces give bench/robustness.sh's 33 × 33
+// vertices.
 RawMesh build_paraboloid(const std::string& shape, long target, std::uint64_t, const Parameters& p) {
   const double curvature = p["curvature"];
   const GridSize size = size_square_grid(target);
@@ -966,7 +968,7 @@ const std::vector<ShapeSpec>& specs() {
         {"bays_x", 3, "domes along x (integer, 1..1000)", 1, true, 1000, true, true},
         {"bays_y", 4, "domes along y (integer, 1..1000)", 1, true, 1000, true, true}},
        build_roof},
-      // The corpus of hard shapes (issue 21).
+      // The corpus of hard shapes (README, "Robustness").
       {"paraboloid",
        "the bowl z = curvature (x^2 + y^2) over [-1,1]^2, one diagonal throughout (2048 faces: a 33 x 33 "
        "vertex grid)",

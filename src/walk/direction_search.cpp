@@ -17,6 +17,11 @@ namespace {
 
 using D3 = std::array<double, 3>;
 
+// A reference direction within this angle (radians) of the face normal gives no usable
+// angle origin, so an edge of the face is taken instead. It only chooses where the angles
+// in the messages start; no geometry is decided by it.
+constexpr double kNormalToFace = 1e-9;
+
 D3 unit(const D3& v) {
   const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   return {v[0] / n, v[1] / n, v[2] / n};
@@ -47,7 +52,7 @@ std::vector<DirectionTrial> scan_directions(const Mesh<K>& mesh, const std::arra
   const double rn = r[0] * normal[0] + r[1] * normal[1] + r[2] * normal[2];
   D3 along{r[0] - rn * normal[0], r[1] - rn * normal[1], r[2] - rn * normal[2]};
   const double r_norm = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
-  if (std::sqrt(along[0] * along[0] + along[1] * along[1] + along[2] * along[2]) <= 1e-9 * r_norm)
+  if (std::sqrt(along[0] * along[0] + along[1] * along[1] + along[2] * along[2]) <= kNormalToFace * r_norm)
     along = mesh.edge_vector(3 * face).to_double();
   along = unit(along);
   const D3 across = cross_d(normal, along);

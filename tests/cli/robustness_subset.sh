@@ -1,4 +1,4 @@
-# A few ~300-face cases of the robustness ladder (bench/robustness.sh, issue 21) that tile
+# A few ~300-face cases of the robustness ladder (bench/robustness.sh) that tile
 # today, double kernel: each must tile, and `check` must pass the tiling. The rest of the
 # ladder measures what does not tile yet; these must not regress.
 . "$(dirname "$0")/common.bash"

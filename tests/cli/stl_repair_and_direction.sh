@@ -1,4 +1,4 @@
-# Real-world input (issue 21): an ASCII STL tiles and `check` passes it; a soup with duplicate
+# Real-world input: an ASCII STL tiles and `check` passes it; a soup with duplicate
 # vertices and flipped faces is refused with the advice to use --repair, and with --repair
 # tiles, saying on stderr what it changed, and `check --repair` passes the tiling. A walk whose
 # S crosses itself names the crossing and the nearest good directions; --direction auto picks
