@@ -8,6 +8,7 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "mesh/repair.h"
 #include "output/atomic_file.h"
 #include "output/sheets/workshop.h"
 #include "output/tiling_document.h"
@@ -21,6 +22,7 @@
 #include "upper_bound/upper_bound.h"
 #include "view/serve.h"
 #include "view/view_page.h"
+#include "walk/direction_search.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
 
@@ -87,6 +89,7 @@ struct WalkArgs {
   std::string kernel = "double";
   std::string output = "walk.json";
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
   long max_steps = 0;
 };
 
@@ -125,17 +128,19 @@ struct Input {
 };
 
 Input read_input(const std::string& mesh, const std::string& output, bool triangulate, const std::string& point,
-                 const std::string& direction) {
+                 const std::string& direction, bool repair) {
   Input in;
   in.run.mesh_file = mesh;
   in.raw = mesh.empty() ? default_mesh(output, in.run.mesh_file) : ss::read_mesh(mesh);
+  if (repair) in.raw = ss::repair_mesh_reporting(in.raw, std::cerr);
   ss::ValidationOptions validation;
   validation.triangulate_polygons = triangulate;
   std::vector<std::string> notes;
-  in.topology = ss::build_disk_topology(in.raw, validation, &notes);
+  in.topology = ss::build_disk_topology_suggesting_repair(in.raw, validation, &notes);
   for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
   in.run.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
-  in.run.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
+  in.run.direction = direction.empty() || direction == "auto" ? parse_triple("1,0,0", "--direction")
+                                                               : parse_triple(direction, "--direction");
   return in;
 }
 
@@ -149,6 +154,20 @@ struct Loaded {
 template <ss::Kernel K>
 Loaded<K> load(Input in) {
   return {std::move(in.run), ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+}
+
+// `--direction auto`: among the directions every 5° in the tangent plane at the point, the
+// one whose S does not cross itself and is longest (direction_search.h); said on stdout.
+template <ss::Kernel K>
+void choose_direction(Loaded<K>& in) {
+  const auto trials = ss::scan_directions(in.mesh, in.input.point, parse_triple("1,0,0", "--direction"));
+  const auto best = ss::longest_good_direction(trials);
+  if (!best) throw ss::WalkError("--direction auto: " + ss::good_directions_text(trials));
+  const long good = std::count_if(trials.begin(), trials.end(), [](const ss::DirectionTrial& t) { return !t.crosses; });
+  for (int k = 0; k < 3; ++k) in.input.direction[k] = ss::InputNumber::from_double(best->direction[k]);
+  std::cout << "direction auto: " << triple_text(best->direction) << ", " << best->degrees
+            << " degrees from x in the tangent plane at the point: the longest S (length " << best->length
+            << ") of the " << good << " of " << trials.size() << " directions whose S does not cross itself\n";
 }
 
 // The document, then the files drawn beside it; when one of those fails, `doc`'s file and the
@@ -174,12 +193,13 @@ std::ostream& print_mesh(const Loaded<K>& in) {
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
+  if (args.direction == "auto") choose_direction(in);
   ss::DegeneracyLog log;
   ss::WalkOptions options;
   options.max_steps = args.max_steps;
   const ss::SourceGeodesic<K> walk =
-      ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log, options);
+      ss::trace_source_geodesic_or_suggest(in.mesh, in.input.point, in.input.direction, log, options);
   const double seconds = seconds_between(t0, Clock::now());
 
   const nlohmann::json doc = ss::walk_document(in.mesh, in.input, walk, log, seconds);
@@ -205,6 +225,7 @@ struct BoundArgs {
   int svg_face = -1;
   int svg_rings = 6;
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
 };
 
 ss::InputNumber parse_width(const std::string& text) {
@@ -216,14 +237,14 @@ ss::InputNumber parse_width(const std::string& text) {
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
   const ss::Mesh<K>& mesh = in.mesh;
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, in.input.point, in.input.direction, log);
+  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic_or_suggest(mesh, in.input.point, in.input.direction, log);
   const auto t1 = Clock::now();
   ss::WindowStats wstats;
   const ss::WindowPropagation<K> windows = ss::propagate_from_source(mesh, walk.curve, args.side, delta, log, wstats);
@@ -346,6 +367,7 @@ struct TileArgs {
   int directions = 16;
   int max_bends = 1;
   bool triangulate = false;
+  bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = default_jobs();  // more than 1: the two sides at once (threads; processes under the exact kernel)
@@ -413,7 +435,8 @@ std::string tile_fingerprint(const TileArgs& args, const std::string& mesh_file,
   file("/proc/self/exe");
   for (const std::string& field : {args.point, args.direction, args.width, std::string(kernel),
                                    std::to_string(args.directions), std::to_string(args.max_bends),
-                                   std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f")})
+                                   std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f"),
+                                   std::string(args.repair ? "t" : "f")})
     mix(field);
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -608,12 +631,14 @@ int run_tile(const TileArgs& args) {
     throw ss::InputError(
         "--keep-partial needs --jobs 1 under the exact kernel (its sides run in processes, and a side's process "
         "hands back only a finished side)");
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.repair));
+  if (args.direction == "auto") choose_direction(in);
   const ss::InputNumber width = parse_width(args.width);
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
-  const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log);
+  const ss::SourceGeodesic<K> walk =
+      ss::trace_source_geodesic_or_suggest(in.mesh, in.input.point, in.input.direction, log);
   ss::TilingOptions options;
   options.candidates.directions_per_corner = args.directions;
   options.candidates.max_bends = args.max_bends;
@@ -706,7 +731,7 @@ CLI::App* add_gen(CLI::App& app, GenArgs& a) {
   for (const auto& info : ss::shape_catalogue()) shape_help += " " + info.name;
   gen->add_option("shape", a.shape, shape_help);
   gen->add_option("--faces", a.faces, "Target face count (the grid gets as close as it can)")->capture_default_str();
-  gen->add_option("--seed", a.seed, "Seed for shapes with random parts (jittered_grid)")->capture_default_str();
+  gen->add_option("--seed", a.seed, "Seed for shapes with random parts (jittered_grid, terrain, scan)")->capture_default_str();
   gen->add_option("-o,--output", a.output, "Output OFF file (default: SHAPE.off)");
   gen->add_flag("--list", a.list, "List the shapes and their parameters");
   std::set<std::string> seen;
@@ -739,10 +764,15 @@ int run_gen(const GenArgs& a) {
   return 0;
 }
 
+constexpr const char* kRepairHelp =
+    "Repair the mesh first (CGAL polygon-soup repair: merge duplicate and nearly coincident vertices, drop "
+    "degenerate faces, orient, keep the largest component); each change is said on stderr";
+
 // The options every geometric command shares: the mesh, the point and direction, the kernel.
 template <class Args>
 void add_input_options(CLI::App* command, Args& a, const char* direction_help) {
-  command->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY); default: the built-in synthetic roof");
+  command->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY, STL); default: the built-in synthetic roof");
+  command->add_flag("--repair", a.repair, kRepairHelp);
   command->add_option("--point", a.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
   command->add_option("--direction", a.direction, direction_help);
 }
@@ -754,7 +784,9 @@ void add_kernel_option(CLI::App* command, std::string& kernel) {
 
 CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
   auto* walk = app.add_subcommand("walk", "Trace the straightest source geodesic through a point (thesis 3.1)");
-  add_input_options(walk, a, "Direction x,y,z (projected to the surface); default: 1,0,0");
+  add_input_options(walk, a,
+                    "Direction x,y,z (projected to the surface), or auto: the longest S that does not cross "
+                    "itself among directions every 5 degrees; default: 1,0,0");
   add_kernel_option(walk, a.kernel);
   walk->add_option("-o,--output", a.output, "Output tiling JSON (an OBJ polyline is written beside it)")
       ->capture_default_str();
@@ -765,7 +797,9 @@ CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
 
 CLI::App* add_tile(CLI::App& app, TileArgs& a) {
   auto* tile = app.add_subcommand("tile", "The straight strip tiling (thesis 3.2-3.4): curves, strips, usage");
-  add_input_options(tile, a, "Direction x,y,z; default: 1,0,0");
+  add_input_options(tile, a,
+                    "Direction x,y,z, or auto: the longest S that does not cross itself among directions every "
+                    "5 degrees; default: 1,0,0");
   tile->add_option("--width", a.width, "Material width delta (read exactly)")->capture_default_str();
   add_kernel_option(tile, a.kernel);
   tile->add_option("-o,--output", a.output, "Output tiling JSON (OBJ and SVG written beside it)")->capture_default_str();
@@ -834,7 +868,8 @@ struct CheckArgs {
 CLI::App* add_check(CLI::App& app, CheckArgs& a) {
   auto* check = app.add_subcommand(
       "check", "Verify any tiling file independently (CGAL shortest paths; no shared geometry code)");
-  check->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY)")->required();
+  check->add_option("mesh", a.mesh, "Mesh file (OFF, OBJ, PLY, STL)")->required();
+  check->add_flag("--repair", a.options.repair, std::string(kRepairHelp) + ", as the tiling's command did");
   check->add_option("tiling", a.tiling, "Tiling JSON (docs/format.md)")->required();
   check->add_option("--json", a.report, "Also write the report as JSON here");
   check->add_flag("--triangulate", a.options.triangulate_polygons,
