@@ -10,6 +10,7 @@
 // ratio; each corrupted copy must fail exactly the check it targets.
 #include "check/check.h"
 #include "kernel/input_number.h"
+#include "mesh/mesh_checksum.h"
 #include "mesh/raw_mesh.h"
 #include "mesh/topology.h"
 
@@ -216,7 +217,7 @@ json tiling_json(const Grid& g, double width, const std::vector<CurveSpec>& curv
   json t;
   t["format"] = "straightstrip.tiling.v1";
   t["mesh"] = {{"file", "grid"}, {"vertices", g.mesh.points.size()}, {"faces", g.mesh.faces.size()},
-               {"area", g.area()}};
+               {"area", g.area()}, {"checksum", mesh_checksum(g.mesh, g.topology)}};
   t["parameters"] = {{"width", width}, {"point", {0, 0, 0}}, {"direction", {0, 1, 0}},
                      {"kernel", "double"}, {"severing", severing}};
   std::map<long, double> length;
@@ -825,6 +826,26 @@ TEST_CASE("check: malformed tilings are refused with the JSON path", "[check]") 
   t = good;
   t["format"] = "something.else";
   CHECK(message(t).find("format:") == 0);
+  // A tiling of another mesh of the same size (one vertex moved) names both checksums.
+  const std::string own = mesh_checksum(c.g.mesh, c.g.topology);
+  RawMesh moved = c.g.mesh;
+  moved.points[0][2] = *parse_decimal("0.001");
+  const std::string other = mesh_checksum(moved, c.g.topology);
+  REQUIRE(other != own);
+  t = good;
+  t["mesh"]["checksum"] = other;
+  CHECK(message(t) == "mesh.checksum: the tiling was made for the mesh with checksum " + other +
+                          "; this mesh has checksum " + own + " (another mesh, or this one edited)");
+  t["mesh"]["checksum"] = "fnv1a64:12";
+  CHECK(message(t).find("mesh.checksum: expected a string") == 0);
+  // A file from before the checksum existed is checked, with a warning naming this mesh's.
+  t = good;
+  t["mesh"].erase("checksum");
+  const CheckReport r = check_tiling(c.g.mesh, c.g.topology, t);
+  REQUIRE(r.warnings.size() == 1);
+  CHECK(r.warnings[0].find("no mesh.checksum") != std::string::npos);
+  CHECK(r.warnings[0].find(own) != std::string::npos);
+  CHECK(check_tiling(c.g.mesh, c.g.topology, good).warnings.empty());
 }
 
 TEST_CASE("check: the command's exit codes, failure lines and report", "[check]") {

@@ -382,6 +382,9 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
   const CheckMesh m = make_check_mesh(mesh, topology);
   const Tiling tiling = read_tiling(m, tiling_json);
   CheckReport report;
+  if (!tiling.has_checksum)
+    report.warnings.push_back("the tiling has no mesh.checksum (a file from before it existed): it is checked "
+                              "against this mesh (checksum " + m.checksum + ") without proof that it was made on it");
   check_structure(m, tiling, report, options);
   check_geodesic(m, tiling, report, options);
   check_crossings(m, tiling, report, options);
@@ -420,6 +423,7 @@ nlohmann::json to_json(const CheckReport& r) {
   nlohmann::json j;
   j["format"] = "straightstrip.check.v1";
   j["passed"] = r.passed();
+  j["warnings"] = r.warnings;
   auto& checks = j["checks"];
   checks["structure"] = check_json(r.structure);
   checks["structure"]["figures"] = {{"curves", r.structure_figures.curves},
@@ -509,6 +513,7 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
     err << "straightstrip: error: " << tiling_path << ": " << e.what() << "\n";
     return 2;
   }
+  for (const std::string& w : report.warnings) err << "straightstrip: warning: " << w << "\n";
   for (const CheckReport::Check* c : report.checks()) {
     for (const std::string& line : c->failures) out << line << "\n";
     const long unlisted = c->failure_count - static_cast<long>(c->failures.size());

@@ -61,6 +61,9 @@ struct CheckReport {
   };
   Check structure{"structure"}, geodesic{"geodesic"}, crossings{"crossings"}, width{"width"},
       usage{"usage"};
+  // Remarks that decide nothing, e.g. a file without `mesh.checksum` (written before it existed),
+  // checked against the mesh given without proof that it is the one it was made on.
+  std::vector<std::string> warnings;
 
   struct Where {  // a place on a curve, for the worst figures
     long curve = -1;          // the curve's id in the file

@@ -86,6 +86,7 @@ struct CheckMesh {
   double area = 0;
   double diagonal = 0;               // bounding-box diagonal: the scale of positions
   double eta = 0;                    // kPositionTolerance · diagonal
+  std::string checksum;              // mesh_checksum.h, which a tiling's mesh.checksum must equal
   std::unordered_map<std::uint64_t, int> halfedge_of;  // directed (a, b) → halfedge
 
   int num_vertices() const { return static_cast<int>(P.size()); }
@@ -178,6 +179,7 @@ struct Tiling {
   double material_usage = 0;
   bool has_mesh_area = false;
   double mesh_area = 0;
+  bool has_checksum = false;  // files written before mesh.checksum existed have none
 };
 
 // Reads `tiling` (docs/format.md v1) against `mesh`; throws InputError naming the JSON path.

@@ -2,6 +2,7 @@
 // angles (docs/algorithm.md §0), the boundary loop, areas. Built from Topology::faces and
 // Topology::twin alone, so that the checks depend on nothing else of the construction path.
 #include "check/check_internal.h"
+#include "mesh/mesh_checksum.h"
 
 #include <algorithm>
 #include <limits>
@@ -46,6 +47,7 @@ std::vector<int> CheckMesh::fan(int v) const {
 
 CheckMesh make_check_mesh(const RawMesh& mesh, const Topology& topology) {
   CheckMesh m;
+  m.checksum = mesh_checksum(mesh, topology);
   const int nv = static_cast<int>(mesh.points.size());
   m.P.resize(nv);
   V3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),

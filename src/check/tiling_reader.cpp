@@ -6,6 +6,7 @@
 // interpreted but breaks docs/format.md's rules (t outside (0, 1), xyz off the point, ends off the
 // boundary, ...) is left to the structure check, which reports it as a failure instead.
 #include "check/check_internal.h"
+#include "mesh/mesh_checksum.h"
 
 #include <cstdio>
 #include <map>
@@ -138,6 +139,17 @@ Tiling read_tiling(const CheckMesh& mesh, const json& root) {
     if (m.contains("faces") && integer(m["faces"], "mesh.faces") != mesh.num_faces())
       fail("mesh.faces", "the tiling was made for a mesh with " + m["faces"].dump() +
                              " faces; this mesh has " + std::to_string(mesh.num_faces()));
+    // After the counts (the plainer message when they differ): the checksum names the mesh
+    // itself, so that a tiling of an edited mesh of the same size is refused too.
+    if (m.contains("checksum")) {
+      const json& c = m["checksum"];
+      if (!c.is_string() || !is_mesh_checksum(c.get<std::string>()))
+        fail("mesh.checksum", "expected a string \"fnv1a64:\" and 16 hex digits, found " + c.dump().substr(0, 40));
+      if (c.get<std::string>() != mesh.checksum)
+        fail("mesh.checksum", "the tiling was made for the mesh with checksum " + c.get<std::string>() +
+                                  "; this mesh has checksum " + mesh.checksum + " (another mesh, or this one edited)");
+      tiling.has_checksum = true;
+    }
     if (m.contains("area")) {
       tiling.has_mesh_area = true;
       tiling.mesh_area = number(m["area"], "mesh.area");

@@ -4,6 +4,7 @@
 
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
+#include "mesh/mesh_checksum.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -65,7 +66,11 @@ nlohmann::json curve_json(const Mesh<K>& mesh, int id, const nlohmann::json& par
 
 template <Kernel K>
 nlohmann::json mesh_json(const Mesh<K>& mesh, const std::string& file) {
-  return {{"file", file}, {"vertices", mesh.num_vertices()}, {"faces", mesh.num_faces()}, {"area", mesh.area()}};
+  return {{"file", file},
+          {"vertices", mesh.num_vertices()},
+          {"faces", mesh.num_faces()},
+          {"area", mesh.area()},
+          {"checksum", mesh_checksum(mesh.raw(), mesh.topology())}};
 }
 
 void write_json_file(const std::string& path, const nlohmann::json& doc) { write_file_atomically(path, doc.dump(1) + "\n"); }
