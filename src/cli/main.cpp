@@ -8,6 +8,8 @@
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
 #include "mesh/mesh.h"
+#include "mesh/numerical_sanity.h"
+#include "output/atomic_file.h"
 #include "output/tiling_document.h"
 #include "output/tiling_json.h"
 #include "output/width_profile_svg.h"
@@ -25,6 +27,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -73,6 +76,14 @@ std::string triple_text(const std::array<double, 3>& p) {
   return ss::round_trip_text(p[0]) + "," + ss::round_trip_text(p[1]) + "," + ss::round_trip_text(p[2]);
 }
 
+// The sanity limits every geometric command checks before its work starts (README, "Limits"):
+// each refusal names the element or the numbers and the flag that lifts it.
+struct Limits {
+  bool allow_extreme_geometry = false;
+  std::string max_snap = "0.25";  // a fraction of the mesh's bounding-box diagonal, or "inf"
+  long max_strips = 10000;        // tile only; 0: no limit
+};
+
 struct WalkArgs {
   std::string mesh;  // empty: the built-in default roof
   std::string point, direction;
@@ -80,6 +91,7 @@ struct WalkArgs {
   std::string output = "walk.json";
   bool triangulate = false;
   long max_steps = 0;
+  Limits limits;
 };
 
 // The built-in default: the synthetic roof, written beside the output so that a viewer can
@@ -117,7 +129,7 @@ struct Input {
 };
 
 Input read_input(const std::string& mesh, const std::string& output, bool triangulate, const std::string& point,
-                 const std::string& direction) {
+                 const std::string& direction, const Limits& limits, bool exact_kernel) {
   Input in;
   in.run.mesh_file = mesh;
   in.raw = mesh.empty() ? default_mesh(output, in.run.mesh_file) : ss::read_mesh(mesh);
@@ -126,6 +138,11 @@ Input read_input(const std::string& mesh, const std::string& output, bool triang
   std::vector<std::string> notes;
   in.topology = ss::build_disk_topology(in.raw, validation, &notes);
   for (const auto& n : notes) std::cerr << "straightstrip: note: " << n << "\n";
+  if (!limits.allow_extreme_geometry) {
+    ss::GeometryLimits geometry;
+    geometry.min_corner_angle = ss::min_corner_angle_for(exact_kernel);
+    ss::check_geometry_scale(in.raw, in.topology, geometry);
+  }
   in.run.point = point.empty() ? bounding_box_centre(in.raw) : parse_triple(point, "--point");
   in.run.direction = direction.empty() ? parse_triple("1,0,0", "--direction") : parse_triple(direction, "--direction");
   return in;
@@ -141,6 +158,31 @@ struct Loaded {
 template <ss::Kernel K>
 Loaded<K> load(Input in) {
   return {std::move(in.run), ss::Mesh<K>(std::move(in.raw), std::move(in.topology))};
+}
+template <ss::Kernel K, class Args>
+Loaded<K> load(const Args& args) {
+  return load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction, args.limits,
+                            K::is_exact));
+}
+
+// --max-snap: the user's point may lie off the mesh by at most this fraction of its bounding-box
+// diagonal (the default point, the box's centre, is ours and exempt).
+void check_snap(const Limits& limits, bool point_given, double snap_distance, double diagonal) {
+  if (!point_given || limits.max_snap == "inf") return;
+  const auto fraction = ss::parse_decimal(limits.max_snap);
+  if (!fraction || fraction->nearest < 0)
+    throw ss::InputError("--max-snap '" + limits.max_snap + "' must be a non-negative decimal number or 'inf'");
+  if (snap_distance > fraction->nearest * diagonal)
+    throw ss::InputError("--point is " + ss::round_trip_text(snap_distance) + " from the mesh, more than --max-snap " +
+                         limits.max_snap + " of its size (bounding-box diagonal " + ss::round_trip_text(diagonal) +
+                         "): a point in another unit or frame? (--max-snap inf snaps any point)");
+}
+
+// Every file a command will write, tried before the work starts: an unwritable path is bad
+// input (exit 2), found before hours of computation rather than after.
+void check_outputs_writable(const std::string& output, const std::vector<std::string>& siblings) {
+  ss::check_writable(output);
+  for (const std::string& extension : siblings) ss::check_writable(ss::sibling_path(output, extension));
 }
 
 // The document, then the files drawn beside it; when one of those fails, `doc`'s file and the
@@ -166,12 +208,14 @@ std::ostream& print_mesh(const Loaded<K>& in) {
 template <ss::Kernel K>
 int run_walk(const WalkArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
+  check_outputs_writable(args.output, {".obj"});
+  const Loaded<K> in = load<K>(args);
   ss::DegeneracyLog log;
   ss::WalkOptions options;
   options.max_steps = args.max_steps;
   const ss::SourceGeodesic<K> walk =
       ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log, options);
+  check_snap(args.limits, !args.point.empty(), walk.snap_distance, in.mesh.diagonal());
   const double seconds = seconds_between(t0, Clock::now());
 
   const nlohmann::json doc = ss::walk_document(in.mesh, in.input, walk, log, seconds);
@@ -197,25 +241,30 @@ struct BoundArgs {
   int svg_face = -1;
   int svg_rings = 6;
   bool triangulate = false;
+  Limits limits;
 };
 
 ss::InputNumber parse_width(const std::string& text) {
   const auto value = ss::parse_decimal(text);
   if (!value || value->exact <= 0) throw ss::InputError("--width '" + text + "' must be a positive decimal number");
+  // The double kernel's δ, and every double estimate: a width that rounds to zero is none.
+  if (!(value->nearest > 0)) throw ss::InputError("--width '" + text + "' is too small for a double (it rounds to 0)");
   return *value;
 }
 
 template <ss::Kernel K>
 int run_bound(const BoundArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
   if (args.side != 1 && args.side != -1) throw ss::InputError("--side must be 1 or -1");
-  const ss::Mesh<K>& mesh = in.mesh;
   const ss::InputNumber width = parse_width(args.width);
+  check_outputs_writable(args.output, {".obj", ".svg"});
+  const Loaded<K> in = load<K>(args);
+  const ss::Mesh<K>& mesh = in.mesh;
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
   const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(mesh, in.input.point, in.input.direction, log);
+  check_snap(args.limits, !args.point.empty(), walk.snap_distance, mesh.diagonal());
   const auto t1 = Clock::now();
   ss::WindowStats wstats;
   const ss::WindowPropagation<K> windows = ss::propagate_from_source(mesh, walk.curve, args.side, delta, log, wstats);
@@ -269,6 +318,7 @@ struct TileArgs {
   bool no_severing = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = 1;            // 2: the two sides in two processes
+  Limits limits;
 };
 
 // The progress line of a tiling run, for runs over a second: on a terminal one line rewritten
@@ -455,17 +505,36 @@ void write_tiling(const TileArgs& args, const Loaded<K>& in, const ss::InputNumb
                  << "wrote " << args.output << ", " << obj << " and " << svg << "\n";
 }
 
+// --max-strips: a width that would need more strips than this is refused before the tiling starts
+// (the estimate the progress line shows, tiling.h).
+void check_strip_count(const Limits& limits, const std::string& width_text, const ss::InputNumber& width, double area,
+                       double source_length) {
+  if (limits.max_strips < 0) throw ss::InputError("--max-strips must be 0 (no limit) or positive");
+  const double estimate = ss::estimated_strips(area, width.nearest, source_length);
+  if (limits.max_strips > 0 && estimate > static_cast<double>(limits.max_strips)) {
+    char figures[160];
+    std::snprintf(figures, sizeof figures, "about %.0f strips (area %.6g over width %.6g times the source's length %.6g)",
+                  estimate, area, width.nearest, source_length);
+    throw ss::InputError("--width " + width_text + " needs " + figures +
+                         ", more than --max-strips " + std::to_string(limits.max_strips) +
+                         "; give a wider --width, or --max-strips 0 for no limit");
+  }
+}
+
 // Each side from its checkpoint (when there is one) on to its end: here, or with --jobs 2 in
 // two child processes that hand their sides back through checkpoint files; then the tiling.
 template <ss::Kernel K>
 int run_tile(const TileArgs& args) {
   const auto t0 = Clock::now();
-  const Loaded<K> in = load<K>(read_input(args.mesh, args.output, args.triangulate, args.point, args.direction));
   const ss::InputNumber width = parse_width(args.width);
+  check_outputs_writable(args.output, {".obj", ".svg"});
+  const Loaded<K> in = load<K>(args);
   const typename K::FT delta = K::from_input(width);
 
   ss::DegeneracyLog log;
   const ss::SourceGeodesic<K> walk = ss::trace_source_geodesic(in.mesh, in.input.point, in.input.direction, log);
+  check_snap(args.limits, !args.point.empty(), walk.snap_distance, in.mesh.diagonal());
+  check_strip_count(args.limits, args.width, width, in.mesh.area(), walk.curve.length());
   ss::TilingOptions options;
   options.candidates.directions_per_corner = args.directions;
   options.candidates.max_bends = args.max_bends;
@@ -509,6 +578,8 @@ int report_failure(const std::exception_ptr& failure) {
     return error(e, 2);
   } catch (const ss::CheckpointError& e) {
     return error(e, 2);
+  } catch (const ss::FileWriteError& e) {
+    return error(e, 2);  // a path the user gave
   } catch (const ss::UndecidableSign& e) {
     return error(e, 1,
                  "; the configuration is exactly degenerate (a symmetry of the mesh?): --kernel double decides it "
@@ -583,6 +654,15 @@ void add_input_options(CLI::App* command, Args& a, const char* direction_help) {
   command->add_option("--point", a.point, "Point x,y,z (snapped to the mesh); default: the bounding box centre");
   command->add_option("--direction", a.direction, direction_help);
 }
+void add_limit_options(CLI::App* command, Limits& limits) {
+  command->add_flag("--allow-extreme-geometry", limits.allow_extreme_geometry,
+                    "Skip the scale checks: a vertex a million times farther out than the median one, corner "
+                    "angles the double kernel cannot resolve (below 1e-10 rad)");
+  command->add_option("--max-snap", limits.max_snap,
+                      "Refuse a --point farther from the mesh than this fraction of its bounding-box diagonal "
+                      "('inf': no limit)")
+      ->capture_default_str();
+}
 void add_kernel_option(CLI::App* command, std::string& kernel) {
   command->add_option("--kernel", kernel, "Arithmetic: double or exact")
       ->check(CLI::IsMember({"double", "exact"}))
@@ -596,7 +676,9 @@ CLI::App* add_walk(CLI::App& app, WalkArgs& a) {
   walk->add_option("-o,--output", a.output, "Output tiling JSON (an OBJ polyline is written beside it)")
       ->capture_default_str();
   walk->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
-  walk->add_option("--max-steps", a.max_steps, "Step bound for the walk (default 16*faces+64)");
+  walk->add_option("--max-steps", a.max_steps, "Step bound for the walk (default 16*faces+64)")
+      ->check(CLI::NonNegativeNumber);
+  add_limit_options(walk, a.limits);
   return walk;
 }
 
@@ -622,6 +704,12 @@ CLI::App* add_tile(CLI::App& app, TileArgs& a) {
       ->capture_default_str();
   tile->add_flag("--no-severing", a.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
+  add_limit_options(tile, a.limits);
+  tile->add_option("--max-strips", a.limits.max_strips,
+                   "Refuse a width whose estimated strip count (area / (width * source length)) exceeds this; 0: no "
+                   "limit")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return tile;
 }
 
@@ -636,6 +724,7 @@ CLI::App* add_bound(CLI::App& app, BoundArgs& a) {
   bound->add_option("--svg-face", a.svg_face, "Centre face of the SVG of unfolded windows (default: first convex corner)");
   bound->add_option("--svg-rings", a.svg_rings, "Faces unfolded around it, in edge steps")->capture_default_str();
   bound->add_flag("--triangulate", a.triangulate, "Split polygons into triangle fans instead of refusing them");
+  add_limit_options(bound, a.limits);
   return bound;
 }
 
@@ -681,6 +770,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*gen) return run_gen(ga);
+    if (*check && !ca.report.empty()) ss::check_writable(ca.report);
     if (*check) return ss::run_check_command(ca.mesh, ca.tiling, ca.report, std::cout, std::cerr, ca.options);
     if (*tile) return ta.kernel == "exact" ? run_tile<ss::ExactKernel>(ta) : run_tile<ss::DoubleKernel>(ta);
     if (*bound) return ba.kernel == "exact" ? run_bound<ss::ExactKernel>(ba) : run_bound<ss::DoubleKernel>(ba);

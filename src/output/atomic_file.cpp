@@ -41,6 +41,19 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   }
 }
 
+void check_writable(const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw FileWriteError(path, "is a directory");
+  const bool existed = std::filesystem::exists(temporary, ec);
+  {
+    // Appending leaves a temporary that is there already (another run's) as it was.
+    std::ofstream out(temporary, std::ios::binary | std::ios::app);
+    if (!out) throw FileWriteError(path, std::strerror(errno));
+  }
+  if (!existed) std::filesystem::remove(temporary, ec);
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   write_file_atomically(path, [&text](std::ostream& out) { out << text; });
 }

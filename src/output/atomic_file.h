@@ -27,4 +27,9 @@ void write_file_atomically(const std::string& path, const std::string& text);
 // and the exception passes on).
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+// Throws FileWriteError when `path` could not be written now (its folder missing or read-only,
+// or `path` a folder), so that a command can refuse before its computation rather than after.
+// Leaves no file behind.
+void check_writable(const std::string& path);
+
 }  // namespace straightstrip

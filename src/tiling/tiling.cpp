@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <span>
 
 namespace straightstrip {
@@ -219,6 +220,10 @@ std::string side_curve_name(int side, int curve) {
          std::to_string(side);
 }
 
+double estimated_strips(double area, double delta, double source_length) {
+  return std::max(2.0, std::ceil(area / (delta * std::max(source_length, 1e-300))) + 2);
+}
+
 template <Kernel K>
 void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta,
                TilingSide<K>& state, const TilingOptions& options,
@@ -226,9 +231,8 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
   const int side = state.side;
   const double delta_d = K::to_double(delta);
   const double source_length = source.curve.length();
-  // About how many strips: the area over δ times S's length, at least one per side.
-  const int estimate =
-      std::max(2, static_cast<int>(std::ceil(mesh.area() / (delta_d * std::max(source_length, 1e-300)))) + 2);
+  const int estimate = static_cast<int>(
+      std::min<double>(estimated_strips(mesh.area(), delta_d, source_length), std::numeric_limits<int>::max()));
   DegeneracyLog& log = state.log;
   while (!state.finished) {
     const auto t0 = std::chrono::steady_clock::now();

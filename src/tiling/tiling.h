@@ -128,6 +128,12 @@ struct TilingOptions {
   std::function<void(int, int)> progress;
 };
 
+// About how many strips a tiling of width δ has, both sides together: the mesh's area over δ
+// times S's length, plus one per side. The progress line's total, and what `tile --max-strips`
+// compares before the work starts. A double, so that an absurd δ gives a large number, not an
+// overflowed int.
+double estimated_strips(double area, double delta, double source_length);
+
 template <Kernel K>
 Tiling<K> tile(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typename K::FT& delta, DegeneracyLog& log,
                const TilingOptions& options = {});

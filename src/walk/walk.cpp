@@ -4,6 +4,7 @@
 #include "kernel/predicates.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -472,7 +473,19 @@ Ray<K> straightest_exit(const Mesh<K>& mesh, int v, const Ray<K>& back, Degenera
     if (compare(target, next) == Sign::negative) break;
     swept = next;
     h = mesh.topology().ccw_around_source(h);
-    if (h < 0 || h == h0) throw std::logic_error("straightest_exit: target angle beyond Θ(v)");
+    if (h < 0 || h == h0) {
+      // Exactly, the target lies within Θ(v); in doubles, corner angles that vanish at the scale of
+      // Θ(v) (a spike far out of scale) can put it past the last corner: bad input, not a bug.
+      if constexpr (!K::is_exact)
+      {
+        char angle[32];
+        std::snprintf(angle, sizeof angle, "%.3g", theta.approx_radians());
+        throw WalkError("the straightest continuation at vertex " + std::to_string(v) + " (total angle " + angle +
+                        " rad) falls outside its corners in double precision: its corner angles vanish "
+                        "(a spike); --kernel exact resolves them");
+      }
+      throw std::logic_error("straightest_exit: target angle beyond Θ(v)");
+    }
   }
   const Turn<K> psi = target - swept;
   const int f = Mesh<K>::face_of(h);
