@@ -9,6 +9,24 @@ endif()
 option(STRAIGHTSTRIP_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(STRAIGHTSTRIP_TESTS "Build the test suite" ON)
 option(STRAIGHTSTRIP_JEMALLOC "Link jemalloc as the allocator of every executable" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built (CI's second build,
+# .ci/run); any report aborts. jemalloc is left out: ASan brings its own allocator.
+option(STRAIGHTSTRIP_SANITIZE "Build with ASan + UBSan (CI's sanitizer job)" OFF)
+# The fuzz targets (tests/fuzz/) as libFuzzer fuzzers, everything instrumented for coverage and
+# sanitized; needs clang (bench/fuzz.sh configures it).
+option(STRAIGHTSTRIP_LIBFUZZER "Build tests/fuzz/ with clang's libFuzzer (implies STRAIGHTSTRIP_SANITIZE)" OFF)
+if(STRAIGHTSTRIP_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STRAIGHTSTRIP_LIBFUZZER needs clang (CXX=clang++)")
+  endif()
+  set(STRAIGHTSTRIP_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(STRAIGHTSTRIP_SANITIZE)
+  set(STRAIGHTSTRIP_JEMALLOC OFF)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -35,6 +35,8 @@ foreach(script ${STRAIGHTSTRIP_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 600)
 endforeach()
 
+add_subdirectory(fuzz)
+
 # The allocator the build chose is the one the binaries run with (a link that fell back to
 # glibc's malloc would make long exact runs up to twice as slow, silently).
 if(JEMALLOC_LIBRARY)

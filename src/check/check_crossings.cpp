@@ -263,11 +263,12 @@ class CrossingChecker {
       const auto it = edge_locs_.find(edge);
       if (it == edge_locs_.end()) continue;
       const double len = distance(mesh_.P[edge.first], mesh_.P[edge.second]);
+      const int from = edge.first;  // a lambda may not capture a structured binding before C++20 in clang 14
       for (int id : ids) {
         const PieceInfo& piece = pieces_[id];
         auto param = [&](const TPoint& x) {
-          if (x.kind == TPoint::Kind::vertex) return x.v == edge.first ? 0.0 : 1.0;
-          return edge_param(x, edge.first);
+          if (x.kind == TPoint::Kind::vertex) return x.v == from ? 0.0 : 1.0;
+          return edge_param(x, from);
         };
         double s0 = param(*piece.p), s1 = param(*piece.q);
         if (s0 > s1) std::swap(s0, s1);

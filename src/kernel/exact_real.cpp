@@ -784,6 +784,7 @@ void ExactRealTable::read(const std::string& line, const std::function<ExactReal
     case 'r': {
       mpq_class q;
       if (q.set_str(rest, 10) != 0) throw bad("not a rational");
+      if (q.get_den() == 0) throw bad("a zero denominator");  // canonicalize would divide by it
       q.canonicalize();
       if (line[0] == 'q') {
         values_.emplace_back(q);

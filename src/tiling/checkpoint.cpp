@@ -349,6 +349,11 @@ std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std:
     if (!std::filesystem::exists(path)) return std::nullopt;
     throw CheckpointError("cannot read checkpoint " + path);
   }
+  return read_checkpoint<K>(in, path, fingerprint);
+}
+
+template <Kernel K>
+TilingSide<K> read_checkpoint(std::istream& in, const std::string& path, const std::string& fingerprint) {
   LineReader r(in, path);
   CheckpointReader<K> read{r, {}};
   TilingSide<K> side;
@@ -367,5 +372,7 @@ template void write_checkpoint<DoubleKernel>(const std::string&, const std::stri
 template void write_checkpoint<ExactKernel>(const std::string&, const std::string&, const TilingSide<ExactKernel>&);
 template std::optional<TilingSide<DoubleKernel>> read_checkpoint<DoubleKernel>(const std::string&, const std::string&);
 template std::optional<TilingSide<ExactKernel>> read_checkpoint<ExactKernel>(const std::string&, const std::string&);
+template TilingSide<DoubleKernel> read_checkpoint<DoubleKernel>(std::istream&, const std::string&, const std::string&);
+template TilingSide<ExactKernel> read_checkpoint<ExactKernel>(std::istream&, const std::string&, const std::string&);
 
 }  // namespace straightstrip

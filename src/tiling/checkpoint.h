@@ -22,6 +22,7 @@
 
 #include "tiling/tiling.h"
 
+#include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -43,5 +44,10 @@ void write_checkpoint(const std::string& path, const std::string& fingerprint, c
 // for a file that is malformed or whose fingerprint or kernel differs.
 template <Kernel K>
 std::optional<TilingSide<K>> read_checkpoint(const std::string& path, const std::string& fingerprint);
+
+// The side a checkpoint's text holds; `name` is the file for messages. Throws CheckpointError as
+// above (the fuzz target reads through this).
+template <Kernel K>
+TilingSide<K> read_checkpoint(std::istream& in, const std::string& name, const std::string& fingerprint);
 
 }  // namespace straightstrip

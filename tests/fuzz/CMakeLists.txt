@@ -1,0 +1,22 @@
+# Fuzz targets (tests/fuzz/README.md). With STRAIGHTSTRIP_LIBFUZZER (clang; bench/fuzz.sh builds
+# it) each links libFuzzer and is a fuzzer; otherwise each links replay_main.cpp. Either way
+# ctest replays the seed corpus and every input that ever failed (regressions/).
+set(STRAIGHTSTRIP_FUZZ_TARGETS mesh_reader tiling_reader checkpoint_reader decimal)
+foreach(target ${STRAIGHTSTRIP_FUZZ_TARGETS})
+  if(STRAIGHTSTRIP_LIBFUZZER)
+    add_executable(fuzz_${target} fuzz_${target}.cpp)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set(replay_flags -runs=0)
+  else()
+    add_executable(fuzz_${target} fuzz_${target}.cpp replay_main.cpp)
+    set(replay_flags)
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE straightstrip_lib straightstrip_warnings)
+  target_compile_definitions(fuzz_${target} PRIVATE STRAIGHTSTRIP_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  endif()
+  add_test(NAME fuzz.${target}.replay COMMAND fuzz_${target} ${replay_flags} ${inputs})
+  set_tests_properties(fuzz.${target}.replay PROPERTIES TIMEOUT 300 LABELS "fast;fuzz")
+endforeach()
