@@ -51,7 +51,7 @@ std::string read_file(const std::string& path) {
 }
 
 // The input being run, written to ./fuzz-finding by the handler of a fatal signal (an abort,
-// a sanitizer's report, a segmentation fault) with async-signal-safe calls only.
+// a sanitizer's report, a segmentation fault, the hang alarm) with async-signal-safe calls only.
 const std::string* g_current = nullptr;
 
 extern "C" void write_finding(int signal) {
@@ -66,9 +66,15 @@ extern "C" void write_finding(int signal) {
   std::raise(signal);
 }
 
+// An input running longer than this is a hang (SIGALRM, handled as a finding), as with
+// bench/fuzz.sh's libFuzzer -timeout.
+constexpr unsigned kHangSeconds = 10;
+
 void run(const std::string& input) {
   g_current = &input;
+  ::alarm(kHangSeconds);
   LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
+  ::alarm(0);
   g_current = nullptr;
 }
 
@@ -111,7 +117,7 @@ int main(int argc, char** argv) {
     else { ++i; continue; }
     args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
   }
-  for (int sig : {SIGABRT, SIGSEGV, SIGFPE, SIGBUS, SIGILL}) std::signal(sig, write_finding);
+  for (int sig : {SIGABRT, SIGSEGV, SIGFPE, SIGBUS, SIGILL, SIGALRM}) std::signal(sig, write_finding);
   std::vector<std::string> pool;
   for (const std::string& f : input_files(args)) pool.push_back(read_file(f));
   if (pool.empty()) {
