@@ -376,6 +376,27 @@ void check_usage(const CheckMesh& mesh, const Tiling& tiling, CheckReport& repor
 }  // namespace check_detail
 
 // ---------------------------------------------------------------------------------------
+namespace {
+
+// The first segment longer than the mesh's bounding-box diagonal (plus η): straight in one
+// face, a segment on the mesh is never longer. Empty when there is none.
+std::string segment_off_the_mesh(const check_detail::CheckMesh& m, const check_detail::Tiling& tiling) {
+  for (size_t c = 0; c < tiling.curves.size(); ++c) {
+    const auto& polylines = tiling.curves[c].polylines;
+    for (size_t k = 0; k < polylines.size(); ++k) {
+      const auto& s = polylines[k].arclength;
+      for (size_t i = 1; i < s.size(); ++i)
+        if (!(s[i] - s[i - 1] <= m.diagonal + m.eta))
+          return check_detail::point_path(static_cast<int>(c), static_cast<int>(k), static_cast<long>(i)) +
+                 ": the segment to it is " + std::to_string(s[i] - s[i - 1]) +
+                 " long, longer than the mesh's bounding-box diagonal " + std::to_string(m.diagonal);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nlohmann::json& tiling_json,
                          const CheckOptions& options) {
   using namespace check_detail;
@@ -395,7 +416,14 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
     }
     return report;
   }
-  if (options.run_width) {
+  if (const std::string off = segment_off_the_mesh(m, tiling); !off.empty()) {
+    // The width check samples every curve at spacing h, so a segment that cannot lie on the mesh
+    // makes both its figure meaningless and its cost unbounded (a fuzzed t of 8e6: 5e8 samples).
+    report.width.passed = false;
+    report.width.failure_count = 1;
+    report.width.failures.push_back("width: " + off);
+    report.width.summary = "not measured: a segment leaves the mesh (see structure)";
+  } else if (options.run_width) {
     check_width(m, tiling, report, options);
   } else {
     report.width.skipped = true;
