@@ -384,6 +384,27 @@ void check_usage(const CheckMesh& mesh, const Tiling& tiling, CheckReport& repor
 }  // namespace check_detail
 
 // ---------------------------------------------------------------------------------------
+namespace {
+
+// The first segment longer than the mesh's bounding-box diagonal (plus η): straight in one
+// face, a segment on the mesh is never longer. Empty when there is none.
+std::string segment_off_the_mesh(const check_detail::CheckMesh& m, const check_detail::Tiling& tiling) {
+  for (size_t c = 0; c < tiling.curves.size(); ++c) {
+    const auto& polylines = tiling.curves[c].polylines;
+    for (size_t k = 0; k < polylines.size(); ++k) {
+      const auto& s = polylines[k].arclength;
+      for (size_t i = 1; i < s.size(); ++i)
+        if (!(s[i] - s[i - 1] <= m.diagonal + m.eta))
+          return check_detail::point_path(static_cast<int>(c), static_cast<int>(k), static_cast<long>(i)) +
+                 ": the segment to it is " + std::to_string(s[i] - s[i - 1]) +
+                 " long, longer than the mesh's bounding-box diagonal " + std::to_string(m.diagonal);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nlohmann::json& tiling_json,
                          const CheckOptions& options) {
   using namespace check_detail;
@@ -392,6 +413,9 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
   CheckReport report;
   report.partial = tiling.partial;
   report.failure = tiling.failure;
+  if (!tiling.has_checksum)
+    report.warnings.push_back("the tiling has no mesh.checksum (a file from before it existed): it is checked "
+                              "against this mesh (checksum " + m.checksum + ") without proof that it was made on it");
   check_structure(m, tiling, report, options);
   check_geodesic(m, tiling, report, options);
   check_crossings(m, tiling, report, options);
@@ -402,7 +426,14 @@ CheckReport check_tiling(const RawMesh& mesh, const Topology& topology, const nl
     }
     return report;
   }
-  if (options.run_width) {
+  if (const std::string off = segment_off_the_mesh(m, tiling); !off.empty()) {
+    // The width check samples every curve at spacing h, so a segment that cannot lie on the mesh
+    // makes both its figure meaningless and its cost unbounded (a fuzzed t of 8e6: 5e8 samples).
+    report.width.passed = false;
+    report.width.failure_count = 1;
+    report.width.failures.push_back("width: " + off);
+    report.width.summary = "not measured: a segment leaves the mesh (see structure)";
+  } else if (options.run_width) {
     check_width(m, tiling, report, options);
   } else {
     report.width.skipped = true;
@@ -431,6 +462,7 @@ nlohmann::json to_json(const CheckReport& r) {
   j["format"] = "straightstrip.check.v1";
   j["passed"] = r.passed();
   if (r.partial) j["partial"] = true;
+  j["warnings"] = r.warnings;
   auto& checks = j["checks"];
   checks["structure"] = check_json(r.structure);
   checks["structure"]["figures"] = {{"curves", r.structure_figures.curves},
@@ -524,6 +556,7 @@ int run_check_command(const std::string& mesh_path, const std::string& tiling_pa
   if (report.partial)
     out << "partial: the file is a partial tiling (\"complete\": false), checked as far as it goes"
         << (report.failure.empty() ? std::string() : "; it stopped with " + report.failure) << "\n";
+  for (const std::string& w : report.warnings) err << "straightstrip: warning: " << w << "\n";
   for (const CheckReport::Check* c : report.checks()) {
     for (const std::string& line : c->failures) out << line << "\n";
     const long unlisted = c->failure_count - static_cast<long>(c->failures.size());
