@@ -120,8 +120,8 @@ WorkshopTiling read_workshop_tiling(const RawMesh& raw, const Topology& topology
 }
 
 void mesh_matches_tiling(const WorkshopTiling& w, const nlohmann::json& tiling) {
-  // Hook: when the tiling records a checksum of the mesh file, compare it here first; the
-  // counts (read_tiling), the area and the points below are what a v1 file lets us compare.
+  // read_tiling has compared the counts and, where the file has one, mesh.checksum (naming
+  // both checksums); the area and the points below also hold a file without a checksum.
   const nlohmann::json* mesh = tiling.contains("mesh") ? &tiling["mesh"] : nullptr;
   if (mesh && mesh->contains("area") && (*mesh)["area"].is_number()) {
     const double a = (*mesh)["area"].get<double>();
