@@ -19,6 +19,9 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 using namespace straightstrip;
 using namespace straightstrip::test;
@@ -338,7 +341,8 @@ TEMPLATE_TEST_CASE("a side stopped after a strip and resumed from its checkpoint
   DegeneracyLog walk_log;
   const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), walk_log);
   const typename K::FT delta = K::from_input(exact("0.3"));
-  const auto folder = std::filesystem::temp_directory_path() / ("straightstrip_checkpoint_" + std::string(K::name));
+  const auto folder = std::filesystem::temp_directory_path() /
+                      ("straightstrip_checkpoint_" + std::string(K::name) + "_" + std::to_string(getpid()));
   std::filesystem::create_directories(folder);
   const std::string path = (folder / "side.ckpt").string();
   auto run_until = [&](TilingSide<K>& side, size_t strips) {
@@ -382,7 +386,7 @@ TEST_CASE("a checkpoint that is cut short or malformed is refused with its line"
   side.side = -1;
   tile_side(mesh, S, 0.3, side, TilingOptions{});
   REQUIRE(side.finished);
-  const auto folder = std::filesystem::temp_directory_path() / "straightstrip_checkpoint_bad";
+  const auto folder = std::filesystem::temp_directory_path() / ("straightstrip_checkpoint_bad_" + std::to_string(getpid()));
   std::filesystem::create_directories(folder);
   const std::string path = (folder / "side.ckpt").string();
   CHECK_FALSE(read_checkpoint<DoubleKernel>(path, "fp"));  // none there: a fresh start
@@ -520,7 +524,7 @@ TEST_CASE("a checkpoint names every stage's degeneracy kinds by their codes and 
   side.strips.push_back(TilingStrip{0, -1, 1, 0.5, 1.0, 5.0, 0, {}});
   for (size_t i = 0; i < kinds.size(); ++i)
     side.log.record({kinds[i], {static_cast<int>(i)}, {static_cast<int>(2 * i)}, "decided " + std::to_string(i)});
-  const auto folder = std::filesystem::temp_directory_path() / "straightstrip_checkpoint_kinds";
+  const auto folder = std::filesystem::temp_directory_path() / ("straightstrip_checkpoint_kinds_" + std::to_string(getpid()));
   std::filesystem::create_directories(folder);
   const std::string path = (folder / "side.ckpt").string();
   write_checkpoint(path, "fp", side);
