@@ -658,11 +658,9 @@ void write_partial_tiling(const TileArgs& args, const Loaded<K>& in, const ss::I
   std::array<ss::TilingSide<K>, 2> sides;
   sides[0].side = +1;
   sides[1].side = -1;
-  const ss::TilingSide<K>* failed = nullptr;
-  for (const ss::TilingSide<K>& s : ended) {
-    sides[s.side > 0 ? 0 : 1] = s;
-    if (s.failure) failed = &s;
-  }
+  for (const ss::TilingSide<K>& s : ended) sides[s.side > 0 ? 0 : 1] = s;
+  // Side +1's failure when it failed (the one the run reports), whichever thread ended first.
+  const ss::TilingSide<K>* failed = sides[0].failure ? &sides[0] : sides[1].failure ? &sides[1] : nullptr;
   if (!failed) return;
   const ss::Tiling<K> tiling = ss::partial_tiling(walk, sides[0], sides[1]);
   const int local = failed->failure->curve;  // side-local: 0 is S, side −1's follow side +1's
