@@ -68,6 +68,13 @@ long segment_at(const Polyline<K>& c, double x) {
   return -1;
 }
 
+// The rule refused, for the reason and at the point given.
+void refused_at(const Verdict& r, Refusal why, long point) {
+  REQUIRE(r);
+  CHECK(r->why == why);
+  CHECK(r->point == point);
+}
+
 }  // namespace
 
 namespace Catch {
@@ -109,9 +116,7 @@ TEMPLATE_TEST_CASE("validity, grazing: the double kernel refuses two points with
   if constexpr (TestType::is_exact) {
     CHECK_FALSE(r);  // the exact kernel decides every side, however near
   } else {
-    REQUIRE(r);
-    CHECK(r->why == Refusal::grazing);
-    CHECK(r->point == 1);
+    refused_at(r, Refusal::grazing, 1);
   }
 }
 
@@ -126,38 +131,28 @@ TEMPLATE_TEST_CASE("validity, spanning: N's ends lie on S's arc holding U, beyon
     auto c = P.bound();
     c.points.pop_back();  // U's last point but one lies inside the square
     const Verdict r = spans_side(P.ctx, c, unsevered);
-    REQUIRE(r);
-    CHECK(r->why == Refusal::end_off_boundary);
-    CHECK(r->point == static_cast<long>(c.points.size()) - 1);
+    refused_at(r, Refusal::end_off_boundary, static_cast<long>(c.points.size()) - 1);
   }
   SECTION("ends on the arc between S's ends that does not hold U (below S)") {
     const Verdict r = spans_side(P.ctx, P.line("0.5", "0.3", "1", "0"), unsevered);
-    REQUIRE(r);
-    CHECK(r->why == Refusal::beyond_source_ends);
-    CHECK(r->point == 0);
+    refused_at(r, Refusal::beyond_source_ends, 0);
   }
   SECTION("ends against U's order") {
     const Verdict r = spans_side(P.ctx, P.line("0.5", "0.51", "-1", "0"), unsevered);
-    REQUIRE(r);
-    CHECK(r->why == Refusal::against_bound_order);
-    CHECK(r->point == -1);
+    refused_at(r, Refusal::against_bound_order, -1);
   }
   SECTION("an end past U's end") {
     // y = 0.56 meets the left edge 0.05 above U's end: the boundary between the two, beyond U
     // and farther than δ from S, would lie inside the strip. The first end is refused first.
     const Verdict r = spans_side(P.ctx, P.line("0.5", "0.56", "1", "0"), unsevered);
-    REQUIRE(r);
-    CHECK(r->why == Refusal::past_bound_end);
-    CHECK(r->point == 0);
+    refused_at(r, Refusal::past_bound_end, 0);
   }
   SECTION("a severed end on S is not placed") {
     // The same line with its first end on S (a severed piece): only its last end is placed,
     // and it lies past U's last end too.
     const auto c = P.line("0.5", "0.56", "1", "0");
     const Verdict r = spans_side(P.ctx, c, std::array<long, 2>{0, -1});
-    REQUIRE(r);
-    CHECK(r->why == Refusal::past_bound_end);
-    CHECK(r->point == static_cast<long>(c.points.size()) - 1);
+    refused_at(r, Refusal::past_bound_end, static_cast<long>(c.points.size()) - 1);
   }
 }
 
