@@ -33,6 +33,7 @@ log=$out/commands.txt
 manifest=$work/manifest.tsv
 machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(nproc) cores)"
 start=$(date +%s)
+load_start=$(cut -d' ' -f1 /proc/loadavg)
 {
   echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)'), $(date -u '+%F %T UTC')"
   echo "machine: $machine; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -73,7 +74,7 @@ row() {  # row MESH THESIS_FACES THESIS_SECONDS THESIS_USAGE ANALOGUE NOTE gen-a
   fi
   if ! run table-5.1 $bin tile "$work/t_$key.off" --width 0.1 -o "$work/t_$key.json"; then
     printf '%s\t%s\t%s\t%s\t%s\t\t\t\t\t\t\t\t%s\n' "$name" "$tf" "$ts" "$tu" "$analogue" \
-      "not produced: tile failed ($(tail -1 "$log" | sed 's/^straightstrip: error: //' | cut -c1-200))" >> "$rows"
+      "not produced: tile failed: $(tail -1 "$log" | sed -e 's/^straightstrip: error: //' -e 's/ (its upper bound.*$//' | cut -c1-200) (the whole message is in commands.txt)" >> "$rows"
     return
   fi
   local verdict=pass
@@ -88,7 +89,8 @@ PY
 }
 caption table-5.1 "Thesis Table 5.1 (its rows: 2.6 GHz Pentium 4, seconds, material usage) beside this implementation's \
 tile (double kernel, δ = 0.1, from the bounding-box centre along x) on synthetic analogues of the thesis' meshes at \
-its face counts, seconds on $machine, shared with other jobs while it ran (pessimistic). worst d/δ and the verdict \
+its face counts, seconds on $machine (load average $load_start at the start of the run, $(cut -d' ' -f1 /proc/loadavg) after the table; above the \
+core count the seconds are pessimistic). worst d/δ and the verdict \
 are check's. The meshes differ: the thesis' are scans and models, ours are generated."
 if has_shape scan; then
   row Skull 1000 "<1" 71 "gen scan (a dome with ripples, jittered, irregular)" "" scan
