@@ -176,8 +176,12 @@ def cmd_timing(args):
     thesis = [(r["mesh"], float(r["thesis_faces"]), r["thesis_seconds"]) for r in table]
     tp = [(n, 0.5 if s.startswith("<") else float(s)) for _, n, s in thesis]
     ax.loglog(*zip(*tp), "k^", ms=8, label="thesis Table 5.1 (2.6 GHz Pentium 4; '<1' drawn at 0.5)")
+    # Points at the same (faces, seconds) (Skull and Hood, Hat and Taller hat) share one label.
+    labels = {}
     for (name, n, _), (_, t) in zip(thesis, tp):
-        ax.annotate(name, (n, t), textcoords="offset points", xytext=(5, -10), fontsize=8)
+        labels.setdefault((n, t), []).append(name)
+    for (n, t), names in labels.items():
+        ax.annotate(", ".join(names), (n, t), textcoords="offset points", xytext=(5, -10), fontsize=8)
     b, a = fit_exponent(tp)
     xs = np.array([min(n for n, _ in tp), max(n for n, _ in tp)])
     ax.loglog(xs, np.exp(a) * xs ** b, "k--", lw=1, label="thesis fit: n^%.2f" % b)
