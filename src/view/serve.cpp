@@ -6,8 +6,10 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/mesh.h"
+#include "output/sheets/workshop.h"
 #include "output/tiling_document.h"
 #include "tiling/tiling.h"
+#include "view/tar_archive.h"
 #include "view/view_page.h"
 #include "walk/walk.h"
 #include "windows/windows.h"
@@ -19,6 +21,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -116,6 +120,7 @@ struct Job {
   nlohmann::json tiling;
   std::string obj, error;
   int failure_status = 0;  // as the command's exit status: 1 computation, 2 input
+  std::string sheets;      // the workshop folder as a tar archive, made on the first download
 };
 
 class Server {
@@ -143,6 +148,7 @@ class Server {
     http.Post("/api/walk", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { walk(req, res); }); });
     http.Post("/api/tile", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { start(req, res); }); });
     http.Get(R"(/api/jobs/(\d+))", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { report(req, res); }); });
+    http.Get(R"(/api/jobs/(\d+)/sheets)", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { sheets(req, res); }); });
     http.Delete(R"(/api/jobs/(\d+))", [this](const httplib::Request& req, httplib::Response& res) { guarded(res, [&] { cancel(req, res); }); });
     // Every other path, and the 413 of an oversized body, gets its status with a message.
     http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
@@ -316,6 +322,38 @@ class Server {
       body["status"] = job->failure_status;
     }
     answer(res, 200, body);
+  }
+
+  // The folder `straightstrip sheets MESH TILING -o sheets` writes for the job's tiling, with
+  // the command's default options, as one tar archive (docs/serve_api.md).
+  void sheets(const httplib::Request& req, httplib::Response& res) {
+    const std::shared_ptr<Job> job = job_of(req);
+    std::lock_guard lock(job->mutex);
+    if (job->state != "done")
+      throw BadRequest(409, "tiling job " + std::to_string(job->id) + " is " + job->state +
+                                ": cut sheets are made from a finished tiling");
+    if (job->sheets.empty()) job->sheets = workshop_archive(job->tiling);
+    res.set_header("Content-Disposition", "attachment; filename=\"sheets-" + std::to_string(job->id) + ".tar\"");
+    res.set_content(job->sheets, "application/x-tar");
+  }
+
+  std::string workshop_archive(const nlohmann::json& tiling) {
+    namespace fs = std::filesystem;
+    std::string scratch = (fs::temp_directory_path() / "straightstrip-sheets-XXXXXX").string();
+    if (!mkdtemp(scratch.data())) throw std::runtime_error("cannot make a temporary folder for the cut sheets");
+    try {
+      const std::string dir = (fs::path(scratch) / "sheets").string();
+      write_workshop(dir, raw_, topology_, tiling, WorkshopOptions{});
+      std::string archive = tar_archive(folder_files(dir), std::time(nullptr));
+      fs::remove_all(scratch);
+      return archive;
+    } catch (const InputError& e) {
+      fs::remove_all(scratch);
+      throw BadRequest(422, std::string("the cut sheets of this tiling cannot be made: ") + e.what());
+    } catch (...) {
+      fs::remove_all(scratch);
+      throw;
+    }
   }
 
   void cancel(const httplib::Request& req, httplib::Response& res) {

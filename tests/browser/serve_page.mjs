@@ -1,11 +1,12 @@
 // `serve` in headless Chromium and over its API (docs/serve_api.md): it listens on 127.0.0.1
 // only; a press on the mesh and a drag set p and v, S is drawn, and its document is the one
 // `walk` writes for the same p and v; "Tile" runs the 288-face hat's tiling to the end with
-// its progress and the downloaded file passes `check`; a second tiling is answered "busy",
+// its progress, the downloaded file passes `check` and the downloaded cut sheets are what
+// `sheets` writes for it; a second tiling is answered "busy",
 // a cancelled one stops; a self-crossing S is marked where it crosses; bad requests get a
 // 4xx and a message. Usage: node serve_page.mjs STRAIGHTSTRIP
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
+import { spawn, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -87,6 +88,7 @@ try {
     ['GET', '/../../etc/passwd', undefined, 404, /no such path/],
     ['GET', '/viewer.js', undefined, 404, /no such path/],
     ['GET', '/api/jobs/99', undefined, 404, /no tiling job 99/],
+    ['GET', '/api/jobs/99/sheets', undefined, 404, /no tiling job 99/],
   ];
   for (const [method, target, body, status, message] of bad) {
     const text = body === undefined ? undefined : typeof body === 'string' ? body : JSON.stringify(body);
@@ -148,6 +150,33 @@ try {
   const objects = fs.readFileSync(objFile, 'utf8').split('\n').filter((l) => l.startsWith('o '));
   assert.equal(objects.length, downloadedDoc.curves.length, 'one OBJ object per curve');
 
+  // The cut sheets: the archive the page downloads unpacks to the folder `sheets` writes for
+  // the downloaded tiling file, file for file and byte for byte.
+  const [sheetsDownload] = await Promise.all([page.waitForEvent('download'), page.click('#download-sheets')]);
+  const tarFile = path.join(dir, 'downloaded-sheets.tar');
+  await sheetsDownload.saveAs(tarFile);
+  const unpacked = path.join(dir, 'downloaded-sheets');
+  fs.mkdirSync(unpacked);
+  execFileSync('tar', ['-xf', tarFile, '-C', unpacked]);
+  const cliSheets = path.join(dir, 'cli-sheets');
+  straightstrip(binary, ['sheets', hat, tilingFile, '-o', cliSheets]);
+  const listing = (root) => fs.readdirSync(root, { recursive: true }).filter((f) => fs.statSync(path.join(root, f)).isFile()).sort();
+  const names = listing(cliSheets);
+  assert.deepEqual(listing(path.join(unpacked, 'sheets')), names, 'the files of the downloaded cut sheets');
+  for (const name of names) {
+    assert.ok(fs.readFileSync(path.join(unpacked, 'sheets', name)).equals(fs.readFileSync(path.join(cliSheets, name))),
+              `downloaded sheets/${name} differs from what \`sheets\` writes`);
+  }
+  // A row per strip in the cut list (up to its blank line), on the tiling's sides, and a
+  // sheet (SVG and DXF) per part of them.
+  const [table] = fs.readFileSync(path.join(cliSheets, 'cutlist.csv'), 'utf8').split('\n\n');
+  const rows = table.split('\n').slice(1).map((row) => row.split(','));
+  const sides = (list) => list.map(Number).sort((a, b) => a - b);
+  assert.deepEqual(sides(rows.map((row) => row[1])), sides(downloadedDoc.strips.map((t) => t.side)), 'cut list rows by side');
+  const parts = rows.reduce((n, row) => n + Number(row[5]), 0);
+  assert.equal(names.filter((n) => /^piece_.*\.svg$/.test(n)).length, parts, 'an SVG sheet per part');
+  assert.equal(names.filter((n) => /^piece_.*\.dxf$/.test(n)).length, parts, 'a DXF sheet per part');
+
   // One tiling at a time: a second is "busy"; a cancelled one ends cancelled.
   const long = { point: tiled.request.point, direction: tiled.request.direction, width: '0.03' };
   const first = await request(port, 'POST', '/api/tile', long);
@@ -155,6 +184,9 @@ try {
   const second = await request(port, 'POST', '/api/tile', long);
   assert.equal(second.status, 409, second.text);
   assert.match(second.json.error, /^busy/);
+  const unfinished = await request(port, 'GET', `/api/jobs/${first.json.job}/sheets`);
+  assert.equal(unfinished.status, 409, unfinished.text);
+  assert.match(unfinished.json.error, /is (running|cancelled): cut sheets are made from a finished tiling/);
   const cancelled = await request(port, 'DELETE', `/api/jobs/${first.json.job}`);
   assert.equal(cancelled.status, 200, cancelled.text);
   const end = await until('the cancellation', async () => {

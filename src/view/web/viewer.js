@@ -679,16 +679,17 @@ async function pollJob() {
     $('progress').value = $('progress').max;
     setDocument(j.tiling);
     lastTiling = j;
-    $('download-json').disabled = false; $('download-obj').disabled = false;
+    for (const id of DOWNLOADS) $(id).disabled = false;
     status(`tiling: ${j.tiling.strips.length} strips, usage ${j.tiling.material_usage.toFixed(4)}`);
   } else status(j.state === 'cancelled' ? 'tiling cancelled' : `tiling failed: ${j.error}`, j.state !== 'cancelled');
   endJob();
 }
 function endJob() { job = null; $('cancel').disabled = true; $('tile').disabled = !picked; }
 let lastTiling = null;
-function download(name, text, type) {
+const DOWNLOADS = ['download-json', 'download-obj', 'download-sheets'];
+function download(name, content, type) {  // content: text or a Blob
   const a = document.createElement('a');
-  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.href = URL.createObjectURL(content instanceof Blob ? content : new Blob([content], { type }));
   a.download = name;
   document.body.appendChild(a); a.click(); a.remove();
 }
@@ -727,13 +728,25 @@ if (editing) {
     if (!answer.ok) { status(answer.body.error, true); return; }
     job = answer.body.job;
     $('tile').disabled = true; $('cancel').disabled = false;
-    $('download-json').disabled = true; $('download-obj').disabled = true;
+    for (const id of DOWNLOADS) $(id).disabled = true;
     $('progress').value = 0;
     pollJob();
   });
   $('cancel').addEventListener('click', () => { if (job !== null) api('DELETE', `/api/jobs/${job}`); });
   $('download-json').addEventListener('click', () => lastTiling && download('tiling.json', JSON.stringify(lastTiling.tiling, null, 1) + '\n', 'application/json'));
   $('download-obj').addEventListener('click', () => lastTiling && download('tiling.obj', lastTiling.obj, 'text/plain'));
+  // The workshop folder of `sheets` for the finished job, made by the server (docs/serve_api.md).
+  $('download-sheets').addEventListener('click', async () => {
+    if (!lastTiling) return;
+    const response = await fetch(`/api/jobs/${lastTiling.job}/sheets`);
+    if (!response.ok) {
+      let message = `HTTP ${response.status}`;
+      try { message = (await response.json()).error; } catch (e) { /* not JSON */ }
+      status(`cut sheets: ${message}`, true);
+      return;
+    }
+    download(`sheets-${lastTiling.job}.tar`, await response.blob());
+  });
 }
 
 // ---------------------------------------------------------------- hooks for scripts (tests, figures)
