@@ -103,10 +103,11 @@ add_custom_command(
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # the page's data, deflated (zlib1g-dev comes with libcpp-httplib-dev)
 file(GLOB STRAIGHTSTRIP_VIEW_SOURCES CONFIGURE_DEPENDS src/view/*.cpp)
 add_library(straightstrip_view STATIC ${STRAIGHTSTRIP_VIEW_SOURCES} ${CMAKE_BINARY_DIR}/web_assets.cpp)
 target_link_libraries(straightstrip_view PUBLIC straightstrip_lib PkgConfig::HTTPLIB Threads::Threads
-                      PRIVATE straightstrip_warnings)
+                      PRIVATE ZLIB::ZLIB straightstrip_warnings)
 
 add_executable(straightstrip src/cli/main.cpp)
 target_link_libraries(straightstrip PRIVATE straightstrip_lib straightstrip_view CLI11::CLI11 straightstrip_warnings

@@ -1,5 +1,6 @@
 // The viewer page: the page's HTML with three.js imported from data: URLs (an import map), so
-// that one file carries everything, and the mesh and document as JSON the script reads.
+// that one file carries everything, and the mesh and document deflated and base64-encoded
+// for the script to inflate (a tenth of their text, and nothing for the HTML parser to read).
 #include "view/view_page.h"
 
 #include "view/web_assets.h"
@@ -9,6 +10,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
+
+#include <zlib.h>
 
 namespace straightstrip::view {
 namespace {
@@ -20,19 +24,20 @@ void fill(std::string& page, const std::string& marker, const std::string& text)
   page.replace(at, marker.size(), text);
 }
 
-// JSON inside <script>: "</" would end the element; "<\/" is the same JSON string.
-std::string script_safe(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += '\\';
-  }
+// zlib's format (RFC 1950), which the page's DecompressionStream("deflate") reads.
+std::string deflated(const std::string& bytes) {
+  uLongf size = compressBound(bytes.size());
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()), bytes.size(),
+                Z_DEFAULT_COMPRESSION) != Z_OK)
+    throw std::runtime_error("zlib could not deflate the page's data");
+  out.resize(size);
   return out;
 }
 
 // Single precision is all WebGL draws in: the mesh goes as little-endian float32 positions
-// and int32 corners, base64-encoded (a third of its decimal text, and nothing to parse).
+// and int32 corners, deflated (a third of its decimal text before deflating, and nothing to
+// parse).
 template <class T, class Source>
 std::string packed(const Source& rows) {
   std::string bytes;
@@ -45,7 +50,7 @@ std::string packed(const Source& rows) {
       bytes.append(b, sizeof(T));
     }
   }
-  return base64(bytes);
+  return base64(deflated(bytes));
 }
 
 std::string mesh_json_text(const PageMesh& mesh) {
@@ -146,7 +151,7 @@ std::string view_page(const PageMesh& mesh, const nlohmann::json& document, bool
   const std::string doc = shortened_numbers(document.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   fill(page, "<!--SS_DATA-->",
        "<script id=\"ss-data\" type=\"application/json\">{\"editing\":" + std::string(editing ? "true" : "false") +
-           ",\"mesh\":" + mesh_json_text(mesh) + ",\"document\":" + script_safe(doc) + "}</script>");
+           ",\"mesh\":" + mesh_json_text(mesh) + ",\"document\":\"" + base64(deflated(doc)) + "\"}</script>");
   fill(page, "<!--SS_IMPORT_MAP-->", "<script type=\"importmap\">" + imports.dump() + "</script>");
   return page;
 }

@@ -6,6 +6,17 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 const scriptStart = performance.now();  // since navigation: the page's bytes read and parsed, three.js compiled
 const data = JSON.parse(document.getElementById('ss-data').textContent);
+// The mesh's arrays and the document come deflated and base64-encoded (docs/serve_api.md).
+const base64Bytes = (text) => {
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text);
+  const binary = atob(text), bytes = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; ++i) bytes[i] = binary.charCodeAt(i);
+  return bytes;
+};
+// Streamed from the bytes themselves (a Blob would round-trip through the browser process).
+const inflated = (text) => new Response(new Response(base64Bytes(text)).body.pipeThrough(new DecompressionStream('deflate'))).arrayBuffer();
+const [positionBytes, faceBytes, documentBytes] = await Promise.all([data.mesh.positions, data.mesh.faces, data.document].map(inflated));
+data.document = JSON.parse(new TextDecoder().decode(documentBytes));
 const dataParsed = performance.now();
 const $ = (id) => document.getElementById(id);
 
@@ -15,15 +26,9 @@ const COLOUR = { curve: 0x0000ff, source: 0xff0000, upper: 0x00b000, worst: 0xff
                  crossing: 0x000000, edges: 0x555555, plain: 0xc8c8c8, arrow: 0x008080 };
 
 // ---------------------------------------------------------------- the mesh and its incidences
-// Typed arrays throughout: a 100K-face mesh is indexed in a few tens of milliseconds.
-function meshIndex(m) {
-  const bytes = (text) => {
-    const binary = atob(text), out = new Uint8Array(binary.length);
-    for (let i = 0; i < binary.length; ++i) out[i] = binary.charCodeAt(i);
-    return out.buffer;
-  };
-  const positions = new Float32Array(bytes(m.positions));
-  const faces = new Int32Array(bytes(m.faces));
+// Typed arrays throughout, and no object per face or per corner: a 100K-face mesh is indexed
+// in a few tens of milliseconds.
+function meshIndex(positions, faces) {
   const nv = positions.length / 3, nf = faces.length / 3;
   // The faces round each vertex (compressed rows), and across each halfedge 3f + k (corner k
   // to corner k + 1) the neighbouring face, −1 on the boundary.
@@ -33,25 +38,31 @@ function meshIndex(m) {
   const fill = start.slice(0, nv), around = new Int32Array(faces.length);
   for (let i = 0; i < faces.length; ++i) around[fill[faces[i]]++] = (i / 3) | 0;
   const vertexFaces = (v) => around.subarray(start[v], start[v + 1]);
-  const across = new Int32Array(3 * nf).fill(-1);
-  for (let f = 0; f < nf; ++f) {
-    for (let k = 0; k < 3; ++k) {
-      const a = faces[3 * f + k], b = faces[3 * f + (k + 1) % 3];
-      for (const g of vertexFaces(b)) {
-        if (g === f) continue;
-        for (let j = 0; j < 3; ++j) if (faces[3 * g + j] === b && faces[3 * g + (j + 1) % 3] === a) across[3 * f + k] = g;
-      }
+  // The face other than f with the halfedge b -> a, or −1.
+  const faceWith = (b, a, f) => {
+    for (let i = start[b]; i < start[b + 1]; ++i) {
+      const g = around[i], j = 3 * g;
+      if (g === f) continue;
+      if ((faces[j] === b && faces[j + 1] === a) || (faces[j + 1] === b && faces[j + 2] === a) || (faces[j + 2] === b && faces[j] === a)) return g;
     }
+    return -1;
+  };
+  const across = new Int32Array(3 * nf);
+  for (let f = 0; f < nf; ++f) {
+    for (let k = 0; k < 3; ++k) across[3 * f + k] = faceWith(faces[3 * f + (k + 1) % 3], faces[3 * f + k], f);
   }
   const edgeFaces = (a, b) => {
     const out = [];
-    for (const f of vertexFaces(a)) for (let k = 0; k < 3; ++k) if (faces[3 * f + k] === b) out.push(f);
+    for (let i = start[a]; i < start[a + 1]; ++i) {
+      const f = around[i];
+      if (faces[3 * f] === b || faces[3 * f + 1] === b || faces[3 * f + 2] === b) out.push(f);
+    }
     return out;
   };
   const corner = (f, k) => positions.subarray(3 * faces[3 * f + k], 3 * faces[3 * f + k] + 3);
   return { positions, faces, nv, nf, vertexFaces, edgeFaces, across, corner };
 }
-const M = meshIndex(data.mesh);
+const M = meshIndex(new Float32Array(positionBytes), new Int32Array(faceBytes));
 const meshIndexed = performance.now();
 
 // Faces holding a docs/format.md point record.
@@ -66,12 +77,16 @@ function facesOf(p) {
 // and 2: an affine image of the face, so straight segments stay straight and the corner order
 // (counter-clockwise about the face's normal) is kept.
 function inFace(p, f) {
-  const bary = [0, 0, 0];
-  const cornerOf = (v) => [0, 1, 2].find((k) => M.faces[3 * f + k] === v);
-  if (p.vertex !== undefined) bary[cornerOf(p.vertex)] = 1;
-  else if (p.edge !== undefined) { bary[cornerOf(p.edge[0])] += 1 - p.t; bary[cornerOf(p.edge[1])] += p.t; }
-  else { bary[0] = p.bary[0]; bary[1] = p.bary[1]; bary[2] = p.bary[2]; }
-  return [bary[1], bary[2]];
+  const F = M.faces, j = 3 * f;
+  const cornerOf = (v) => (F[j] === v ? 0 : F[j + 1] === v ? 1 : 2);
+  if (p.vertex !== undefined) { const k = cornerOf(p.vertex); return [k === 1 ? 1 : 0, k === 2 ? 1 : 0]; }
+  if (p.edge !== undefined) {
+    const q = [0, 0], a = cornerOf(p.edge[0]), b = cornerOf(p.edge[1]);
+    if (a > 0) q[a - 1] += 1 - p.t;
+    if (b > 0) q[b - 1] += p.t;
+    return q;
+  }
+  return [p.bary[1], p.bary[2]];
 }
 function facePoint(f, q) {
   const a = M.corner(f, 0), b = M.corner(f, 1), c = M.corner(f, 2);
@@ -85,6 +100,8 @@ const signedArea = (poly) => {
   for (let i = 0; i < poly.length; ++i) { const a = poly[i], b = poly[(i + 1) % poly.length]; s += a[0] * b[1] - a[1] * b[0]; }
   return s / 2;
 };
+// A counter-clockwise cycle that turns left or goes straight at every corner.
+const convex = (cycle) => cycle.every((q, i) => cross2(cycle[(i + cycle.length - 1) % cycle.length], q, cycle[(i + 1) % cycle.length]) >= 0);
 const WHOLE = [[0, 0], [1, 0], [0, 1]];  // a face uncut, in its own coordinates
 const WHOLE_FACE = [{ cycle: WHOLE, strip: undefined }], ONE_TRIANGLE = [[0, 1, 2]];
 const NEAR = 1e-7;  // in barycentric units: the file's 17 digits agree far closer than this
@@ -121,23 +138,24 @@ function faceRuns(curves) {
   const runs = new Map();  // face -> [{curve, points}]
   for (const c of curves) {
     for (const polyline of c.segments) {
-      let open = new Map();
+      let open = [], pFaces = polyline.length ? facesOf(polyline[0]) : [];  // open: [face, run] pairs
       for (let i = 0; i + 1 < polyline.length; ++i) {
-        const p = polyline[i], q = polyline[i + 1];
-        const qs = new Set(facesOf(q));
-        const shared = [...facesOf(p)].filter((f) => qs.has(f));
-        const next = new Map();
-        for (const f of shared) {
-          let run = open.get(f);
+        const p = polyline[i], q = polyline[i + 1], qFaces = facesOf(q);
+        const next = [];
+        for (const f of pFaces) {
+          if (!qFaces.includes(f)) continue;
+          let run = null;
+          for (const [g, r] of open) if (g === f) run = r;
           if (!run) {
             run = { curve: c, points: [inFace(p, f)] };
-            if (!runs.has(f)) runs.set(f, []);
-            runs.get(f).push(run);
+            const list = runs.get(f);
+            if (list) list.push(run); else runs.set(f, [run]);
           }
           run.points.push(inFace(q, f));
-          next.set(f, run);
+          next.push([f, run]);
         }
         open = next;
+        pFaces = qFaces;
       }
     }
   }
@@ -199,8 +217,11 @@ function stripPieces(curves, strips) {
   const cut = new Map();
   const label = new Int32Array(M.nf).fill(UNSEEN), queue = new Int32Array(M.nf);
   let tail = 0;
+  // Each curve's two strips looked up once, not once per face it crosses.
+  const sides = new Map(curves.map((c) => [c, [-1, +1].map((hand) => { const k = stripOf(c, hand); return k === undefined ? -1 : k; })]));
+  const sideOf = (c, hand) => sides.get(c)[hand > 0 ? 1 : 0];
   for (const [f, list] of faceRuns(curves)) {
-    cut.set(f, cutFace(list, (c, hand) => { const k = stripOf(c, hand); return k === undefined ? -1 : k; }));
+    cut.set(f, cutFace(list, sideOf));
     label[f] = CUT;
     queue[tail++] = f;
   }
@@ -332,7 +353,10 @@ function buildSurface() {
   for (const [f, pieces] of cut) {
     const list = pieces.map((piece) => {
       const c = piece.cycle;
-      const t = c.length === 3 ? ONE_TRIANGLE : THREE.ShapeUtils.triangulateShape(c.map((q) => new THREE.Vector2(q[0], q[1])), []);
+      if (c.length === 3) return { piece, triangles: ONE_TRIANGLE };
+      // A face cut by straight runs falls into convex pieces, fanned from a corner; others go to ShapeUtils.
+      if (convex(c)) return { piece, triangles: Array.from({ length: c.length - 2 }, (_, i) => [0, i + 1, i + 2]) };
+      const t = THREE.ShapeUtils.triangulateShape(c.map((q) => new THREE.Vector2(q[0], q[1])), []);
       // ShapeUtils may hand triangles back clockwise; the face's orientation decides the winding.
       return { piece, triangles: t.map((u) => (cross2(c[u[0]], c[u[1]], c[u[2]]) < 0 ? [u[0], u[2], u[1]] : u)) };
     });
@@ -342,34 +366,60 @@ function buildSurface() {
   const pos = new Float32Array(9 * count), col = new Float32Array(9 * count), tri = new Int32Array(count);
   const stripArea = new Float64Array(strips.length);
   const P = M.positions, F = M.faces;
+  // Whole faces first, in a loop of their own: no function calls and nothing allocated.
+  const whole = new Float32Array(3 * strips.length + 3);  // strip k's colour at 3k + 3; none at 0
+  const plainColour = [plain.r, plain.g, plain.b];
+  whole.set(plainColour, 0);
+  const byLabel = colourMode !== 'width';
+  if (showStrips && byLabel) strips.forEach((s, k) => { const c = colourOf(k); whole.set([c.r, c.g, c.b], 3 * k + 3); });
   let t = 0;
   for (let f = 0; f < M.nf; ++f) {
-    const i0 = 3 * F[3 * f], i1 = 3 * F[3 * f + 1], i2 = 3 * F[3 * f + 2];
-    const ux = P[i1] - P[i0], uy = P[i1 + 1] - P[i0 + 1], uz = P[i1 + 2] - P[i0 + 2];
-    const vx = P[i2] - P[i0], vy = P[i2 + 1] - P[i0 + 1], vz = P[i2 + 2] - P[i0 + 2];
-    const twiceArea = Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
-    const put = (b1, b2, colour) => {
-      pos[3 * t] = P[i0] + b1 * ux + b2 * vx; pos[3 * t + 1] = P[i0 + 1] + b1 * uy + b2 * vy; pos[3 * t + 2] = P[i0 + 2] + b1 * uz + b2 * vz;
-      col[3 * t] = colour.r; col[3 * t + 1] = colour.g; col[3 * t + 2] = colour.b;
-    };
-    const colourAt = (k, c1, c2) => (k < 0 || !showStrips ? plain
-      : colourOf(k, () => [P[i0] + c1 * ux + c2 * vx, P[i0 + 1] + c1 * uy + c2 * vy, P[i0 + 2] + c1 * uz + c2 * vz]));
-    const list = cutTriangles.get(f);
-    if (!list) {
-      const k = label ? label[f] : -1, colour = colourAt(k, 1 / 3, 1 / 3);
-      tri[t / 3 | 0] = k;
-      for (const [b1, b2] of WHOLE) { put(b1, b2, colour); ++t; }
-      if (k >= 0) stripArea[k] += twiceArea / 2;
-      continue;
+    if (cutTriangles.has(f)) continue;
+    const k = label ? label[f] : -1;
+    const j = 3 * f, i0 = 3 * F[j], i1 = 3 * F[j + 1], i2 = 3 * F[j + 2];
+    let c = 0;
+    if (k >= 0) {
+      const ux = P[i1] - P[i0], uy = P[i1 + 1] - P[i0 + 1], uz = P[i1 + 2] - P[i0 + 2];
+      const vx = P[i2] - P[i0], vy = P[i2 + 1] - P[i0 + 1], vz = P[i2 + 2] - P[i0 + 2];
+      stripArea[k] += Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
+      if (showStrips && byLabel) c = 3 * k + 3;
     }
+    tri[t] = k;
+    const o = 9 * t;
+    for (let i = 0; i < 3; ++i) {
+      pos[o + i] = P[i0 + i]; pos[o + 3 + i] = P[i1 + i]; pos[o + 6 + i] = P[i2 + i];
+      col[o + i] = col[o + 3 + i] = col[o + 6 + i] = whole[c + i];
+    }
+    if (k >= 0 && showStrips && !byLabel) {  // the width colouring: from the face's centre
+      const w = colourOf(k, () => [0, 1, 2].map((i) => (P[i0 + i] + P[i1 + i] + P[i2 + i]) / 3));
+      for (let i = 0; i < 3; ++i) col[o + 3 * i] = w.r, col[o + 3 * i + 1] = w.g, col[o + 3 * i + 2] = w.b;
+    }
+    ++t;
+  }
+  // Then the pieces of the cut faces, in their faces' coordinates.
+  t *= 3;
+  let i0 = 0, ux = 0, uy = 0, uz = 0, vx = 0, vy = 0, vz = 0;
+  const put = (b1, b2, colour) => {
+    pos[3 * t] = P[i0] + b1 * ux + b2 * vx; pos[3 * t + 1] = P[i0 + 1] + b1 * uy + b2 * vy; pos[3 * t + 2] = P[i0 + 2] + b1 * uz + b2 * vz;
+    col[3 * t] = colour.r; col[3 * t + 1] = colour.g; col[3 * t + 2] = colour.b;
+    ++t;
+  };
+  for (const [f, list] of cutTriangles) {
+    i0 = 3 * F[3 * f];
+    const i1 = 3 * F[3 * f + 1], i2 = 3 * F[3 * f + 2];
+    ux = P[i1] - P[i0]; uy = P[i1 + 1] - P[i0 + 1]; uz = P[i1 + 2] - P[i0 + 2];
+    vx = P[i2] - P[i0]; vy = P[i2 + 1] - P[i0 + 1]; vz = P[i2 + 2] - P[i0 + 2];
+    const twiceArea = Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
     for (const { piece, triangles } of list) {
       const k = piece.strip, cycle = piece.cycle;
       let c1 = 0, c2 = 0;
       for (const q of cycle) { c1 += q[0]; c2 += q[1]; }
-      const colour = colourAt(k, c1 / cycle.length, c2 / cycle.length);
+      c1 /= cycle.length; c2 /= cycle.length;
+      const colour = k < 0 || !showStrips ? plain
+        : colourOf(k, () => [P[i0] + c1 * ux + c2 * vx, P[i0 + 1] + c1 * uy + c2 * vy, P[i0 + 2] + c1 * uz + c2 * vz]);
       for (const u of triangles) {
         tri[t / 3 | 0] = k;
-        for (const i of u) { put(cycle[i][0], cycle[i][1], colour); ++t; }
+        for (const i of u) put(cycle[i][0], cycle[i][1], colour);
       }
       if (k >= 0) stripArea[k] += Math.abs(signedArea(cycle)) * twiceArea;
     }
@@ -388,7 +438,10 @@ function buildSurface() {
   view.stripAreaError = strips.length ? worst : null;
 }
 
-function curvePoints(c) {  // the curve's points in order, joints once, with arclength
+// The curve's points in order, joints once, with arclength; made once per curve object.
+const curvePointsMade = new WeakMap();
+function curvePoints(c) {
+  if (curvePointsMade.has(c)) return curvePointsMade.get(c);
   const out = [];
   let s = 0, last = null;
   for (const polyline of c.segments) {
@@ -399,21 +452,26 @@ function curvePoints(c) {  // the curve's points in order, joints once, with arc
       last = p.xyz;
     }
   }
+  curvePointsMade.set(c, out);
   return out;
 }
 
+// All the polylines of a layer as one LineSegments geometry.
 function lineGeometry(polylines, colourOf) {
-  const pos = [], col = [];
+  let n = 0;
+  for (const { points } of polylines) n += Math.max(0, points.length - 1);
+  const pos = new Float32Array(6 * n), col = new Float32Array(6 * n);
+  let i = 0;
+  const put = (p, c) => { pos.set(p.xyz, 3 * i); col[3 * i] = c.r; col[3 * i + 1] = c.g; col[3 * i + 2] = c.b; ++i; };
   for (const { points, tag } of polylines) {
-    for (let i = 0; i + 1 < points.length; ++i) {
-      pos.push(...points[i].xyz, ...points[i + 1].xyz);
-      const c0 = colourOf(tag, points[i]), c1 = colourOf(tag, points[i + 1]);
-      col.push(c0.r, c0.g, c0.b, c1.r, c1.g, c1.b);
+    for (let j = 0; j + 1 < points.length; ++j) {
+      put(points[j], colourOf(tag, points[j]));
+      put(points[j + 1], colourOf(tag, points[j + 1]));
     }
   }
   const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
-  g.setAttribute('color', new THREE.Float32BufferAttribute(col, 3));
+  g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+  g.setAttribute('color', new THREE.BufferAttribute(col, 3));
   return g;
 }
 const lines = (geometry) => new THREE.LineSegments(geometry, new THREE.LineBasicMaterial({ vertexColors: true, toneMapped: false }));
