@@ -179,7 +179,7 @@ function stripSides(curves, strips) {
 function cutFace(runs, stripOf) {
   let pieces = [{ cycle: WHOLE, strip: -1 }];
   const onBoundary = (q) => Math.min(q[0], q[1], 1 - q[0] - q[1]) < NEAR;
-  const ordered = [...runs].sort((r, s) => {
+  const ordered = runs.length === 1 ? runs : [...runs].sort((r, s) => {
     const rb = onBoundary(r.points[0]) && onBoundary(r.points[r.points.length - 1]);
     const sb = onBoundary(s.points[0]) && onBoundary(s.points[s.points.length - 1]);
     return rb === sb ? 0 : rb ? -1 : 1;
@@ -190,8 +190,9 @@ function cutFace(runs, stripOf) {
     const mid = pts.length > 2 ? pts[1] : [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
     const holds = (piece) => piece.cycle.some((q, i) => distanceToSegment(a, q, piece.cycle[(i + 1) % piece.cycle.length]) < NEAR) &&
                              piece.cycle.some((q, i) => distanceToSegment(b, q, piece.cycle[(i + 1) % piece.cycle.length]) < NEAR);
-    const candidates = pieces.filter(holds);
-    const piece = candidates.find((p) => inside(p.cycle, mid)) || candidates[0];
+    // The face still whole and the run from its boundary to its boundary (most runs): the face is the piece.
+    const candidates = pieces.length === 1 && onBoundary(a) && onBoundary(b) ? pieces : pieces.filter(holds);
+    const piece = candidates.length === 1 ? candidates[0] : candidates.find((p) => inside(p.cycle, mid)) || candidates[0];
     if (!piece) continue;
     const cycle = piece.cycle.slice();
     insertOnCycle(cycle, a);
@@ -598,7 +599,8 @@ function setDocument(d) {
   timed('surface', buildSurface); timed('curves', buildCurves); timed('worst', buildWorst); timed('extras', buildExtras);
   summary(); legend();
   timed('render', applyLayers);
-  view.seconds = { page: scriptStart / 1000, data: (dataParsed - scriptStart) / 1000, mesh: (meshIndexed - dataParsed) / 1000, ...times };
+  view.seconds = { page: scriptStart / 1000, data: (dataParsed - scriptStart) / 1000, mesh: (meshIndexed - dataParsed) / 1000, ...times,
+                   pieces: view.secondsPieces ?? 0 };  // pieces: the part of `surface` that cuts faces along the curves
 }
 
 // ---------------------------------------------------------------- layers, colours, hover
