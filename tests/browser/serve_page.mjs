@@ -1,10 +1,10 @@
 // `serve` in headless Chromium and over its API (docs/serve_api.md): it listens on 127.0.0.1
 // only; a press on the mesh and a drag set p and v, S is drawn, and its document is the one
 // `walk` writes for the same p and v; "Tile" runs the 288-face hat's tiling to the end with
-// its progress, the downloaded file passes `check` and the downloaded cut sheets are what
-// `sheets` writes for it; a second tiling is answered "busy",
-// a cancelled one stops; a self-crossing S is marked where it crosses; bad requests get a
-// 4xx and a message. Usage: node serve_page.mjs STRAIGHTSTRIP
+// its progress, the downloaded file passes `check`, and the downloaded cut sheets are what
+// `sheets` writes for it; a second tiling is answered "busy", a cancelled one stops; a
+// self-crossing S is marked where it crosses; bad requests get a 4xx and a message.
+// Usage: node serve_page.mjs STRAIGHTSTRIP
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
 import fs from 'node:fs';
