@@ -38,7 +38,17 @@ done
 
 # The page of the walk: written, self-contained (no http(s) URL loads anything).
 "$bin" view small.off walk.json -o v.html > /dev/null || fail "view of a walk failed"
-grep -q '"format":"straightstrip.tiling.v1"' v.html || fail "v.html lacks the walk's document"
+# The document is deflated and base64-encoded in the page's data (docs/serve_api.md).
+python3 - v.html walk.json <<'PY' || fail "v.html lacks the walk's document"
+import base64, json, re, sys, zlib
+page = open(sys.argv[1]).read()
+data = json.loads(re.search(r'<script id="ss-data" type="application/json">(.*?)</script>', page, re.S).group(1))
+doc, walk = json.loads(zlib.decompress(base64.b64decode(data["document"]))), json.load(open(sys.argv[2]))
+# S's points as the walk wrote them, to the nine significant digits the page keeps.
+points = lambda d: [x for segment in d["curves"][0]["segments"] for p in segment for x in p["xyz"]]
+same = len(points(doc)) == len(points(walk)) and all(abs(a - b) <= 1e-8 * max(1, abs(b)) for a, b in zip(points(doc), points(walk)))
+sys.exit(not (doc["format"] == "straightstrip.tiling.v1" and len(doc["curves"]) == len(walk["curves"]) and same))
+PY
 grep -Eq '(src|href)="https?:' v.html && fail "v.html loads something over the network"
 
 # A port already taken: serve says so and ends with 2.
