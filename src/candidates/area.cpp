@@ -286,6 +286,7 @@ double measure_area(const Mesh<K>& mesh, const Polyline<K>& S, int side, AreaCar
   const double area = area_between(mesh, S, c.curve, side);
   if (in_windows) {
     carry.has_reference = true;
+    ++carry.references;
     carry.reference_area = area;
     carry.reference_windows = windows;
     carry.reference_ends = ends;

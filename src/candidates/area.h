@@ -27,6 +27,7 @@ struct AreaCarry {
   double reference_area = 0;
   std::vector<int> reference_windows;
   std::vector<std::array<double, 3>> reference_ends;
+  long references = 0;  // how many candidates became the reference (a summed one, then carried from)
 };
 
 // The window of butterfly B holding the walked half (from the apex out to a boundary edge)

@@ -82,6 +82,20 @@ struct CandidateStats {
   long areas_summed = 0;        // enclosed areas summed face by face (area_between)
   long areas_carried = 0;       // ... and carried within a butterfly window (thesis Fig. 3.5)
   double carried_area_error = 0;  // with verify_carried_areas: the largest relative difference
+
+  // Every counter (the long fields) once, as f(member pointer): a search that counts a curve
+  // again without tracing it again (search.cpp, a direction's twin trace) adds each one's
+  // increase. least_excess and carried_area_error are extremes, which a repeat leaves alone.
+  template <class F>
+  static void counters(F&& f) {
+    for (long CandidateStats::*m :
+         {&CandidateStats::traced, &CandidateStats::valid, &CandidateStats::rejected_walk,
+          &CandidateStats::outside_region, &CandidateStats::not_spanning, &CandidateStats::crossing_source,
+          &CandidateStats::crossing_self, &CandidateStats::crossing_bound, &CandidateStats::cut_at_source,
+          &CandidateStats::area_escaped, &CandidateStats::missed_joint, &CandidateStats::lowered,
+          &CandidateStats::butterfly_windows, &CandidateStats::areas_summed, &CandidateStats::areas_carried})
+      f(m);
+  }
 };
 
 template <Kernel K>

@@ -97,10 +97,28 @@ template <Kernel K>
 double consider_lowered(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
                         const std::string& origin, int variant);
 
+// Whether a walk meets an interior vertex that is not flat past its start: the only place
+// where the vertex rule (WalkOptions::at_vertices) is read. A walk that meets none takes the
+// same steps, with the same numbers and the same records, under every rule (walk.cpp,
+// half_walk): the decision is one of structure, not of a tolerance, under both kernels.
+template <Kernel K>
+bool meets_bending_vertex(const Mesh<K>& mesh, const Polyline<K>& walk) {
+  for (size_t i = 1; i < walk.points.size(); ++i) {
+    const SurfacePoint<K>& p = walk.points[i];
+    if (p.kind == PointKind::vertex && !mesh.is_boundary_vertex(p.vertex) && mesh.kind(p.vertex) != VertexKind::flat)
+      return true;
+  }
+  return false;
+}
+
+// `twin_same` (variant 0 only, or null): set when the trace bending towards S would be this
+// very curve, offered under the same state with the same outcome: both walks meet no bending
+// vertex, nothing threw, and no joint was missed (a miss is traced again through a lowered
+// apex, whose walk may meet one).
 template <Kernel K>
 double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
                      const std::string& origin0, int skip_component, int skip_index, int ways, int variant,
-                     const EndTarget<K>* target, bool target_ahead) {
+                     const EndTarget<K>* target, bool target_ahead, bool* twin_same = nullptr) {
   ++ctx.stats.traced;
   const std::string origin = variant == 0 ? origin0 : origin0 + ", bending towards S at vertices";
   WalkOptions ahead_rule, behind_rule;
@@ -121,9 +139,11 @@ double consider_once(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face,
     tally(ctx.stats, RefusalAt{Refusal::not_traceable});
     return kRefusedArea;
   }
+  const bool no_bend = !meets_bending_vertex(ctx.mesh, ahead) && !meets_bending_vertex(ctx.mesh, behind);
   try {
     const double area = join_and_offer(ctx, std::move(ahead), std::move(behind), origin, skip_component, skip_index,
                                        target, target_ahead);
+    if (twin_same) *twin_same = no_bend && !ctx.missed_joint_by;
     if (area == kRefusedArea && ways == 0 && ctx.missed_joint_by && ctx.lowerings < kLoweringSteps)
       return consider_lowered(ctx, at, face, d, origin0, variant);
     return area;
@@ -236,14 +256,48 @@ bool snap_to(Polyline<K>& walked, const EndTarget<K>& T) {
   return true;
 }
 
+// The bending trace of a direction when it is the straightest one (consider_once's
+// `twin_same`): counted as traced and offered again without tracing it, its effects repeated
+// as a second offer of the same curve would have them. The statistics gain what the first
+// trace added, the log its records once more, and a tie it counted is counted again (the
+// same curve ties the best again); it cannot become the best (equal area does not beat it,
+namespace {
+
+// kAreaTie), nor change the area carry (its carried area is the reference's plus the empty
+// triangle between equal ends). A first trace that became the carry's reference was summed;
+// its twin would have been carried from it.
+template <Kernel K>
+void repeat_twin(SearchContext<K>& ctx, const CandidateStats& before, size_t events_before, long ties_before,
+                 long references_before) {
+  CandidateStats::counters([&](long CandidateStats::*m) { ctx.stats.*m += ctx.stats.*m - before.*m; });
+  if (ctx.area_carry && ctx.area_carry->references > references_before) {
+    --ctx.stats.areas_summed;
+    ++ctx.stats.areas_carried;
+  }
+  const std::vector<DegeneracyEvent> again(ctx.log.events().begin() + static_cast<long>(events_before),
+                                           ctx.log.events().end());
+  for (const DegeneracyEvent& e : again) ctx.log.record(e);
+  if (ctx.tie.count > ties_before) ++ctx.tie.count;
+}
+
+}  // namespace
+
 template <Kernel K>
 double consider(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d, const std::string& origin,
                 int skip_component, int skip_index, int ways, const EndTarget<K>* target, bool target_ahead) {
-  double area = kRefusedArea;
-  for (int variant = 0; variant < 2; ++variant)
-    area = std::max(area, consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, variant, target,
-                                        target_ahead));
-  return area;
+  const CandidateStats before = ctx.stats;
+  const size_t events_before = ctx.log.size();
+  const long ties_before = ctx.tie.count;
+  const long references_before = ctx.area_carry ? ctx.area_carry->references : 0;
+  bool twin_same = false;
+  const double area =
+      consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, 0, target, target_ahead, &twin_same);
+  if (twin_same) {
+    repeat_twin(ctx, before, events_before, ties_before, references_before);
+    return area;
+  }
+  return std::max(area, consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, 1, target,
+                                      target_ahead));
 }
 
 #define STRAIGHTSTRIP_INSTANTIATE_SEARCH(K)                                                                           \
