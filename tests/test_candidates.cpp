@@ -247,3 +247,99 @@ TEST_CASE("the double and exact kernels choose the same neighbour on a curved me
     CHECK(x.area == Approx(d.area).epsilon(1e-9));
   }
 }
+
+namespace {
+
+// Everything a search leaves behind: its choice, every counter and the log's records.
+template <class KK>
+struct SearchTrail {
+  std::string origin;
+  double area = -1;
+  std::vector<std::array<double, 3>> points;
+  std::vector<long> counters;
+  std::vector<std::string> events;
+};
+
+template <class KK>
+SearchTrail<KK> search_trail(const Mesh<KK>& mesh, const Polyline<KK>& S, const WindowPropagation<KK>& W,
+                             const typename KK::FT& delta, const UpperBound<KK>& U, int side, CandidateOptions options,
+                             bool every_twin) {
+  options.trace_every_twin = every_twin;
+  DegeneracyLog log;
+  CandidateStats stats;
+  const auto c = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
+  SearchTrail<KK> t;
+  if (c) {
+    t.origin = c->origin;
+    t.area = c->area;
+    for (const auto& p : c->curve.points) t.points.push_back(p.xyz.to_double());
+  }
+  CandidateStats::counters([&](long CandidateStats::*m) { t.counters.push_back(stats.*m); });
+  for (const auto& e : log.events()) {
+    std::string line(to_string(e.kind));
+    for (int v : e.vertices) line += " v" + std::to_string(v);
+    for (int f : e.faces) line += " f" + std::to_string(f);
+    t.events.push_back(line + ": " + e.decision);
+  }
+  return t;
+}
+
+template <class KK>
+void check_same_trail(const SearchTrail<KK>& a, const SearchTrail<KK>& b) {
+  CHECK(a.origin == b.origin);
+  CHECK(a.area == b.area);  // bit for bit: the same sums in the same order
+  CHECK(a.points == b.points);
+  CHECK(a.counters == b.counters);
+  CHECK(a.events == b.events);
+}
+
+}  // namespace
+
+TEST_CASE("counting a direction's bending twin without tracing it changes nothing the search leaves",
+          "[candidates]") {
+  // The first neighbour on each side of an off-axis source on each bench shape, plain and
+  // with severing: the search with every twin traced and the one that skips the twins that
+  // meet no bending vertex give the same choice, counters and degeneracy records.
+  const std::vector<SearchCase> cases = {{"hull", 1000, {}, 0.1},
+                                         {"fuselage", 1000, {}, 0.1},
+                                         {"roof", 1000, {{"undulation", 0.1}}, 0.1},
+                                         {"hat", 1000, {}, 0.1}};
+  long traced = 0;
+  for (const SearchCase& sc : cases) {
+    const auto mesh = make_mesh<K>(generate(sc.shape, sc.faces, 1, sc.parameters));
+    DegeneracyLog log;
+    const auto S = trace_source_geodesic(mesh, triple(std::string(sc.shape) == "hat" ? "0.3" : "1.7", "0.23", "0.9"),
+                                         triple("1", "0.05", "0"), log);
+    for (int side : {+1, -1}) {
+      const auto b = bound_side(mesh, S.curve, side, sc.delta, log);
+      if (!b) continue;
+      for (const bool sever : {false, true}) {
+        INFO(sc.shape << " side " << side << (sever ? " severing" : ""));
+        CandidateOptions options;
+        options.sever = sever;
+        const auto all = search_trail(mesh, S.curve, b->W, sc.delta, b->U, side, options, true);
+        const auto skipping = search_trail(mesh, S.curve, b->W, sc.delta, b->U, side, options, false);
+        check_same_trail(all, skipping);
+        traced += all.counters[0];
+      }
+    }
+  }
+  CHECK(traced > 1000);  // the searches traced something to compare
+}
+
+TEST_CASE("under the exact kernel too, a bending twin counted untraced changes nothing", "[candidates][exact]") {
+  // The 288-face hat off its mirror planes (a pole, spherical and saddle vertices), side +1.
+  using X = ExactKernel;
+  const auto mesh = make_mesh<X>(generate("hat", 288));
+  DegeneracyLog log;
+  const auto S = trace_source_geodesic(mesh, triple("0.11", "0.05", "0.99"), triple("1", "0.07", "0"), log);
+  const auto delta = X::from_input(exact("0.1"));
+  WindowStats ws;
+  const auto W = propagate_from_source(mesh, S.curve, +1, delta, log, ws);
+  const auto U = trace_upper_bound(mesh, W, S.curve, +1, delta, log);
+  REQUIRE(U.status == UpperBoundStatus::found);
+  const auto all = search_trail(mesh, S.curve, W, delta, U, +1, {}, true);
+  const auto skipping = search_trail(mesh, S.curve, W, delta, U, +1, {}, false);
+  check_same_trail(all, skipping);
+  CHECK(all.counters[0] > 50);
+}

@@ -62,6 +62,9 @@ struct CandidateOptions {
   // ends on S. A candidate that crosses S is cut where it first crosses S on each side of its
   // touching point; the tiling asks for these only when a search without them found nothing.
   bool sever = false;
+  // Trace the bending variant of every direction even where it is the straightest one (the
+  // search counts such a twin without tracing it, search.cpp): tests compare the two ways.
+  bool trace_every_twin = false;
 };
 
 struct CandidateStats {

@@ -292,7 +292,7 @@ double consider(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, cons
   bool twin_same = false;
   const double area =
       consider_once(ctx, at, face, d, origin, skip_component, skip_index, ways, 0, target, target_ahead, &twin_same);
-  if (twin_same) {
+  if (twin_same && !ctx.options.trace_every_twin) {
     repeat_twin(ctx, before, events_before, ties_before, references_before);
     return area;
   }
