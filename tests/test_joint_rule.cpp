@@ -5,6 +5,7 @@
 // curve 6 is within δ of curve 5. The rule refuses that candidate by its exact distance, and the
 // search picks another.
 #include "mesh_builders.h"
+#include "source_distance.h"
 
 #include "candidates/candidates.h"
 #include "candidates/search.h"
@@ -76,11 +77,64 @@ Polyline<K> file_curve(const Mesh<K>& mesh, const nlohmann::json& curve, std::ve
   return p;
 }
 
-nlohmann::json before_joint_rule() {
-  std::ifstream in(std::string(STRAIGHTSTRIP_TEST_DATA) + "/hat50_w03_before_joint_rule.json");
+nlohmann::json read_data(const std::string& name) {
+  std::ifstream in(std::string(STRAIGHTSTRIP_TEST_DATA) + "/" + name);
   REQUIRE(in);
   return nlohmann::json::parse(in);
 }
+
+// The turn of a polyline at point i, in degrees, from its two segments there (exact in the
+// face's plane when i is a face point and its neighbours lie on that face's edges).
+template <Kernel K>
+double turn_degrees(const Polyline<K>& p, size_t i) {
+  const auto a = p.points[i - 1].xyz.to_double(), b = p.points[i].xyz.to_double(), c = p.points[i + 1].xyz.to_double();
+  double u[3], v[3], uv = 0, uu = 0, vv = 0;
+  for (int k = 0; k < 3; ++k) u[k] = b[k] - a[k], v[k] = c[k] - b[k];
+  for (int k = 0; k < 3; ++k) uv += u[k] * v[k], uu += u[k] * u[k], vv += v[k] * v[k];
+  return std::acos(uv / std::sqrt(uu * vv)) * 180 / std::acos(-1.0);
+}
+
+nlohmann::json before_joint_rule() { return read_data("hat50_w03_before_joint_rule.json"); }
+
+// A severed chain of a file and the search's state on its side: its windows and upper bound
+// (docs/algorithm.md §11.11), as the tiling asks first (no severing).
+template <Kernel K>
+struct ChainSearch {
+  std::vector<size_t> joints;
+  Polyline<K> S;
+  int side;
+  typename K::FT delta;
+  DegeneracyLog log;
+  WindowStats ws;
+  WindowPropagation<K> W;
+  UpperBound<K> U;
+  CandidateOptions options;
+  CandidateStats stats;
+  SearchContext<K> ctx;
+  ChainSearch(const Mesh<K>& mesh, const nlohmann::json& chain, const char* width)
+      : S(file_curve(mesh, chain, &joints)), side(chain["side"].get<int>()), delta(K::from_input(exact(width))),
+        W(propagate_from_source(mesh, S, side, delta, log, ws, joints)),
+        U(trace_upper_bound(mesh, W, S, side, delta, log)),
+        ctx{mesh, S, W, delta, U, side, options, log, stats} {}
+
+  // The joint rule's verdict on a curve of the file as the candidate.
+  Verdict refusal_of(const Mesh<K>& mesh, const nlohmann::json& curve) {
+    Candidate<K> c;
+    c.curve = file_curve<K>(mesh, curve, nullptr);
+    return misses_joint(ctx, c);
+  }
+  // The search on the chain (with severing when none is found without, as the tiling does)
+  // keeps a neighbour, and the rule accepts it.
+  void keeps_a_neighbour_within_the_rule(const Mesh<K>& mesh) {
+    auto best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
+    if (!best) {
+      options.sever = true;
+      best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
+    }
+    REQUIRE(best);
+    CHECK_FALSE(misses_joint(ctx, *best));
+  }
+};
 
 }  // namespace
 
@@ -94,41 +148,20 @@ TEMPLATE_TEST_CASE("a candidate passing farther than δ from a joint of its seve
   const nlohmann::json& child_json = file["curves"][6];
   REQUIRE(chain_json["segments"].size() == 2);
   REQUIRE(child_json["parent"].get<int>() == 5);
-  const int side = chain_json["side"].get<int>();
-
-  std::vector<size_t> joints;
-  const Polyline<K> S = file_curve(mesh, chain_json, &joints);
-  REQUIRE(joints.size() == 1);
-  const typename K::FT delta = K::from_input(exact("0.3"));
-  DegeneracyLog log;
-  WindowStats ws;
-  const WindowPropagation<K> W = propagate_from_source(mesh, S, side, delta, log, ws, joints);
-  const UpperBound<K> U = trace_upper_bound(mesh, W, S, side, delta, log);
-  CandidateOptions options;  // as the tiling asks first: no severing
-  CandidateStats stats;
-  SearchContext<K> ctx{mesh, S, W, delta, U, side, options, log, stats};
-
-  Candidate<K> old;
-  old.curve = file_curve<K>(mesh, child_json, nullptr);
-  const Verdict r = misses_joint(ctx, old);
+  ChainSearch<K> chain(mesh, chain_json, "0.3");
+  REQUIRE(chain.joints.size() == 1);
+  const Verdict r = chain.refusal_of(mesh, child_json);
   REQUIRE(r);
   CHECK(r->why == Refusal::missed_joint);
-  CHECK(r->point == static_cast<long>(joints.front()));
+  CHECK(r->point == static_cast<long>(chain.joints.front()));
   // By the candidate's own windows, the joint is (d − δ)/δ = 0.110 beyond δ; CGAL's distance
   // (`check`) says 0.333086 = 1.110285 δ. The two are one geodesic distance measured two ways:
   // `check` samples the joint itself and the neighbour every h_N = 0.003, so its figure is
   // above the true one by at most h_N/2 = 0.0015 = 0.005 δ (docs/algorithm.md §14).
   CHECK(r->excess == Approx(0.110285).margin(0.005));
 
-  // The search on the same chain keeps a neighbour that passes the rule (with severing, as the
-  // tiling does when none is found without).
-  auto best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
-  if (!best) {
-    options.sever = true;
-    best = best_candidate(mesh, S, W, delta, U, side, log, stats, options);
-  }
-  REQUIRE(best);
-  CHECK_FALSE(misses_joint(ctx, *best));
+  // The search on the same chain keeps a neighbour that passes the rule.
+  chain.keeps_a_neighbour_within_the_rule(mesh);
 }
 
 TEST_CASE("a severed strip's width profile samples its inner curve's joints", "[tiling][joints]") {
@@ -161,4 +194,51 @@ TEST_CASE("a severed strip's width profile samples its inner curve's joints", "[
     for (const auto& p : strip.width_profile) CHECK(p[1] <= 0.3 * (1 + 1e-9));
   }
   CHECK(joints_sampled > 0);
+}
+
+// The issue's case, a severed chain turning outward by about 40°: on the 1K roof with domes
+// 0.3 at δ 0.1 (default source), the tiling written before the joint rule had curve 25, a
+// chain of two segments turning 42.5° towards side +1 at a face point, and its child curve 26,
+// every point of which lies within δ of it, passing the joint 1.012 δ away.
+TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the roof is refused at that joint, by its distance",
+                   "[validity][joints]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
+  const auto mesh = make_mesh<K>(raw);
+  const nlohmann::json file = read_data("roof1k_d03_w01_before_joint_rule.json");
+  REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
+  const nlohmann::json& chain_json = file["curves"][0];
+  const nlohmann::json& child_json = file["curves"][1];
+  REQUIRE(child_json["parent"].get<int>() == chain_json["id"].get<int>());
+  ChainSearch<K> chain(mesh, chain_json, "0.1");
+  REQUIRE(chain.joints.size() == 1);
+  const size_t joint = chain.joints.front();
+  const Polyline<K>& S = chain.S;
+  REQUIRE(S.points[joint].kind == PointKind::face);
+  CHECK(turn_degrees(S, joint) == Approx(42.48).margin(0.01));
+
+  const Verdict r = chain.refusal_of(mesh, child_json);
+  REQUIRE(r);
+  CHECK(r->why == Refusal::missed_joint);
+  CHECK(r->point == static_cast<long>(joint));
+
+  // The independent distance: CGAL's shortest paths from the joint to the old candidate
+  // sampled every δ/40 (tests/source_distance.h), above the true one by at most its slack.
+  const auto dmesh = make_mesh<DoubleKernel>(raw);
+  const Polyline<DoubleKernel> N = file_curve(dmesh, child_json, nullptr);
+  SourceDistance to_old(dmesh, N, 0.1, 0.3);
+  const auto P = S.points[joint].xyz.to_double();
+  const check_detail::V3 x{P[0], P[1], P[2]};
+  const int f = S.points[joint].face;
+  REQUIRE(to_old.strictly_inside(f, x, 1e-6));
+  const auto d = to_old.distance(f, x);
+  REQUIRE(d);
+  CHECK(*d > 0.1 * 1.01);
+  // The rule's excess, by the candidate's own windows, is the same distance: within the
+  // sampling's slack and the double windows' rounding (1e-9 relative).
+  CHECK(r->excess * 0.1 <= *d - 0.1 + 1e-9);
+  CHECK(r->excess * 0.1 >= *d - 0.1 - to_old.slack(*d) - 1e-9);
+
+  // The search on the same chain keeps a neighbour that passes the rule.
+  chain.keeps_a_neighbour_within_the_rule(mesh);
 }
