@@ -136,12 +136,30 @@ TEST_CASE("values of one quadratic field Q(√r) stay a + b√r, and their signs
   CHECK_FALSE((r26 + K::sqrt_of_rational(mpq_class(2))).is_quadratic());
 }
 
-TEST_CASE("a zero behind the square root of a non-rational is decided in the tower of fields", "[kernel]") {
-  // A squared distance in Q(√26) whose root lies in Q(√26) again: 27 + 2√26 = (1 + √26)².
-  // The field denests the root, so √(27 + 2√26) − 1 − √26 is proved zero without CORE.
+TEST_CASE("the square root of a square of Q(√r) is taken in Q(√r)", "[kernel]") {
+  // A squared distance between two points of Q(√26)³ along one line: 27 ± 2√26 = (√26 ± 1)².
+  // Its root stays a + b√r (no expression node, so nothing built from it needs a proof), and
+  // it is the non-negative one: √(27 − 2√26) = √26 − 1, not 1 − √26.
   const FT r26 = K::sqrt_of_rational(mpq_class(26));
-  const FT d2 = FT(27) + FT(2) * r26;
-  REQUIRE(d2.is_quadratic());
+  const long refined_before = FT::refined_signs();
+  for (int s : {1, -1}) {
+    const FT d = K::sqrt(FT(27) + FT(2 * s) * r26);
+    REQUIRE(d.is_quadratic());
+    CHECK(K::sign(d - r26 - FT(s), 0) == Sign::zero);
+  }
+  CHECK(FT::refined_signs() == refined_before);
+  // 3 + √26 is not a square there (3² − 26 < 0): its root is a node.
+  CHECK_FALSE(K::sqrt(FT(3) + r26).is_quadratic());
+}
+
+TEST_CASE("a zero behind the square root of a non-rational is decided in the tower of fields", "[kernel]") {
+  // A squared distance 27 + 2√26 = (1 + √26)² made as an expression (through a second radical
+  // that cancels, coprime to 26), so that its root is a node: the tower denests it, and
+  // √(27 + 2√26) − 1 − √26 is proved zero without CORE.
+  const FT r26 = K::sqrt_of_rational(mpq_class(26));
+  const FT r3 = K::sqrt_of_rational(mpq_class(3));
+  const FT d2 = FT(27) + FT(2) * ((r26 + r3) - r3);
+  REQUIRE_FALSE(d2.is_quadratic());
   const FT d = K::sqrt(d2);
   REQUIRE_FALSE(d.is_quadratic());
   const long core_before = FT::core_signs(), field_before = FT::field_zeros();

@@ -350,6 +350,34 @@ const CORE::Expr& to_core(const Node& root) {
   return *root.core;
 }
 
+std::optional<mpq_class> rational_root(const mpq_class& q) {
+  if (sgn(q) < 0) return std::nullopt;
+  if (!mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t())) return std::nullopt;
+  mpz_class n, d;
+  mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
+  mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
+  return mpq_class(n, d);
+}
+
+// √(A + B·√b) (b not a square, the value ≥ 0) as u + v·√b with rational u, v, when it is the
+// square of one: u² + b·v² = A and 2uv = B give u² = (A ± N)/2 with N² = A² − b·B². The sign
+// is then chosen to make the root non-negative. Such squares are common: a squared distance
+// between two points of Q(√b)³ along one line.
+std::optional<std::pair<mpq_class, mpq_class>> square_root_in_field(const mpq_class& A, const mpq_class& B,
+                                                                    const mpz_class& b) {
+  const auto N = rational_root(A * A - B * B * b);
+  if (!N) return std::nullopt;
+  for (const mpq_class& u2 : {mpq_class((A + *N) / 2), mpq_class((A - *N) / 2)}) {
+    const auto u = rational_root(u2);
+    if (!u || sgn(*u) == 0) continue;
+    mpq_class v = B / (2 * *u), w = *u;
+    // u + v√b ≥ 0: as u > 0, negative only if v < 0 and v²·b > u².
+    if (sgn(v) < 0 && cmp(v * v * b, w * w) > 0) w = -w, v = -v;
+    return std::pair{std::move(w), std::move(v)};
+  }
+  return std::nullopt;
+}
+
 // Step 3½: zeros decided in the multi-quadratic field. A DAG whose leaves are rationals and
 // radicals √r (r a positive integer) and whose operations are +, −, ×, ÷ (no square root of
 // a non-rational) has its value in Q(√r_1, …, √r_k). Split the radicands into a base of
@@ -653,10 +681,7 @@ struct QuadraticTower : MultiQuadratic {
     return Poly{{std::uint64_t{1} << (square_of.size() - 1), mpq_class(1)}};
   }
 
-  // √x when x = A + B·√b (b an integer of the base, or B = 0) is the square of some
-  // u + v·√b with rational u, v: u² + b·v² = A and 2uv = B give u² = (A ± N)/2 with
-  // N² = A² − b·B². The sign is then chosen to make the root non-negative. Such squares are
-  // common: a squared distance between two points of Q(√b)³ along one line.
+  // √x when x = A + B·√b (b an integer of the base, or B = 0) is a square of Q(√b).
   std::optional<Poly> denested_root(const Poly& x) {
     std::uint64_t mask = 0;
     for (const auto& [m, c] : x) mask |= m;
@@ -666,29 +691,11 @@ struct QuadraticTower : MultiQuadratic {
       const auto u = rational_root(A);
       return u ? std::optional<Poly>(constant(*u)) : std::nullopt;
     }
-    const mpz_class& b = base[static_cast<size_t>(__builtin_ctzll(mask))];
-    const mpq_class& B = x.at(mask);
-    const auto N = rational_root(A * A - B * B * b);
-    if (!N) return std::nullopt;
-    for (const mpq_class& u2 : {mpq_class((A + *N) / 2), mpq_class((A - *N) / 2)}) {
-      const auto u = rational_root(u2);
-      if (!u || sgn(*u) == 0) continue;
-      mpq_class v = B / (2 * *u), w = *u;
-      // u + v√b ≥ 0: as u > 0, negative only if v < 0 and v²·b > u².
-      if (sgn(v) < 0 && cmp(v * v * b, w * w) > 0) w = -w, v = -v;
-      Poly r = constant(w);
-      r.emplace(mask, v);
-      return r;
-    }
-    return std::nullopt;
-  }
-  static std::optional<mpq_class> rational_root(const mpq_class& q) {
-    if (sgn(q) < 0) return std::nullopt;
-    if (!mpz_perfect_square_p(q.get_num_mpz_t()) || !mpz_perfect_square_p(q.get_den_mpz_t())) return std::nullopt;
-    mpz_class n, d;
-    mpz_sqrt(n.get_mpz_t(), q.get_num_mpz_t());
-    mpz_sqrt(d.get_mpz_t(), q.get_den_mpz_t());
-    return mpq_class(n, d);
+    const auto root = square_root_in_field(A, x.at(mask), base[static_cast<size_t>(__builtin_ctzll(mask))]);
+    if (!root) return std::nullopt;
+    Poly r = constant(root->first);
+    r.emplace(mask, root->second);
+    return r;
   }
 
   // The root's polynomial, or nullopt past the budget.
@@ -912,6 +919,11 @@ double ExactReal::to_double() const {
 
 ExactReal ExactReal::sqrt() const {
   if (node_ ? node_->hi < 0 : *sign_if_apart() < 0) throw std::domain_error("square root of a negative number");
+  // A square of Q(√r) keeps its root there, so the values made from it build no DAG.
+  if (is_quadratic()) {
+    if (auto root = exact_detail::square_root_in_field(q(), b(), root_->q->get_num()))
+      return quadratic(std::move(root->first), std::move(root->second), root_);
+  }
   return ExactReal(exact_detail::make(Op::sqrt, as_node(), nullptr));
 }
 
