@@ -49,6 +49,9 @@ struct ExactKernel {
     return s ? std::optional<Sign>(static_cast<Sign>(*s)) : std::nullopt;
   }
   static bool same(const FT& a, const FT& b) { return a.same_as(b); }
+  // The value's double enclosure, for signs decided before any exact value is made
+  // (kernel/enclosure.h; only the exact kernel has one).
+  static Enclosure enclose(const FT& a) { return a.enclosure(); }
   // Rational arguments get the canonical shared radical (or a rational root).
   static FT sqrt(const FT& a) { return a.is_rational() ? sqrt_of_rational(a.rational()) : a.sqrt(); }
   static FT sqrt_of_rational(const mpq_class& q);

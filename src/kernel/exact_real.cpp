@@ -114,18 +114,17 @@ void set_interval(Node& n, double l, double h) {
   }
 }
 
-void rational_interval(Node& n, const mpq_class& q) {
+Enclosure rational_enclosure(const mpq_class& q) {
+  if (sgn(q) == 0) return {0, 0};
   const double d = q.get_d();  // truncates towards zero
-  if (!std::isfinite(d)) {
-    n.lo = -kInf;
-    n.hi = kInf;
-  } else if (sgn(q) >= 0) {
-    n.lo = d;
-    n.hi = up(d);
-  } else {
-    n.lo = down(d);
-    n.hi = d;
-  }
+  if (!std::isfinite(d)) return {};
+  return sgn(q) > 0 ? Enclosure{d, up(d)} : Enclosure{down(d), d};
+}
+
+void rational_interval(Node& n, const mpq_class& q) {
+  const Enclosure e = rational_enclosure(q);
+  n.lo = e.lo;
+  n.hi = e.hi;
 }
 
 void compute_double_interval(Node& n) {
@@ -893,6 +892,13 @@ double ExactReal::nearest(const mpq_class& q) {
   const double d = mpfr_get_d(x, MPFR_RNDN);
   mpfr_clear(x);
   return d;
+}
+
+Enclosure ExactReal::enclosure() const {
+  if (node_) return {node_->lo, node_->hi};
+  const Enclosure a = exact_detail::rational_enclosure(q());
+  if (!root_) return a;
+  return a + exact_detail::rational_enclosure(b()) * Enclosure{root_->lo, root_->hi};
 }
 
 double ExactReal::approx() const {

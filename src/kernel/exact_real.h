@@ -28,6 +28,8 @@
 // root of a non-rational, become expression nodes.
 #pragma once
 
+#include "kernel/enclosure.h"
+
 #include <gmpxx.h>
 
 #include <functional>
@@ -67,6 +69,9 @@ class ExactReal {
   }
   double to_double() const;  // the nearest double (for output and double-kernel diagnostics)
   double approx() const;     // for tolerance scales: the double interval's midpoint
+  // An outward-rounded double interval holding the value, made without GMP arithmetic (for
+  // filtered predicates: enclosure.h).
+  Enclosure enclosure() const;
   ExactReal sqrt() const;    // of a non-negative value
 
   friend ExactReal operator+(const ExactReal& a, const ExactReal& b);

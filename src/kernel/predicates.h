@@ -4,7 +4,10 @@
 // decision (exact kernel) is taken the same way everywhere (docs/exactness.md).
 #pragma once
 
+#include "kernel/enclosure.h"
 #include "kernel/vector.h"
+
+#include <optional>
 
 namespace straightstrip {
 
@@ -21,10 +24,30 @@ Sign sign_at(const typename K::FT& value, Scale&& scale) {
 }
 }  // namespace predicates_detail
 
+// A vector's coordinates' double enclosures (exact kernels only: K::enclose).
+template <Kernel K>
+Enclosure3 enclose(const Vec3<K>& v) {
+  return {K::enclose(v.x), K::enclose(v.y), K::enclose(v.z)};
+}
+
+// The sign of the turn from a to b seen from n when the enclosures decide it, before any exact
+// value is made; nullopt when they do not, and always for an inexact kernel (whose sign has a
+// tolerance that a filter would bypass).
+inline std::optional<Sign> enclosed_turn_sign(const Enclosure3& a, const Enclosure3& b, const Enclosure3& n) {
+  const auto s = dot(cross(a, b), n).sign();
+  return s ? std::optional<Sign>(static_cast<Sign>(*s)) : std::nullopt;
+}
+template <Kernel K>
+std::optional<Sign> enclosed_turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n) {
+  if constexpr (K::is_exact) return enclosed_turn_sign(enclose<K>(a), enclose<K>(b), enclose<K>(n));
+  return std::nullopt;
+}
+
 // Sign of the turn from direction a to direction b seen from the tip of the normal n:
 // positive when b is counter-clockwise of a. The scale is |a| |b| |n|.
 template <Kernel K>
 Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n) {
+  if (const auto s = enclosed_turn_sign<K>(a, b, n)) return *s;
   return predicates_detail::sign_at<K>(dot<K>(cross<K>(a, b), n),
                                        [&] { return a.approx_norm() * b.approx_norm() * n.approx_norm(); });
 }
@@ -33,6 +56,7 @@ Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n) {
 // computed once for several turns).
 template <Kernel K>
 Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n, double scale) {
+  if (const auto s = enclosed_turn_sign<K>(a, b, n)) return *s;
   return K::sign(dot<K>(cross<K>(a, b), n), scale);
 }
 
@@ -41,6 +65,10 @@ Sign turn_sign(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& n, double scal
 // |b - a| |c - a| |n|.
 template <Kernel K>
 Sign orientation(const Vec3<K>& a, const Vec3<K>& b, const Vec3<K>& c, const Vec3<K>& n) {
+  if constexpr (K::is_exact) {
+    const Enclosure3 ea = enclose<K>(a);
+    if (const auto s = enclosed_turn_sign(enclose<K>(b) - ea, enclose<K>(c) - ea, enclose<K>(n))) return *s;
+  }
   return predicates_detail::sign_at<K>(orientation_value<K>(a, b, c, n), [&] {
     return (b - a).approx_norm() * (c - a).approx_norm() * n.approx_norm();
   });

@@ -322,8 +322,14 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
     const double dn = state.direction.approx_norm() * n.approx_norm();
     const int skip = state.where == PointKind::vertex ? state.element : -1;
 
+    // σ_i: the side of the walk's line that corner i lies on. Its value is made only where the
+    // enclosures (exact kernel) do not decide its sign, or for the exit edge's parameter.
     Sign side[3];
-    FT sigma[3];
+    std::optional<FT> sigma[3];
+    auto sigma_at = [&](int i) -> const FT& {
+      if (!sigma[i]) sigma[i] = dot<K>(cross<K>(mesh.point(tri[i]) - state.anchor, state.direction), n);
+      return *sigma[i];
+    };
     int hit = -1;
     FT hit_front{0};
     for (int i = 0; i < 3; ++i) {
@@ -331,9 +337,13 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
         side[i] = Sign::zero;
         continue;
       }
-      const Vec3<K> ra = mesh.point(tri[i]) - state.anchor;
-      sigma[i] = dot<K>(cross<K>(ra, state.direction), n);
-      side[i] = K::sign(sigma[i], ra.approx_norm() * dn);
+      std::optional<Sign> enclosed;
+      if constexpr (K::is_exact) {
+        enclosed = enclosed_turn_sign(enclose<K>(mesh.point(tri[i])) - enclose<K>(state.anchor),
+                                      enclose<K>(state.direction), enclose<K>(n));
+      }
+      side[i] = enclosed ? *enclosed
+                         : K::sign(sigma_at(i), (mesh.point(tri[i]) - state.anchor).approx_norm() * dn);
       if (side[i] != Sign::zero) continue;
       const Vec3<K> r = mesh.point(tri[i]) - state.x;
       const double rn = r.approx_norm();
@@ -394,7 +404,7 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
                       xyz_text(state.x.to_double()) + " (it grazes a vertex closer than the double kernel decides)");
     }
     const int h = 3 * f + exit;
-    const FT t = sigma[exit] / (sigma[exit] - sigma[(exit + 1) % 3]);
+    const FT t = sigma_at(exit) / (sigma_at(exit) - sigma_at((exit + 1) % 3));
     const Vec3<K> a = mesh.point(mesh.source(h));
     const Vec3<K> x = a + t * (mesh.point(mesh.target(h)) - a);
     guard.add(f, state.x, x, order);
@@ -409,7 +419,7 @@ void half_walk(const Mesh<K>& mesh, WalkState<K> state, long order_step, SelfInt
     ++stats.edge_crossings;
     if (mesh.twin(h) < 0) return;
     const Vec3<K> d = mesh.unfold_across(h, state.direction);
-    const Vec3<K> anchor = a + mesh.unfold_across(h, state.anchor - a);
+    const Vec3<K> anchor = mesh.carry_point(h, state.anchor);
     state = WalkState<K>{Mesh<K>::face_of(mesh.twin(h)), x, PointKind::edge, mesh.twin(h), d, anchor};
   } catch (const UndecidableSign& e) {
     throw WalkError(std::string(e.what()) + ", deciding where the walk leaves face " + std::to_string(state.face) +

@@ -92,36 +92,63 @@ struct WindowPropagation<K>::Impl {
     const V& a = mesh.point(mesh.source(h));
     return a + t * (mesh.point(mesh.target(h)) - a);
   }
-  // The hinge isometry for positions: x of face(e)'s plane into the twin face's plane.
-  V carry_point(int e, const V& x) const {
-    const V& s = mesh.point(mesh.source(e));
-    return s + mesh.unfold_across(e, x - s);
-  }
 
   // --- window geometry --------------------------------------------------------------------
   // The constraints "x is in w" as values that are ≥ 0 inside: right of ray 0, left of ray 1,
   // and (linear) in front of the source line.
-  int constraints(const Window<K>& w, const V& x, FT g[3]) const {
-    g[0] = -orient(w.face, w.dir[0], x - w.base[0]);
-    g[1] = orient(w.face, w.dir[1], x - w.base[1]);
-    if (w.kind == WindowKind::linear) {
-      g[2] = dot<K>(x - w.source_point, w.axis);
-      return 3;
-    }
-    return 2;
+  static int constraint_count(const Window<K>& w) { return w.kind == WindowKind::linear ? 3 : 2; }
+  FT constraint(const Window<K>& w, int i, const V& x) const {
+    if (i == 2) return dot<K>(x - w.source_point, w.axis);
+    const FT o = orient(w.face, w.dir[i], x - w.base[i]);
+    return i == 0 ? FT(-o) : o;
   }
   double constraint_scale(const Window<K>& w, int i, const V& x) const {
     if (i == 2) return (x - w.source_point).approx_norm() * w.axis.approx_norm();
     return w.dir[i].approx_norm() * (x - w.base[i]).approx_norm() * mesh.normal(w.face).approx_norm();
   }
+  // Constraint i's sign at x when the coordinates' double enclosures decide it (exact kernel:
+  // no exact value is made; docs/exactness.md §3.2).
+  std::optional<Sign> enclosed_constraint_sign(const Window<K>& w, int i, const V& x) const {
+    if constexpr (K::is_exact) {
+      const Enclosure3 ex = enclose<K>(x);
+      if (i == 2) {
+        const auto s = dot(ex - enclose<K>(w.source_point), enclose<K>(w.axis)).sign();
+        return s ? std::optional<Sign>(static_cast<Sign>(*s)) : std::nullopt;
+      }
+      const auto s = enclosed_turn_sign(enclose<K>(w.dir[i]), ex - enclose<K>(w.base[i]), enclose<K>(mesh.normal(w.face)));
+      if (s) return i == 0 ? -*s : *s;
+    }
+    return std::nullopt;
+  }
+  // The constraints of w at x, each value made only when it is asked for: its sign, when the
+  // enclosures do not decide it, or the value itself (where a boundary crosses an edge).
+  struct ConstraintsAt {
+    const Impl& impl;
+    const Window<K>& w;
+    const V& x;
+    mutable std::optional<FT> g[3];
+    int count() const { return constraint_count(w); }
+    const FT& value(int i) const {
+      if (!g[i]) g[i] = impl.constraint(w, i, x);
+      return *g[i];
+    }
+    Sign sign(int i) const {
+      if (const auto s = impl.enclosed_constraint_sign(w, i, x)) return *s;
+      return sg(value(i), [&] { return impl.constraint_scale(w, i, x); });
+    }
+    std::optional<Sign> sign_if_apart(int i) const {
+      if (const auto s = impl.enclosed_constraint_sign(w, i, x)) return s;
+      return K::sign_if_apart(value(i), impl.constraint_scale(w, i, x));
+    }
+  };
+  ConstraintsAt constraints(const Window<K>& w, const V& x) const { return ConstraintsAt{*this, w, x, {}}; }
   // Signs of the constraints at x.
   // A ray's own base point is on the ray by construction (an exact zero the exact kernel
   // would otherwise prove in its square-root field): that sign is taken, not computed.
   int constraint_signs(const Window<K>& w, const V& x, Sign s[3]) const {
-    FT g[3];
-    const int n = constraints(w, x, g);
-    for (int i = 0; i < n; ++i)
-      s[i] = i < 2 && same_point(x, w.base[i]) ? Sign::zero : sg(g[i], [&] { return constraint_scale(w, i, x); });
+    const ConstraintsAt g = constraints(w, x);
+    const int n = g.count();
+    for (int i = 0; i < n; ++i) s[i] = i < 2 && same_point(x, w.base[i]) ? Sign::zero : g.sign(i);
     return n;
   }
   // A strip of S and a mesh vertex that is an end of its own segment (S passes through the
@@ -167,24 +194,23 @@ struct WindowPropagation<K>::Impl {
   // The side of S's line a vertex of w's face lies on (g[2]'s sign).
   Sign line_side(const Window<K>& w, int vertex) const {
     if (own_vertex(w, vertex)) return Sign::zero;
-    const V& x = mesh.point(vertex);
-    return sg(dot<K>(x - w.source_point, w.axis), [&] { return constraint_scale(w, 2, x); });
+    return constraints(w, mesh.point(vertex)).sign(2);
   }
   // Outside by one constraint is outside, whatever the others say: the constraints apart from
   // zero are asked first, so that an exact zero in another (a point on S's line, g[2]) need
   // not be proved, or refused, for a point another constraint already puts outside.
   bool covers(const Window<K>& w, const V& x) const {
-    FT g[3];
-    const int n = constraints(w, x, g);
+    const ConstraintsAt g = constraints(w, x);
+    const int n = g.count();
     bool near_zero[3] = {false, false, false};
     for (int i = 0; i < n; ++i) {
       if (i < 2 && same_point(x, w.base[i])) continue;  // on its own ray: zero, not outside
-      const std::optional<Sign> s = K::sign_if_apart(g[i], constraint_scale(w, i, x));
+      const std::optional<Sign> s = g.sign_if_apart(i);
       if (!s) near_zero[i] = true;
       else if (*s == Sign::negative) return false;
     }
     for (int i = 0; i < n; ++i)
-      if (near_zero[i] && sg(g[i], [&] { return constraint_scale(w, i, x); }) == Sign::negative) return false;
+      if (near_zero[i] && g.sign(i) == Sign::negative) return false;
     return true;
   }
   FT distance_in(const Window<K>& w, const V& x) const {
@@ -233,9 +259,8 @@ struct WindowPropagation<K>::Impl {
     int lo_from = lo_set ? given_from : kEdgeEnd, hi_from = hi_set ? given_from : kEdgeEnd;
     const V& u = mesh.point(mesh.source(e));
     const V& x = mesh.point(mesh.target(e));
-    FT gu[3], gx[3];
-    const int n = constraints(w, u, gu);
-    constraints(w, x, gx);
+    const ConstraintsAt gu = constraints(w, u), gx = constraints(w, x);
+    const int n = gu.count();
     // An exact tie here is a vertex exactly on a window's boundary, or two boundaries
     // crossing the edge at one point, which the exact kernel could not prove: say which.
     auto at = [&](auto&& what, auto&& decide) {
@@ -252,12 +277,12 @@ struct WindowPropagation<K>::Impl {
       auto on_boundary = [&](int v) {
         return [&, v] { return "is vertex " + std::to_string(v) + " on boundary " + std::to_string(i); };
       };
-      auto sign_at = [&](int v, const FT& g, const V& p) {
+      auto sign_at = [&](int v, const ConstraintsAt& g) {
         if (i == 2 && own_vertex(w, v)) return Sign::zero;
-        return at(on_boundary(v), [&] { return sg(g, [&] { return constraint_scale(w, i, p); }); });
+        return at(on_boundary(v), [&] { return g.sign(i); });
       };
-      const Sign su = sign_at(mesh.source(e), gu[i], u);
-      const Sign sx = sign_at(mesh.target(e), gx[i], x);
+      const Sign su = sign_at(mesh.source(e), gu);
+      const Sign sx = sign_at(mesh.target(e), gx);
       // The edge lies along a boundary ray: beyond it the window holds that ray only (a window
       // of width zero, whose arc about a pseudo-source would be a single point), and the
       // window on the ray's other side holds the far face.
@@ -267,7 +292,7 @@ struct WindowPropagation<K>::Impl {
       // A constraint line exactly through an end point crosses the edge there: say so
       // rationally (the quotient would be an exact 0 or 1 that only a costly exact-zero test
       // could recognise later).
-      const FT t = su == Sign::zero ? FT(0) : sx == Sign::zero ? FT(1) : FT(gu[i] / (gu[i] - gx[i]));
+      const FT t = su == Sign::zero ? FT(0) : sx == Sign::zero ? FT(1) : FT(gu.value(i) / (gu.value(i) - gx.value(i)));
       auto against = [&](int other) {
         return [&, other] {
           return "where boundaries " + std::to_string(i) + " and " + std::to_string(other) + " cross the edge";
@@ -384,7 +409,7 @@ struct WindowPropagation<K>::Impl {
     c.halfedge = k;
     c.b0 = FT(1) - hi;
     c.b1 = FT(1) - lo;
-    c.source_point = carry_point(e, w.source_point);
+    c.source_point = mesh.carry_point(e, w.source_point);
     c.inv_norm = w.inv_norm;
     c.sigma = w.sigma;
     c.pseudo_source = w.pseudo_source;
@@ -757,9 +782,8 @@ struct WindowPropagation<K>::Impl {
         Sign s[3] = {Sign::zero, Sign::zero, Sign::zero};
         int n;
         if (own_vertex(w, it.element)) {  // on S's line, at a base point: s[2] is zero by construction
-          FT g[3];
-          constraints(w, mesh.point(it.element), g);
-          for (int i = 0; i < 2; ++i) s[i] = sg(g[i], [&] { return constraint_scale(w, i, mesh.point(it.element)); });
+          const ConstraintsAt g = constraints(w, mesh.point(it.element));
+          for (int i = 0; i < 2; ++i) s[i] = g.sign(i);
           s[2] = Sign::zero;
           n = 3;
         } else {
@@ -810,14 +834,11 @@ struct WindowPropagation<K>::Impl {
       }
       // X = P (end 0) is the base of ray 0 for side +1, of ray 1 for side −1.
       const int ray = (end == 0) == (side > 0) ? 0 : 1;
-      FT g[3];
       const V& u = mesh.point(mesh.source(e));
       const V& x = mesh.point(mesh.target(e));
-      constraints(w, u, g);
-      const bool front_at_u = sg(g[2], [&] { return constraint_scale(w, 2, u); }) == Sign::positive;
+      const bool front_at_u = constraints(w, u).sign(2) == Sign::positive;
       const V& far = front_at_u ? u : x;
-      constraints(w, far, g);
-      if (sg(g[ray], [&] { return constraint_scale(w, ray, far); }) == Sign::negative) {
+      if (constraints(w, far).sign(ray) == Sign::negative) {
         piece.reset();
         return true;
       }
