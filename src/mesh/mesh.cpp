@@ -73,6 +73,7 @@ Mesh<K>::Mesh(RawMesh raw, Topology topology) : raw_(std::move(raw)), topology_(
 
   unfold_factor_.resize(3 * static_cast<size_t>(nf));
   have_unfold_factor_.assign(3 * static_cast<size_t>(nf), 0);
+  coplanar_hinge_.assign(3 * static_cast<size_t>(nf), -1);
   corners_.resize(3 * static_cast<size_t>(nf));
   have_corner_.assign(3 * static_cast<size_t>(nf), 0);
   total_turns_.resize(nv);
@@ -142,19 +143,32 @@ VertexKind Mesh<K>::kind(int v) const {
   return kinds_[v];
 }
 
+namespace {
+// Whether two face normals have one direction, on the input rationals.
+template <Kernel K, class N>
+bool same_normal_direction(const N& n0, const N& n) {
+  const auto c = cross3(n0, n);
+  const double scale = std::sqrt(K::rational_to_double(dot3(n0, n0)) * K::rational_to_double(dot3(n, n)));
+  for (int k = 0; k < 3; ++k)
+    if (K::rational_sign(c[k], scale) != Sign::zero) return false;
+  return K::rational_sign(dot3(n0, n), scale) == Sign::positive;
+}
+}  // namespace
+
 template <Kernel K>
 bool Mesh<K>::coplanar_star(int v) const {
   const int start = topology_.vertex_halfedge[v];
   const auto& n0 = rational_normals_[face_of(start)];
-  for (int h = topology_.ccw_around_source(start); h >= 0 && h != start; h = topology_.ccw_around_source(h)) {
-    const auto& n = rational_normals_[face_of(h)];
-    const auto c = cross3(n0, n);
-    const double scale = std::sqrt(K::rational_to_double(dot3(n0, n0)) * K::rational_to_double(dot3(n, n)));
-    for (int k = 0; k < 3; ++k)
-      if (K::rational_sign(c[k], scale) != Sign::zero) return false;
-    if (K::rational_sign(dot3(n0, n), scale) != Sign::positive) return false;
-  }
+  for (int h = topology_.ccw_around_source(start); h >= 0 && h != start; h = topology_.ccw_around_source(h))
+    if (!same_normal_direction<K>(n0, rational_normals_[face_of(h)])) return false;
   return true;
+}
+
+template <Kernel K>
+bool Mesh<K>::coplanar_hinge(int h) const {
+  if (coplanar_hinge_[h] < 0)
+    coplanar_hinge_[h] = same_normal_direction<K>(rational_normals_[face_of(h)], rational_normals_[face_of(twin(h))]);
+  return coplanar_hinge_[h] != 0;
 }
 
 template <Kernel K>
@@ -180,12 +194,27 @@ int Mesh<K>::halfedge_between(int f, int a, int b) const {
 
 template <Kernel K>
 typename Mesh<K>::Point Mesh<K>::unfold_across(int h, const Point& direction) const {
+  // Between two faces of one plane the formula below is the identity: under the exact kernel
+  // it would make the same value again at the price of some twenty exact products per
+  // crossing. The double kernel evaluates it (its rounding is part of the tilings it writes).
+  if constexpr (K::is_exact) {
+    if (coplanar_hinge(h)) return direction;
+  }
   const int g = face_of(twin(h));
   const Point u = edge_vector(h);
   const FT inv_len2 = FT(1) / K::from_rational(length2_[h]);
   const FT along = dot<K>(direction, u) * inv_len2;
   const FT across = dot<K>(cross<K>(direction, u), normals_[face_of(h)]) * unfold_factor(h) * inv_len2;
   return along * u + across * cross<K>(u, normals_[g]);
+}
+
+template <Kernel K>
+typename Mesh<K>::Point Mesh<K>::carry_point(int h, const Point& x) const {
+  if constexpr (K::is_exact) {
+    if (coplanar_hinge(h)) return x;  // the identity (unfold_across says why)
+  }
+  const Point& s = point(source(h));
+  return s + unfold_across(h, x - s);
 }
 
 template <Kernel K>

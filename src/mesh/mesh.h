@@ -99,6 +99,12 @@ class Mesh {
   // face(h) through h becomes the same geodesic's direction in the twin face. Preserves
   // |D| exactly.
   Point unfold_across(int h, const Point& direction) const;
+  // The same isometry for positions: x of face(h)'s plane in the twin face's plane (it fixes
+  // the edge's points).
+  Point carry_point(int h, const Point& x) const;
+  // Whether interior halfedge h joins two faces of one plane (normals of one direction, decided
+  // on the input rationals): its isometry is then the identity.
+  bool coplanar_hinge(int h) const;
 
   // The interior angle of face(h) at source(h), from edge h counter-clockwise to the
   // reversed edge prev(h), as an exact unit complex.
@@ -130,6 +136,7 @@ class Mesh {
   // and a walk or a window front touches a small part of a large mesh.
   mutable std::vector<FT> unfold_factor_;
   mutable std::vector<char> have_unfold_factor_;
+  mutable std::vector<signed char> coplanar_hinge_;  // −1: not yet decided
   mutable std::vector<Turn<K>> corners_;
   mutable std::vector<char> have_corner_;
   mutable std::vector<Turn<K>> total_turns_;
