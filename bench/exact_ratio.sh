@@ -3,8 +3,11 @@
 # `tile`'s seconds and of `bound`'s stages (walk, windows, upper bound), and each run's peak
 # memory, written to bench/results/exact_ratio-<time>.tsv (docs/exactness.md §3; issue 23's
 # targets: ≤ 20× on curved meshes, ≤ 5× on flat ones).
-#   bench/exact_ratio.sh [set]    set: grids (default: the flat grids), curved (roof, hull,
-#                                 fuselage, hat at STRAIGHTSTRIP_FACES, default 1000), all
+#   bench/exact_ratio.sh [set]    set: grids (default: the flat grids), regular (thesis App. A:
+#                                 the 17², 33² and 65² grids from their centre along a row and
+#                                 along the diagonal, δ 4 spacings; STRAIGHTSTRIP_REGULAR="17 33
+#                                 65 129" chooses the sizes), curved (roof, hull, fuselage, hat
+#                                 at STRAIGHTSTRIP_FACES, default 1000), all
 # Every exact run is bounded by STRAIGHTSTRIP_TIMEOUT seconds (default 600) and
 # STRAIGHTSTRIP_MEMORY KB of address space (default 4 GB); a run stopped by either is written
 # with status "timeout" or "failed", and its ratio as a lower bound (">").
@@ -28,6 +31,14 @@ if [ "$set_name" = grids ] || [ "$set_name" = all ]; then
           "grid 800, S (1,0.2)|grid --faces 800|--point 0.31,0.47,0 --direction 1,0.2,0 --width 0.1"
           "grid 16x16, S along a row|grid --faces 512|--point 0.5,0.5,0 --direction 1,0,0 --width 0.25"
           "grid 16x16, S along the diagonal|grid --faces 512|--point 0.5,0.5,0 --direction 1,1,0 --width 0.25")
+fi
+if [ "$set_name" = regular ] || [ "$set_name" = all ]; then
+  for n in ${STRAIGHTSTRIP_REGULAR:-17 33 65}; do
+    cells=$((n - 1))
+    delta=$(python3 -c "print(4 / $cells)")
+    cases+=("grid ${n}², S along a row|grid --faces $((2 * cells * cells))|--point 0.5,0.5,0 --direction 1,0,0 --width $delta"
+            "grid ${n}², S along the diagonal|grid --faces $((2 * cells * cells))|--point 0.5,0.5,0 --direction 1,1,0 --width $delta")
+  done
 fi
 if [ "$set_name" = curved ] || [ "$set_name" = all ]; then
   cases+=("roof $faces|roof --undulation 0.1 --faces $faces|--width 0.1 --point 0.11,0.05,0.99 --direction 1,0.07,0"
