@@ -156,6 +156,40 @@ TEMPLATE_TEST_CASE("validity, spanning: N's ends lie on S's arc holding U, beyon
   }
 }
 
+TEMPLATE_TEST_CASE("validity, spanning: a severed piece's ends on S come in S's order", "[validity]", DoubleKernel,
+                   ExactKernel) {
+  // Side +1: a piece walked along U runs with S, so its first end on S lies on an earlier
+  // segment of S than its last end (the next chain is S up to the first end, the piece, S on
+  // from the last). The other way round the chain would run back over S (a pocket's hairpin
+  // gives such pieces: issue 21, where cutting S off between them threw a length error).
+  using K = TestType;
+  using FT = typename K::FT;
+  Plane<K> P;
+  const auto& S = P.S;
+  REQUIRE(S.points.size() > 6);
+  // The point a quarter (q = 1) or three quarters (q = 3) along S's segment j, in its face.
+  auto along = [&](size_t j, int q) {
+    const int f = common_faces(P.mesh, S.points[j], S.points[j + 1]).front();
+    const Vec3<K> x = FT(4 - q) / FT(4) * S.points[j].xyz + FT(q) / FT(4) * S.points[j + 1].xyz;
+    return point_of_face(P.mesh, f, x);
+  };
+  auto piece = [&](size_t j0, int q0, size_t j1, int q1) {
+    Polyline<K> c;
+    c.points = {along(j0, q0), P.in_face(lower_face(5, 5), "0.55", "0.505"), along(j1, q1)};
+    return c;
+  };
+  // In S's order, on two segments and on one: the rule holds (the region rules judge the rest).
+  CHECK_FALSE(follows_source_order(P.ctx, piece(2, 1, 5, 3), {2, 5}));
+  CHECK_FALSE(follows_source_order(P.ctx, piece(3, 1, 3, 3), {3, 3}));
+  CHECK_FALSE(spans_side(P.ctx, piece(2, 1, 5, 3), {2, 5}));
+  // Against it, on two segments and on one.
+  refused_at(follows_source_order(P.ctx, piece(5, 3, 2, 1), {5, 2}), Refusal::against_source_order, -1);
+  refused_at(follows_source_order(P.ctx, piece(3, 3, 3, 1), {3, 3}), Refusal::against_source_order, -1);
+  refused_at(spans_side(P.ctx, piece(5, 3, 2, 1), {5, 2}), Refusal::against_source_order, -1);
+  // One end on S only: nothing to order.
+  CHECK_FALSE(follows_source_order(P.ctx, piece(5, 3, 2, 1), {5, -1}));
+}
+
 TEMPLATE_TEST_CASE("validity, region: every point but the shared ones lies within δ of S", "[validity]", DoubleKernel,
                    ExactKernel) {
   Plane<TestType> P;

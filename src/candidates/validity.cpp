@@ -34,6 +34,30 @@ Verdict grazes_vertex(const SearchContext<K>& ctx, const Polyline<K>& curve) {
   return std::nullopt;
 }
 
+// A severed piece with both ends on S, walked along U, meets S first at or before where it
+// leaves it, in S's own order (side +1: the piece runs with S; side −1: against it): the next
+// chain is S up to the first end, the piece, and S on from the last end (docs/algorithm.md §5),
+// which otherwise runs back over S. In a pocket, where a chain folds back on itself, a piece
+// cut at both arms of the hairpin can meet them the other way round. On one segment of S the
+// two ends are ordered by their distance from the segment's first point (an exact sign of
+// squared lengths); one point for both ends is a loop and no strip.
+template <Kernel K>
+Verdict follows_source_order(const SearchContext<K>& ctx, const Polyline<K>& curve,
+                             const std::array<long, 2>& on_source) {
+  if (on_source[0] < 0 || on_source[1] < 0) return std::nullopt;
+  const bool along = ctx.side > 0;
+  const long first = along ? on_source[0] : on_source[1], last = along ? on_source[1] : on_source[0];
+  if (first < last) return std::nullopt;
+  if (first == last) {
+    const Vec3<K>& origin = ctx.S.points[static_cast<size_t>(first)].xyz;
+    const Vec3<K> a = (along ? curve.points.front() : curve.points.back()).xyz - origin;
+    const Vec3<K> b = (along ? curve.points.back() : curve.points.front()).xyz - origin;
+    const double scale = a.approx_norm() * a.approx_norm() + b.approx_norm() * b.approx_norm();
+    if (K::sign(dot<K>(a, a) - dot<K>(b, b), scale) == Sign::negative) return std::nullopt;
+  }
+  return RefusalAt{Refusal::against_source_order, -1};
+}
+
 // Each end on the boundary lies on the arc between S's ends that holds U's ends, between S's
 // end and U's end on its side (U's end included): the boundary between an end of U and a
 // neighbour's end past it lies beyond U, farther than δ from S, so it must not fall inside
@@ -44,6 +68,7 @@ Verdict grazes_vertex(const SearchContext<K>& ctx, const Polyline<K>& curve) {
 // decides where an end and U's end are one point.
 template <Kernel K>
 Verdict spans_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source) {
+  if (auto r = follows_source_order(ctx, curve, on_source)) return r;
   const Region<K>& R = ctx.region;
   if (!R.s0 || !R.s1) return std::nullopt;  // not decidable here: the checker decides
   // U's ends off the boundary: U closes on itself (round a pocket that a severed chain nearly
@@ -238,7 +263,8 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
     case Refusal::end_off_boundary:
     case Refusal::beyond_source_ends:
     case Refusal::against_bound_order:
-    case Refusal::past_bound_end: ++stats.not_spanning; break;
+    case Refusal::past_bound_end:
+    case Refusal::against_source_order: ++stats.not_spanning; break;
     case Refusal::outside_region:
       ++stats.outside_region;
       if (stats.least_excess < 0 || r.excess < stats.least_excess) stats.least_excess = r.excess;
@@ -253,6 +279,7 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
 
 #define STRAIGHTSTRIP_INSTANTIATE_VALIDITY(K)                                                                        \
   template Verdict grazes_vertex<K>(const SearchContext<K>&, const Polyline<K>&);                                    \
+  template Verdict follows_source_order<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&); \
   template Verdict spans_side<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&);           \
   template Verdict lies_in_region<K>(const SearchContext<K>&, const Candidate<K>&, size_t, size_t);                  \
   template Verdict crosses_source<K>(const SearchContext<K>&, const Polyline<K>&,                                    \

@@ -23,6 +23,7 @@ enum class Refusal {
   beyond_source_ends,   // an end lies off the boundary arc between S's ends that holds U's
   against_bound_order,  // the ends come in the opposite order to U's along that arc
   past_bound_end,       // an end lies past U's end on its side, farther along the boundary from S
+  against_source_order,  // severed: N's ends on S come against S's order (a loop back along S)
   outside_region,       // a point (not a shared one) lies beyond δ from S
   crosses_source,
   crosses_itself,
@@ -45,6 +46,10 @@ using Verdict = std::optional<RefusalAt>;  // nullopt: the rule holds
 // The rules, in the order `validate` applies them.
 template <Kernel K>
 Verdict grazes_vertex(const SearchContext<K>& ctx, const Polyline<K>& curve);
+// Asked first by spans_side: a severed piece's two ends on S come in S's order.
+template <Kernel K>
+Verdict follows_source_order(const SearchContext<K>& ctx, const Polyline<K>& curve,
+                             const std::array<long, 2>& on_source);
 template <Kernel K>
 Verdict spans_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source);
 // Every point but the touching one, the shared end and ends on S lies in R.
