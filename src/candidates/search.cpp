@@ -256,13 +256,13 @@ bool snap_to(Polyline<K>& walked, const EndTarget<K>& T) {
   return true;
 }
 
+namespace {
+
 // The bending trace of a direction when it is the straightest one (consider_once's
 // `twin_same`): counted as traced and offered again without tracing it, its effects repeated
 // as a second offer of the same curve would have them. The statistics gain what the first
 // trace added, the log its records once more, and a tie it counted is counted again (the
 // same curve ties the best again); it cannot become the best (equal area does not beat it,
-namespace {
-
 // kAreaTie), nor change the area carry (its carried area is the reference's plus the empty
 // triangle between equal ends). A first trace that became the carry's reference was summed;
 // its twin would have been carried from it.
