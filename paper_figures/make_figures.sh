@@ -34,8 +34,11 @@ manifest=$work/manifest.tsv
 machine="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(nproc) cores)"
 start=$(date +%s)
 load_start=$(cut -d' ' -f1 /proc/loadavg)
+# Asked before the log is written: the log itself is a tracked file, and truncating it would
+# count as an uncommitted change.
+commit="$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
 {
-  echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)'), $(date -u '+%F %T UTC')"
+  echo "commit $commit, $(date -u '+%F %T UTC')"
   echo "machine: $machine; load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "mode: $([ $quick = 1 ] && echo quick || echo full)"
 } > "$log"
