@@ -109,6 +109,8 @@ struct CheckReport {
     double nudge = 0;            // largest displacement used to move samples into faces
     double tolerance = 0;        // |reported worst d − true sup d| ≤ tolerance, see .cpp
     long samples = 0, trees = 0, queries = 0;
+    long samples_refined = 0;    // measured again at the finest neighbour spacing (.cpp)
+    double refined_spacing = 0;  // that spacing (absolute)
     long samples_at_joints = 0;  // severed curves: joints, each sampled and held to δ
     double worst_joint_ratio = 0;    // max d/δ at those joints, over both sides
     double one_way_worst_ratio = 0;  // max d/δ from each curve to its source only (the

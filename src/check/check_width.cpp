@@ -53,6 +53,11 @@ constexpr double kFirstSearchRadius = 1.25;
 // Thinning of candidate targets for the region test: every this-many-th sample of a run is
 // used, and the test is widened by (this / 2) · h_N to stay a superset.
 constexpr int kThinning = 8;
+// A sample whose coarse figure lies in the band the neighbour spacing h_N leaves undecided is
+// measured again with the neighbours resampled at spacing h_N / this, then once more at that
+// spacing / this (docs/algorithm.md §14.1): the band shrinks to h_N / this² at that sample.
+constexpr int kRefinement = 30;
+constexpr int kRefinementLevels = 2;
 
 double point_triangle_distance(V3 p, V3 a, V3 b, V3 c) {
   // Closest point on a triangle by Voronoi regions of its features.
@@ -119,6 +124,10 @@ class WidthChecker {
     rho_ = options.search_radius * delta_;
     cell_ = delta_ / 2;
     loop_length_ = static_cast<double>(mesh.loop.size());
+    for (int f = 0; f < mesh.num_faces(); ++f) all_faces_.push_back(f);
+    loop_arclength_.push_back(0);
+    for (const int h : mesh.loop)
+      loop_arclength_.push_back(loop_arclength_.back() + distance(mesh.P[mesh.source(h)], mesh.P[mesh.target(h)]));
   }
 
   void run();
@@ -140,30 +149,48 @@ class WidthChecker {
     return s;
   }
 
-  // Samples one polyline at arclength spacing ≤ spacing, ends included.
-  void sample_polyline(const TPolyline& line, int polyline, double spacing, std::vector<Sample>& out) {
+  // The point of a polyline at arclength s, nudged into a face; `piece` is a hint that only
+  // moves forward. Nullopt where the two points of the piece share no face (the structure
+  // check reports it).
+  std::optional<Sample> at_arclength(const TPolyline& line, double s, size_t& piece) {
+    const size_t n_points = line.points.size();
+    while (piece + 2 < n_points && line.arclength[piece + 1] < s) ++piece;
+    const TPoint& p = line.points[piece];
+    const TPoint& q = line.points[piece + 1];
+    const std::vector<int> faces = common_faces(p, q);
+    if (faces.empty()) return std::nullopt;
+    const double len = line.arclength[piece + 1] - line.arclength[piece];
+    const double u = len > 0 ? std::clamp((s - line.arclength[piece]) / len, 0.0, 1.0) : 0.0;
+    const int f = faces.front();
+    const Bary bp = bary_in_face(mesh_, p, f), bq = bary_in_face(mesh_, q, f);
+    Bary b;
+    for (int k = 0; k < 3; ++k) b[k] = (1 - u) * bp[k] + u * bq[k];
+    Sample sample = nudged(f, b);
+    sample.arclength = s;
+    return sample;
+  }
+
+  // Samples one polyline at arclength spacing ≤ spacing, ends included; with `at_vertices`
+  // also every point of it at a mesh vertex (where a curve bends in the development, so where
+  // its distance to a neighbour can peak between the spaced samples: docs/algorithm.md §11.12).
+  void sample_polyline(const TPolyline& line, int polyline, double spacing, std::vector<Sample>& out,
+                       bool at_vertices = false) {
     const size_t n_points = line.points.size();
     if (n_points < 2 || !(line.length > 0)) return;
     const long n = std::max<long>(1, static_cast<long>(std::ceil(line.length / spacing)));
-    size_t piece = 0;
+    size_t piece = 0, next_vertex = 1;
+    auto add = [&](double s, long index) {
+      if (std::optional<Sample> sample = at_arclength(line, s, piece)) {
+        sample->polyline = polyline;
+        sample->index = index;
+        out.push_back(*sample);
+      }
+    };
     for (long j = 0; j <= n; ++j) {
       const double s = line.length * static_cast<double>(j) / static_cast<double>(n);
-      while (piece + 2 < n_points && line.arclength[piece + 1] < s) ++piece;
-      const TPoint& p = line.points[piece];
-      const TPoint& q = line.points[piece + 1];
-      const std::vector<int> faces = common_faces(p, q);
-      if (faces.empty()) continue;  // the structure check reports it
-      const double len = line.arclength[piece + 1] - line.arclength[piece];
-      const double u = len > 0 ? std::clamp((s - line.arclength[piece]) / len, 0.0, 1.0) : 0.0;
-      const int f = faces.front();
-      const Bary bp = bary_in_face(mesh_, p, f), bq = bary_in_face(mesh_, q, f);
-      Bary b;
-      for (int k = 0; k < 3; ++k) b[k] = (1 - u) * bp[k] + u * bq[k];
-      Sample sample = nudged(f, b);
-      sample.polyline = polyline;
-      sample.index = j;
-      sample.arclength = s;
-      out.push_back(sample);
+      for (; at_vertices && next_vertex + 1 < n_points && line.arclength[next_vertex] < s; ++next_vertex)
+        if (line.points[next_vertex].kind == TPoint::Kind::vertex) add(line.arclength[next_vertex], j);
+      add(s, j);
     }
   }
 
@@ -524,6 +551,85 @@ class WidthChecker {
     }
   }
 
+  // --- refinement -----------------------------------------------------------------------
+  // A point of a neighbour group by arclength: along polyline `polyline` of a curve, or, for
+  // the boundary, along its loop from the loop's start (wrapping round).
+  struct Target {
+    int group, polyline;
+    double s;
+  };
+  std::optional<Sample> target_at(const Target& t) {
+    if (t.group < static_cast<int>(tiling_.curves.size())) {
+      const TPolyline& line = tiling_.curves[t.group].polylines[t.polyline];
+      if (line.points.size() < 2) return std::nullopt;
+      const double s = std::clamp(t.s, 0.0, line.length);
+      const auto it = std::upper_bound(line.arclength.begin(), line.arclength.end(), s);
+      size_t piece = static_cast<size_t>(std::max<long>(0, (it - line.arclength.begin()) - 2));
+      return at_arclength(line, s, piece);
+    }
+    const double total = loop_arclength_.back();
+    double s = std::fmod(t.s, total);
+    if (s < 0) s += total;
+    const auto it = std::upper_bound(loop_arclength_.begin(), loop_arclength_.end(), s);
+    const long k = std::clamp<long>((it - loop_arclength_.begin()) - 1, 0, static_cast<long>(mesh_.loop.size()) - 1);
+    const double len = loop_arclength_[k + 1] - loop_arclength_[k];
+    const double u = len > 0 ? std::clamp((s - loop_arclength_[k]) / len, 0.0, 1.0) : 0.0;
+    const int h = mesh_.loop[k];
+    Bary b{0, 0, 0};
+    b[h % 3] = 1 - u;
+    b[(h + 1) % 3] = u;
+    return nudged(CheckMesh::face_of(h), b);
+  }
+  Target target_of(const Candidate& c) const {
+    const Sample& y = groups_[c.group].samples[c.sample];
+    if (c.group < static_cast<int>(tiling_.curves.size())) return {c.group, y.polyline, y.arclength};
+    const long k = std::min(static_cast<long>(y.loop_pos), static_cast<long>(mesh_.loop.size()) - 1);
+    return {c.group, 0, loop_arclength_[k] + (y.loop_pos - k) * (loop_arclength_[k + 1] - loop_arclength_[k])};
+  }
+
+  // Side `slot` of x measured again where its coarse figure m lies in the undecided band: on
+  // a tree over the whole mesh (true distances, never a region's longer ones, so that a
+  // failure stays certain), against the neighbours resampled at spacing h' = h / kRefinement
+  // within h of every target t with d(x, t) ≤ m + h/2 (the nearest point lies within h/2 of
+  // one of those), then again with h' in place of h. Each level's figure m' satisfies
+  // d ≤ m' ≤ d + h'/2 (up to the nudges). Returns the figure and its group.
+  std::pair<double, int> refined(const Sample& x, const Slot& slot, double m, int group) {
+    std::vector<Candidate> coarse;
+    collect(slot, x.pos, m + hn_, coarse);
+    oracle_.build(all_faces_, x.face, x.bary);
+    ++report_.width_figures.trees;
+    std::vector<std::pair<Target, double>> near;  // targets and their distances
+    for (const Candidate& c : coarse) {
+      const Sample& y = groups_[c.group].samples[c.sample];
+      const double d = oracle_.distance(y.face, y.bary);
+      ++report_.width_figures.queries;
+      if (d >= 0) near.push_back({target_of(c), d});
+    }
+    double best = m, spacing = hn_;
+    for (const auto& [t, d] : near)
+      if (d < best) best = d, group = t.group;
+    for (int level = 0; level < kRefinementLevels; ++level) {
+      const double fine = spacing / kRefinement;
+      std::vector<std::pair<Target, double>> next;
+      for (const auto& [t, d] : near) {
+        if (d > best + spacing / 2) continue;
+        for (int j = -kRefinement; j <= kRefinement; ++j) {
+          const Target u{t.group, t.polyline, t.s + j * fine};
+          const std::optional<Sample> y = target_at(u);
+          if (!y) continue;
+          const double e = oracle_.distance(y->face, y->bary);
+          ++report_.width_figures.queries;
+          if (e >= 0) next.push_back({u, e});
+        }
+      }
+      for (const auto& [t, d] : next)
+        if (d < best) best = d, group = t.group;
+      near = std::move(next);
+      spacing = fine;
+    }
+    return {best, group};
+  }
+
   std::string neighbour_name(int group) const {
     if (group < 0) return "nothing";
     if (group == static_cast<int>(groups_.size()) - 1) return "the boundary";
@@ -537,6 +643,8 @@ class WidthChecker {
   RegionShortestPaths oracle_;
   std::vector<Group> groups_;
   std::vector<int> face_mark_;
+  std::vector<int> all_faces_;           // the whole mesh, for refined trees
+  std::vector<double> loop_arclength_;   // along the boundary loop, per halfedge start (+ total)
   int stamp_ = 0;
   double delta_ = 0, h_ = 0, hn_ = 0, rho_ = 0, cell_ = 0, loop_length_ = 0;
   double nudge_ = 0;
@@ -580,10 +688,14 @@ void WidthChecker::run() {
     const TCurve& curve = tiling_.curves[c];
     sources[c].resize(curve.polylines.size());
     for (size_t k = 0; k < curve.polylines.size(); ++k)
-      sample_polyline(curve.polylines[k], static_cast<int>(k), h_, sources[c][k]);
+      sample_polyline(curve.polylines[k], static_cast<int>(k), h_, sources[c][k], true);
   }
-  // Failure threshold: see the file comment (a failure is certain, never an artefact).
-  const double threshold = delta_ + 0.5 * hn_ + 2 * nudge_;
+  // Thresholds: see the file comment (a failure is certain, never an artefact). A figure
+  // above `refine_above` and at most `coarse` is measured again (refined); a sample fails
+  // when its final figure exceeds `refine_above`, the threshold of the finest spacing.
+  const double coarse = delta_ + 0.5 * hn_ + 2 * nudge_;
+  const double finest = hn_ / std::pow(static_cast<double>(kRefinement), kRefinementLevels);
+  const double refine_above = delta_ + 0.5 * finest + 2 * nudge_;
   std::array<SideState, 2> sides;
   for (int c = 0; c < nc; ++c) {
     const TCurve& curve = tiling_.curves[c];
@@ -595,6 +707,11 @@ void WidthChecker::run() {
         const bool starts_at_joint = k > 0 && &x == &sources[c][k].front();
         if (ends_at_joint) ++fig.samples_at_joints;
         measure(x, slots[c], sides);
+        for (int s = 0; s < 2; ++s)
+          if (!slots[c][s].open && !sides[s].beyond && sides[s].d > refine_above && sides[s].d <= coarse) {
+            std::tie(sides[s].d, sides[s].group) = refined(x, slots[c][s], sides[s].d, sides[s].group);
+            ++fig.samples_refined;
+          }
         if (ends_at_joint || starts_at_joint)
           for (const SideState& side : sides)
             if (!side.beyond) fig.worst_joint_ratio = std::max(fig.worst_joint_ratio, side.d / delta_);
@@ -612,7 +729,7 @@ void WidthChecker::run() {
             fig.worst_side = slots[c][s].label_side;
             fig.worst_neighbour = slots[c][s].label + ": " + neighbour_name(r.group);
           }
-          if (r.beyond || r.d > threshold) {
+          if (r.beyond || r.d > refine_above) {
             open[s].samples.push_back({x, r});
           } else if (!open[s].samples.empty()) {
             failing.push_back(open[s]);
@@ -629,7 +746,8 @@ void WidthChecker::run() {
   fig.sample_spacing = h_;
   fig.neighbour_spacing = hn_;
   fig.nudge = nudge_;
-  fig.tolerance = 0.5 * (h_ + hn_) + 4 * nudge_;
+  fig.tolerance = 0.5 * (h_ + finest) + 4 * nudge_;
+  fig.refined_spacing = finest;
 
   for (const Run& run : failing) {
     const TCurve& curve = tiling_.curves[run.curve];
@@ -658,14 +776,16 @@ void WidthChecker::run() {
     log.add(buf);
   }
   // The report counts each failing run once; the figure line says how many samples failed.
-  char summary[512];
+  char summary[640];
   std::snprintf(summary, sizeof summary,
                 "worst d/δ = %s%.6f at curve %ld segments[%d] s = %.6g xyz %s (%s); δ = %.6g; "
-                "tolerance ±%.3g (h = %.3g, h_N = %.3g, nudge %.2g); %ld samples, %ld trees%s",
+                "tolerance ±%.3g (h = %.3g, h_N = %.3g, refined to %.3g at %ld samples, nudge %.2g); %ld samples, "
+                "%ld trees%s",
                 fig.worst_beyond_search ? ">" : "", fig.worst_ratio, fig.worst_where.curve,
                 fig.worst_where.polyline, fig.worst_where.arclength,
                 xyz_text({fig.worst_where.xyz[0], fig.worst_where.xyz[1], fig.worst_where.xyz[2]}).c_str(),
-                fig.worst_neighbour.c_str(), delta_, fig.tolerance, h_, hn_, nudge_, fig.samples,
+                fig.worst_neighbour.c_str(), delta_, fig.tolerance, h_, hn_, fig.refined_spacing,
+                fig.samples_refined, nudge_, fig.samples,
                 fig.trees, joints_text(fig).c_str());
   report_.width.summary = summary;
 }
