@@ -6,6 +6,7 @@
 #include "candidates/crossings.h"
 #include "candidates/severing.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace straightstrip::search {
@@ -150,18 +151,61 @@ bool near_source_end(const SearchContext<K>& ctx, size_t j) {
   return within(0, j) || within(j, p.size() - 1);
 }
 
+// The points of S behind which U has a convex corner (docs/algorithm.md §11.11–11.12): its
+// joints, where a severed S turns towards the side, and the spherical vertices it passes
+// through, where it turns by half the angle deficit towards both sides. In order along S.
+template <Kernel K>
+std::vector<size_t> corners_of_source(const SearchContext<K>& ctx) {
+  const std::vector<size_t>& joints = ctx.W.joints();
+  std::vector<size_t> corners;
+  for (size_t j = 1; j + 1 < ctx.S.points.size(); ++j) {
+    const SurfacePoint<K>& p = ctx.S.points[j];
+    if (std::find(joints.begin(), joints.end(), j) != joints.end() ||
+        (p.kind == PointKind::vertex && ctx.mesh.kind(p.vertex) == VertexKind::spherical))
+      corners.push_back(j);
+  }
+  return corners;
+}
+
+// The spherical vertices S's windows reach on the side, off S, nearer S than δ (docs/algorithm.md
+// §11.12): behind each the shortest paths from N to S part round it, and d(·, N) along S
+// peaks where they meet again, no farther than d(v, N) + d(v, S) by the triangle inequality.
+// Those reached from S's segments between its points `from` and `to`.
+template <Kernel K>
+std::vector<const PseudoSource<K>*> spherical_beside_source(const SearchContext<K>& ctx, size_t from, size_t to) {
+  std::vector<const PseudoSource<K>*> beside;
+  const double scale = K::to_double(ctx.delta);
+  for (const PseudoSource<K>& p : ctx.W.pseudo_sources()) {
+    if (p.window < 0 || p.kind != VertexKind::spherical) continue;
+    const int segment = ctx.W.windows()[static_cast<size_t>(p.window)].segment;
+    if (segment < 0 || static_cast<size_t>(segment) < from || static_cast<size_t>(segment) + 1 > to) continue;
+    if (K::sign(p.sigma - ctx.delta, scale) == Sign::negative) beside.push_back(&p);
+  }
+  return beside;
+}
+
+template <Kernel K>
+SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v) {
+  SurfacePoint<K> p;
+  p.kind = PointKind::vertex;
+  p.vertex = v;
+  p.face = Mesh<K>::face_of(mesh.vertex_halfedge(v));
+  p.xyz = mesh.point(v);
+  return p;
+}
+
 template <Kernel K>
 Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
-  const std::vector<size_t>& joints = ctx.W.joints();
-  if (joints.empty()) return std::nullopt;
+  const std::vector<size_t> corners = corners_of_source(ctx);
   // A severed piece faces the part of S it cuts off; the rest of S stays in the next chain.
   std::array<size_t, 2> range{0, ctx.S.points.size() - 1};
   if (c.on_source[0] >= 0 || c.on_source[1] >= 0) range = cut_off_range(ctx.S, c, ctx.side);
   const auto [from, to] = range;
+  const std::vector<const PseudoSource<K>*> beside = spherical_beside_source(ctx, from, to);
   std::vector<size_t> facing;
-  for (const size_t j : joints)
+  for (const size_t j : corners)
     if (j > from && j < to) facing.push_back(j);
-  if (facing.empty()) return std::nullopt;
+  if (facing.empty() && beside.empty()) return std::nullopt;
   DegeneracyLog quiet;  // the candidate's own windows decide nothing the output records
   WindowStats ws;
   const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
@@ -171,6 +215,14 @@ Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
     if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) continue;
     if (near_source_end(ctx, j)) continue;
     return RefusalAt{Refusal::missed_joint, static_cast<long>(j), -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+  }
+  // A vertex c's windows towards S do not reach lies beyond c, or farther than δ from it.
+  for (const PseudoSource<K>* p : beside) {
+    const auto d = towards_s.distance(vertex_point(ctx.mesh, p->vertex));
+    if (!d) continue;
+    const typename K::FT miss = *d + p->sigma - ctx.delta;
+    if (K::sign(miss, scale) != Sign::positive) continue;
+    return RefusalAt{Refusal::missed_joint, -1, -1, K::to_double(miss) / scale};
   }
   return std::nullopt;
 }
