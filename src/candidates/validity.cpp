@@ -5,6 +5,7 @@
 
 #include "candidates/crossings.h"
 #include "candidates/severing.h"
+#include "mesh/incidence.h"
 
 #include <algorithm>
 #include <utility>
@@ -132,23 +133,38 @@ Verdict area_escapes(const SearchContext<K>& ctx, double area) {
 // both ways, so P must be within δ of c. c's windows towards S (its right: c runs along U
 // with R on its right) give d(P, c) exactly; the propagation stops at δ, and a joint no window
 // reaches is farther.
-// Whether S's point j lies within δ of the boundary along S itself: S ends on the boundary,
-// so the arclength from j to an end bounds the distance from the boundary, which the width
-// bound admits in place of the neighbour (docs/algorithm.md §11.11).
+// How far S lies within δ of the boundary along S itself: S ends on the boundary, so the
+// arclength from a point to an end bounds its distance from the boundary, which the width
+// bound admits in place of the neighbour (docs/algorithm.md §11.11). From each end: the point
+// of S at arclength δ from it (constructed, as the lowered apex is) and the index of S's first
+// point beyond it; the points nearer the end are within δ of the boundary.
 template <Kernel K>
-bool near_source_end(const SearchContext<K>& ctx, size_t j) {
+struct EndReach {
+  size_t beyond;  // S.points.size() (from the start) or 0 (from the end) where S is shorter
+  std::optional<SurfacePoint<K>> at;
+};
+
+template <Kernel K>
+EndReach<K> source_end_reach(const SearchContext<K>& ctx, bool from_start) {
   const auto& p = ctx.S.points;
   const double scale = K::to_double(ctx.delta);
-  auto within = [&](size_t from, size_t to) {  // the arclength of p[from..to] against δ
-    typename K::FT length(0);
-    for (size_t i = from; i < to; ++i) {
-      const Vec3<K> e = p[i + 1].xyz - p[i].xyz;
-      length = length + K::sqrt(dot<K>(e, e));
-      if (K::sign(length - ctx.delta, scale) == Sign::positive) return false;
+  const long step = from_start ? 1 : -1;
+  typename K::FT length(0);
+  for (long i = from_start ? 0 : static_cast<long>(p.size()) - 1; i + step >= 0 && i + step < static_cast<long>(p.size());
+       i += step) {
+    const SurfacePoint<K>& a = p[static_cast<size_t>(i)];
+    const SurfacePoint<K>& b = p[static_cast<size_t>(i + step)];
+    const Vec3<K> e = b.xyz - a.xyz;
+    const typename K::FT e_length = K::sqrt(dot<K>(e, e));
+    if (K::sign(length + e_length - ctx.delta, scale) == Sign::positive) {
+      const FaceList faces = common_faces(ctx.mesh, a, b);
+      if (faces.empty()) return {static_cast<size_t>(i + step), std::nullopt};
+      return {static_cast<size_t>(i + step),
+              locate_in_face(ctx.mesh, faces.front(), a.xyz + ((ctx.delta - length) / e_length) * e)};
     }
-    return true;
-  };
-  return within(0, j) || within(j, p.size() - 1);
+    length = length + e_length;
+  }
+  return {from_start ? p.size() : size_t(0), std::nullopt};
 }
 
 // The points of S behind which U has a convex corner (docs/algorithm.md §11.11–11.12): its
@@ -210,11 +226,28 @@ Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
   WindowStats ws;
   const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
   const double scale = K::to_double(ctx.delta);
+  auto misses = [&](const SurfacePoint<K>& x, long j) -> Verdict {
+    const auto d = towards_s.distance(x);
+    if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) return std::nullopt;
+    return RefusalAt{Refusal::missed_joint, j, -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+  };
+  const EndReach<K> reach[2] = {source_end_reach(ctx, true), source_end_reach(ctx, false)};
   for (const size_t j : facing) {
-    const auto d = towards_s.distance(ctx.S.points[j]);
-    if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) continue;
-    if (near_source_end(ctx, j)) continue;
-    return RefusalAt{Refusal::missed_joint, static_cast<long>(j), -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+    Verdict r = misses(ctx.S.points[j], static_cast<long>(j));
+    if (!r) continue;
+    // A corner within δ of the boundary along S is admitted by the boundary. S beyond that
+    // reach is not, and the corner's excess runs on along S: the point at the reach and S's
+    // first point past it are held to δ in its place (between them d(·, N) is the minimum of
+    // a few windows' distances, convex each).
+    for (const int end : {0, 1}) {
+      const EndReach<K>& e = reach[end];
+      if (end == 0 ? j >= e.beyond : j <= e.beyond) continue;
+      const bool beyond_faces = end == 0 ? e.beyond < to : e.beyond > from;
+      r = e.at ? misses(*e.at, static_cast<long>(j)) : Verdict{};
+      if (!r && beyond_faces) r = misses(ctx.S.points[e.beyond], static_cast<long>(e.beyond));
+      break;
+    }
+    if (r) return r;
   }
   // A vertex c's windows towards S do not reach lies beyond c, or farther than δ from it.
   for (const PseudoSource<K>* p : beside) {
