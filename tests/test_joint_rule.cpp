@@ -3,7 +3,8 @@
 // curve 6 as the neighbour of the severed chain curve 5, which turns towards it by 79° at its
 // joint; the joint lies 0.333 = 1.11 δ from curve 6 (CGAL, `check`), though every point of
 // curve 6 is within δ of curve 5. The rule refuses that candidate by its exact distance, and the
-// search picks another.
+// search picks another. The rule covers the spherical vertices of S and those beside it too
+// (§11.12): the last test here is its case at a vertex of S.
 #include "mesh_builders.h"
 #include "source_distance.h"
 
@@ -13,6 +14,7 @@
 #include "kernel/double_kernel.h"
 #include "kernel/exact_kernel.h"
 #include "mesh/generators.h"
+#include "mesh/incidence.h"
 #include "tiling/tiling.h"
 #include "walk/walk.h"
 #include "upper_bound/upper_bound.h"
@@ -136,6 +138,33 @@ struct ChainSearch {
   }
 };
 
+// The rule's refusal of the file's `curve` as the candidate from `search`'s source, at S's
+// point `at`.
+template <Kernel K>
+RefusalAt refused_at(ChainSearch<K>& search, const Mesh<K>& mesh, const nlohmann::json& curve, size_t at) {
+  const Verdict r = search.refusal_of(mesh, curve);
+  REQUIRE(r);
+  CHECK(r->why == Refusal::missed_joint);
+  CHECK(r->point == static_cast<long>(at));
+  return *r;
+}
+
+// A file of two curves of the 1K roof with domes 0.3 (tests/data): a source and its child.
+template <Kernel K>
+nlohmann::json source_and_child(const Mesh<K>& mesh, const char* name) {
+  nlohmann::json file = read_data(name);
+  REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
+  REQUIRE(file["curves"][1]["parent"].get<int>() == file["curves"][0]["id"].get<int>());
+  return file;
+}
+
+// CGAL's distance to the file's `curve` (tests/source_distance.h: sampled every δ/40, above
+// the true one by at most its slack), δ = 0.1.
+SourceDistance distance_to(const RawMesh& raw, const nlohmann::json& curve) {
+  const auto dmesh = make_mesh<DoubleKernel>(raw);
+  return SourceDistance(dmesh, file_curve(dmesh, curve, nullptr), 0.1, 0.3);
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("a candidate passing farther than δ from a joint of its severed source is refused", "[validity][joints]",
@@ -205,11 +234,9 @@ TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the
   using K = TestType;
   const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
   const auto mesh = make_mesh<K>(raw);
-  const nlohmann::json file = read_data("roof1k_d03_w01_before_joint_rule.json");
-  REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
+  const nlohmann::json file = source_and_child(mesh, "roof1k_d03_w01_before_joint_rule.json");
   const nlohmann::json& chain_json = file["curves"][0];
   const nlohmann::json& child_json = file["curves"][1];
-  REQUIRE(child_json["parent"].get<int>() == chain_json["id"].get<int>());
   ChainSearch<K> chain(mesh, chain_json, "0.1");
   REQUIRE(chain.joints.size() == 1);
   const size_t joint = chain.joints.front();
@@ -217,16 +244,10 @@ TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the
   REQUIRE(S.points[joint].kind == PointKind::face);
   CHECK(turn_degrees(S, joint) == Approx(42.48).margin(0.01));
 
-  const Verdict r = chain.refusal_of(mesh, child_json);
-  REQUIRE(r);
-  CHECK(r->why == Refusal::missed_joint);
-  CHECK(r->point == static_cast<long>(joint));
+  const RefusalAt r = refused_at(chain, mesh, child_json, joint);
 
-  // The independent distance: CGAL's shortest paths from the joint to the old candidate
-  // sampled every δ/40 (tests/source_distance.h), above the true one by at most its slack.
-  const auto dmesh = make_mesh<DoubleKernel>(raw);
-  const Polyline<DoubleKernel> N = file_curve(dmesh, child_json, nullptr);
-  SourceDistance to_old(dmesh, N, 0.1, 0.3);
+  // The independent distance: CGAL's shortest paths from the joint to the old candidate.
+  SourceDistance to_old = distance_to(raw, child_json);
   const auto P = S.points[joint].xyz.to_double();
   const check_detail::V3 x{P[0], P[1], P[2]};
   const int f = S.points[joint].face;
@@ -236,9 +257,58 @@ TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the
   CHECK(*d > 0.1 * 1.01);
   // The rule's excess, by the candidate's own windows, is the same distance: within the
   // sampling's slack and the double windows' rounding (1e-9 relative).
-  CHECK(r->excess * 0.1 <= *d - 0.1 + 1e-9);
-  CHECK(r->excess * 0.1 >= *d - 0.1 - to_old.slack(*d) - 1e-9);
+  CHECK(r.excess * 0.1 <= *d - 0.1 + 1e-9);
+  CHECK(r.excess * 0.1 >= *d - 0.1 - to_old.slack(*d) - 1e-9);
 
   // The search on the same chain keeps a neighbour that passes the rule.
   chain.keeps_a_neighbour_within_the_rule(mesh);
+}
+
+// The same corner, smaller, at a spherical vertex of S (docs/algorithm.md §11.12): on the 1K
+// roof with domes 0.3 at δ 0.1 (default source), the tiling written before the rule covered
+// S's spherical vertices had curve 45 through vertex 472 (angle deficit 0.32), and its
+// neighbour curve 46 passing that vertex 1.0046 δ away (CGAL), though every point of curve 46
+// is within δ of curve 45.
+TEMPLATE_TEST_CASE("a candidate passing a spherical vertex of its source farther than δ is refused there, by its distance",
+                   "[validity][joints]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
+  const auto mesh = make_mesh<K>(raw);
+  const nlohmann::json file = source_and_child(mesh, "roof1k_d03_w01_before_vertex_rule.json");
+  const nlohmann::json& source_json = file["curves"][0];
+  const nlohmann::json& child_json = file["curves"][1];
+  REQUIRE(source_json["segments"].size() == 1);
+  ChainSearch<K> source(mesh, source_json, "0.1");
+  REQUIRE(source.joints.empty());
+  const Polyline<K>& S = source.S;
+  size_t at = 0;
+  for (size_t i = 1; i + 1 < S.points.size(); ++i)
+    if (S.points[i].kind == PointKind::vertex && S.points[i].vertex == 472) at = i;
+  REQUIRE(at > 0);
+  REQUIRE(mesh.kind(472) == VertexKind::spherical);
+
+  const RefusalAt r = refused_at(source, mesh, child_json, at);
+
+  // The independent distance: CGAL's shortest paths to the old candidate from a point of S's
+  // segment after the vertex, 1e-5 from it (CGAL's trees are rooted strictly inside a face);
+  // d(·, N) changes by at most that much between the two.
+  SourceDistance to_old = distance_to(raw, child_json);
+  const auto V = S.points[at].xyz.to_double(), B = S.points[at + 1].xyz.to_double();
+  const double length = std::hypot(B[0] - V[0], B[1] - V[1], B[2] - V[2]), step = 1e-5;
+  const check_detail::V3 x{V[0] + step / length * (B[0] - V[0]), V[1] + step / length * (B[1] - V[1]),
+                           V[2] + step / length * (B[2] - V[2])};
+  const std::vector<int> faces = common_faces(mesh, S.points[at], S.points[at + 1]);
+  REQUIRE(!faces.empty());
+  REQUIRE(to_old.strictly_inside(faces.front(), x, 1e-6));
+  const auto d = to_old.distance(faces.front(), x);
+  REQUIRE(d);
+  CHECK(*d > 0.1 * 1.003);
+  // The rule's excess, by the candidate's own windows at the vertex itself, is the same
+  // distance within the step, the sampling's slack and the double windows' rounding.
+  CHECK(r.excess * 0.1 <= *d - 0.1 + step + 1e-9);
+  CHECK(r.excess * 0.1 >= *d - 0.1 - to_old.slack(*d) - step - 1e-9);
+
+  // The search from curve 45 keeps a neighbour that passes the rule (under the double kernel:
+  // the exact search from this source, the rule asked of every new best, takes minutes).
+  if constexpr (!K::is_exact) source.keeps_a_neighbour_within_the_rule(mesh);
 }

@@ -14,6 +14,12 @@ namespace straightstrip::search {
 // How often one candidate is lowered again while it still misses S (each step moves the apex
 // by the last miss, and the miss shrinks with the step: two steps were enough on the bench).
 constexpr int kLoweringSteps = 3;
+// The apex is lowered by the miss times this. Moving N by e towards S brings a corner of S
+// nearer by e · cos θ only (θ: the angle at N between its normal and the shortest path to the
+// corner), so a lowering by the miss alone leaves a residue, far below δ but positive, which
+// the exact kernel refuses again; the sixteenth more covers θ up to 20°, and costs area
+// e · length(N) / 16.
+constexpr double kLoweringOvershoot = 1.0625;
 
 template <Kernel K>
 struct LoweredApex {

@@ -164,7 +164,7 @@ template <Kernel K>
 double consider_lowered(SearchContext<K>& ctx, const SurfacePoint<K>& at, int face, const Vec3<K>& d,
                         const std::string& origin, int variant) {
   const double by = *ctx.missed_joint_by;
-  const auto lowered = lowered_apex(ctx.mesh, at, face, d, K::from_double(by), ctx.log);
+  const auto lowered = lowered_apex(ctx.mesh, at, face, d, K::from_double(by * kLoweringOvershoot), ctx.log);
   if (!lowered) return kRefusedArea;
   ++ctx.stats.lowered;
   ++ctx.lowerings;

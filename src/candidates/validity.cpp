@@ -200,6 +200,18 @@ std::vector<const PseudoSource<K>*> spherical_beside_source(const SearchContext<
   return beside;
 }
 
+// d(x, N) for a point x of S or a vertex beside it, by N's windows towards S. A vertex N's
+// windows reach is one of their pseudo-sources, at its distance σ: the windows' own distance
+// functions meet there only on their boundary rays, which the exact kernel does not count.
+template <Kernel K>
+std::optional<typename K::FT> distance_from(const WindowPropagation<K>& towards_s, const SurfacePoint<K>& x) {
+  std::optional<typename K::FT> best = towards_s.distance(x);
+  if (x.kind != PointKind::vertex) return best;
+  for (const PseudoSource<K>& p : towards_s.pseudo_sources())
+    if (p.vertex == x.vertex && (!best || K::sign(p.sigma - *best, 1.0) == Sign::negative)) best = p.sigma;
+  return best;
+}
+
 template <Kernel K>
 SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v) {
   SurfacePoint<K> p;
@@ -227,7 +239,7 @@ Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
   const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
   const double scale = K::to_double(ctx.delta);
   auto misses = [&](const SurfacePoint<K>& x, long j) -> Verdict {
-    const auto d = towards_s.distance(x);
+    const auto d = distance_from(towards_s, x);
     if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) return std::nullopt;
     return RefusalAt{Refusal::missed_joint, j, -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
   };
@@ -251,7 +263,7 @@ Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
   }
   // A vertex c's windows towards S do not reach lies beyond c, or farther than δ from it.
   for (const PseudoSource<K>* p : beside) {
-    const auto d = towards_s.distance(vertex_point(ctx.mesh, p->vertex));
+    const auto d = distance_from(towards_s, vertex_point(ctx.mesh, p->vertex));
     if (!d) continue;
     const typename K::FT miss = *d + p->sigma - ctx.delta;
     if (K::sign(miss, scale) != Sign::positive) continue;

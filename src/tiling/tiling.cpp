@@ -68,6 +68,16 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
     const bool joint = std::binary_search(joints.begin(), joints.end(), i);
     if (!joint && inner.points[i].kind != PointKind::vertex) continue;
     if (s <= reach || cum.back() - s <= reach) continue;
+    // A point the outer curve shares (a severed outer curve runs on along the inner one) is on
+    // the windows' source, which they do not cover: its width is zero.
+    const auto shared = std::any_of(outer.points.begin(), outer.points.end(), [&](const SurfacePoint<K>& y) {
+      const Vec3<K> e = y.xyz - inner.points[i].xyz;
+      return K::sign(dot<K>(e, e), reach * reach) == Sign::zero;
+    });
+    if (shared) {
+      out.push_back({s, 0.0});
+      continue;
+    }
     try {
       if (const auto w = back.distance(inner.points[i])) out.push_back({s, K::to_double(*w)});
     } catch (const UndecidableSign&) {
