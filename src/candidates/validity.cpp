@@ -205,11 +205,11 @@ std::vector<const PseudoSource<K>*> spherical_beside_source(const SearchContext<
 // functions meet there only on their boundary rays, which the exact kernel does not count.
 template <Kernel K>
 std::optional<typename K::FT> distance_from(const WindowPropagation<K>& towards_s, const SurfacePoint<K>& x) {
-  std::optional<typename K::FT> best = towards_s.distance(x);
-  if (x.kind != PointKind::vertex) return best;
+  if (x.kind != PointKind::vertex) return towards_s.distance(x);
+  std::optional<typename K::FT> best;
   for (const PseudoSource<K>& p : towards_s.pseudo_sources())
     if (p.vertex == x.vertex && (!best || K::sign(p.sigma - *best, 1.0) == Sign::negative)) best = p.sigma;
-  return best;
+  return best ? best : towards_s.distance(x);
 }
 
 template <Kernel K>

@@ -56,7 +56,7 @@ std::vector<double> arclengths(const Polyline<K>& p) {
 template <Kernel K>
 std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, const Polyline<K>& inner,
                                                        std::span<const size_t> joints, const Polyline<K>& outer,
-                                                       const typename K::FT& delta) {
+                                                       const Polyline<K>& outer_chain, const typename K::FT& delta) {
   DegeneracyLog quiet;  // these windows decide nothing the tiling records
   WindowStats ws;
   const WindowPropagation<K> back(mesh, outer, -1, delta + delta, quiet, ws);
@@ -68,9 +68,9 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
     const bool joint = std::binary_search(joints.begin(), joints.end(), i);
     if (!joint && inner.points[i].kind != PointKind::vertex) continue;
     if (s <= reach || cum.back() - s <= reach) continue;
-    // A point the outer curve shares (a severed outer curve runs on along the inner one) is on
-    // the windows' source, which they do not cover: its width is zero.
-    const auto shared = std::any_of(outer.points.begin(), outer.points.end(), [&](const SurfacePoint<K>& y) {
+    // A point the outer chain shares (a severed outer curve runs on along the inner one) is
+    // not N's to measure (N's windows may not reach it): the strip's width there is zero.
+    const auto shared = std::any_of(outer_chain.points.begin(), outer_chain.points.end(), [&](const SurfacePoint<K>& y) {
       const Vec3<K> e = y.xyz - inner.points[i].xyz;
       return K::sign(dot<K>(e, e), reach * reach) == Sign::zero;
     });
@@ -409,7 +409,8 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     strip.usage = strip.area / (delta_d * strip.inner_length);
     strip.width_profile = at_stage("width profile", [&] {
       auto profile = width_profile(mesh, W, inner, best->curve, side);
-      for (const auto& p : inner_width_samples(mesh, inner, inner_joints, best->curve, delta)) profile.push_back(p);
+      for (const auto& p : inner_width_samples(mesh, inner, inner_joints, best->curve, next.curve, delta))
+        profile.push_back(p);
       std::sort(profile.begin(), profile.end());
       return profile;
     });
