@@ -70,9 +70,11 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
     if (s <= reach || cum.back() - s <= reach) continue;
     // A point the outer chain shares (a severed outer curve runs on along the inner one) is
     // not N's to measure (N's windows may not reach it): the strip's width there is zero.
+    // Compared in double (the chain holds copies of the inner curve's points; an output only).
+    const auto x = inner.points[i].xyz.to_double();
     const auto shared = std::any_of(outer_chain.points.begin(), outer_chain.points.end(), [&](const SurfacePoint<K>& y) {
-      const Vec3<K> e = y.xyz - inner.points[i].xyz;
-      return K::sign(dot<K>(e, e), reach * reach) == Sign::zero;
+      const auto q = y.xyz.to_double();
+      return q[0] == x[0] && q[1] == x[1] && q[2] == x[2];
     });
     if (shared) {
       out.push_back({s, 0.0});
