@@ -5,7 +5,9 @@
 
 #include "candidates/crossings.h"
 #include "candidates/severing.h"
+#include "mesh/incidence.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace straightstrip::search {
@@ -156,46 +158,141 @@ Verdict area_escapes(const SearchContext<K>& ctx, double area) {
 // both ways, so P must be within δ of c. c's windows towards S (its right: c runs along U
 // with R on its right) give d(P, c) exactly; the propagation stops at δ, and a joint no window
 // reaches is farther.
-// Whether S's point j lies within δ of the boundary along S itself: S ends on the boundary,
-// so the arclength from j to an end bounds the distance from the boundary, which the width
-// bound admits in place of the neighbour (docs/algorithm.md §11.11).
+// How far S lies within δ of the boundary along S itself: S ends on the boundary, so the
+// arclength from a point to an end bounds its distance from the boundary, which the width
+// bound admits in place of the neighbour (docs/algorithm.md §11.11). From each end: the point
+// of S at arclength δ from it (constructed, as the lowered apex is) and the index of S's first
+// point beyond it; the points nearer the end are within δ of the boundary.
 template <Kernel K>
-bool near_source_end(const SearchContext<K>& ctx, size_t j) {
+struct EndReach {
+  size_t beyond;  // S.points.size() (from the start) or 0 (from the end) where S is shorter
+  std::optional<SurfacePoint<K>> at;
+};
+
+template <Kernel K>
+EndReach<K> source_end_reach(const SearchContext<K>& ctx, bool from_start) {
   const auto& p = ctx.S.points;
   const double scale = K::to_double(ctx.delta);
-  auto within = [&](size_t from, size_t to) {  // the arclength of p[from..to] against δ
-    typename K::FT length(0);
-    for (size_t i = from; i < to; ++i) {
-      const Vec3<K> e = p[i + 1].xyz - p[i].xyz;
-      length = length + K::sqrt(dot<K>(e, e));
-      if (K::sign(length - ctx.delta, scale) == Sign::positive) return false;
+  const long step = from_start ? 1 : -1;
+  typename K::FT length(0);
+  for (long i = from_start ? 0 : static_cast<long>(p.size()) - 1; i + step >= 0 && i + step < static_cast<long>(p.size());
+       i += step) {
+    const SurfacePoint<K>& a = p[static_cast<size_t>(i)];
+    const SurfacePoint<K>& b = p[static_cast<size_t>(i + step)];
+    const Vec3<K> e = b.xyz - a.xyz;
+    const typename K::FT e_length = K::sqrt(dot<K>(e, e));
+    if (K::sign(length + e_length - ctx.delta, scale) == Sign::positive) {
+      const FaceList faces = common_faces(ctx.mesh, a, b);
+      if (faces.empty()) return {static_cast<size_t>(i + step), std::nullopt};
+      return {static_cast<size_t>(i + step),
+              locate_in_face(ctx.mesh, faces.front(), a.xyz + ((ctx.delta - length) / e_length) * e)};
     }
-    return true;
-  };
-  return within(0, j) || within(j, p.size() - 1);
+    length = length + e_length;
+  }
+  return {from_start ? p.size() : size_t(0), std::nullopt};
+}
+
+// The points of S behind which U has a convex corner (docs/algorithm.md §11.11–11.12): its
+// joints, where a severed S turns towards the side, and the spherical vertices it passes
+// through, where it turns by half the angle deficit towards both sides. In order along S.
+template <Kernel K>
+std::vector<size_t> corners_of_source(const SearchContext<K>& ctx) {
+  const std::vector<size_t>& joints = ctx.W.joints();
+  std::vector<size_t> corners;
+  for (size_t j = 1; j + 1 < ctx.S.points.size(); ++j) {
+    const SurfacePoint<K>& p = ctx.S.points[j];
+    if (std::find(joints.begin(), joints.end(), j) != joints.end() ||
+        (p.kind == PointKind::vertex && ctx.mesh.kind(p.vertex) == VertexKind::spherical))
+      corners.push_back(j);
+  }
+  return corners;
+}
+
+// The spherical vertices S's windows reach on the side, off S, nearer S than δ (docs/algorithm.md
+// §11.12): behind each the shortest paths from N to S part round it, and d(·, N) along S
+// peaks where they meet again, no farther than d(v, N) + d(v, S) by the triangle inequality.
+// Those reached from S's segments between its points `from` and `to`.
+template <Kernel K>
+std::vector<const PseudoSource<K>*> spherical_beside_source(const SearchContext<K>& ctx, size_t from, size_t to) {
+  std::vector<const PseudoSource<K>*> beside;
+  const double scale = K::to_double(ctx.delta);
+  for (const PseudoSource<K>& p : ctx.W.pseudo_sources()) {
+    if (p.window < 0 || p.kind != VertexKind::spherical) continue;
+    const int segment = ctx.W.windows()[static_cast<size_t>(p.window)].segment;
+    if (segment < 0 || static_cast<size_t>(segment) < from || static_cast<size_t>(segment) + 1 > to) continue;
+    if (K::sign(p.sigma - ctx.delta, scale) == Sign::negative) beside.push_back(&p);
+  }
+  return beside;
+}
+
+// d(x, N) for a point x of S or a vertex beside it, by N's windows towards S. A vertex N's
+// windows reach is one of their pseudo-sources, at its distance σ: the windows' own distance
+// functions meet there only on their boundary rays, which the exact kernel does not count.
+template <Kernel K>
+std::optional<typename K::FT> distance_from(const WindowPropagation<K>& towards_s, const SurfacePoint<K>& x) {
+  if (x.kind != PointKind::vertex) return towards_s.distance(x);
+  std::optional<typename K::FT> best;
+  for (const PseudoSource<K>& p : towards_s.pseudo_sources())
+    if (p.vertex == x.vertex && (!best || K::sign(p.sigma - *best, 1.0) == Sign::negative)) best = p.sigma;
+  return best ? best : towards_s.distance(x);
+}
+
+template <Kernel K>
+SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v) {
+  SurfacePoint<K> p;
+  p.kind = PointKind::vertex;
+  p.vertex = v;
+  p.face = Mesh<K>::face_of(mesh.vertex_halfedge(v));
+  p.xyz = mesh.point(v);
+  return p;
 }
 
 template <Kernel K>
 Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
-  const std::vector<size_t>& joints = ctx.W.joints();
-  if (joints.empty()) return std::nullopt;
+  const std::vector<size_t> corners = corners_of_source(ctx);
   // A severed piece faces the part of S it cuts off; the rest of S stays in the next chain.
   std::array<size_t, 2> range{0, ctx.S.points.size() - 1};
   if (c.on_source[0] >= 0 || c.on_source[1] >= 0) range = cut_off_range(ctx.S, c, ctx.side);
   const auto [from, to] = range;
+  const std::vector<const PseudoSource<K>*> beside = spherical_beside_source(ctx, from, to);
   std::vector<size_t> facing;
-  for (const size_t j : joints)
+  for (const size_t j : corners)
     if (j > from && j < to) facing.push_back(j);
-  if (facing.empty()) return std::nullopt;
+  if (facing.empty() && beside.empty()) return std::nullopt;
   DegeneracyLog quiet;  // the candidate's own windows decide nothing the output records
   WindowStats ws;
   const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
   const double scale = K::to_double(ctx.delta);
+  auto misses = [&](const SurfacePoint<K>& x, long j) -> Verdict {
+    const auto d = distance_from(towards_s, x);
+    if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) return std::nullopt;
+    return RefusalAt{Refusal::missed_joint, j, -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+  };
+  const EndReach<K> reach[2] = {source_end_reach(ctx, true), source_end_reach(ctx, false)};
   for (const size_t j : facing) {
-    const auto d = towards_s.distance(ctx.S.points[j]);
-    if (d && K::sign(*d - ctx.delta, scale) != Sign::positive) continue;
-    if (near_source_end(ctx, j)) continue;
-    return RefusalAt{Refusal::missed_joint, static_cast<long>(j), -1, d ? K::to_double(*d - ctx.delta) / scale : -1.0};
+    Verdict r = misses(ctx.S.points[j], static_cast<long>(j));
+    if (!r) continue;
+    // A corner within δ of the boundary along S is admitted by the boundary. S beyond that
+    // reach is not, and the corner's excess runs on along S: the point at the reach and S's
+    // first point past it are held to δ in its place (between them d(·, N) is the minimum of
+    // a few windows' distances, convex each).
+    for (const int end : {0, 1}) {
+      const EndReach<K>& e = reach[end];
+      if (end == 0 ? j >= e.beyond : j <= e.beyond) continue;
+      const bool beyond_faces = end == 0 ? e.beyond < to : e.beyond > from;
+      r = e.at ? misses(*e.at, static_cast<long>(j)) : Verdict{};
+      if (!r && beyond_faces) r = misses(ctx.S.points[e.beyond], static_cast<long>(e.beyond));
+      break;
+    }
+    if (r) return r;
+  }
+  // A vertex c's windows towards S do not reach lies beyond c, or farther than δ from it.
+  for (const PseudoSource<K>* p : beside) {
+    const auto d = distance_from(towards_s, vertex_point(ctx.mesh, p->vertex));
+    if (!d) continue;
+    const typename K::FT miss = *d + p->sigma - ctx.delta;
+    if (K::sign(miss, scale) != Sign::positive) continue;
+    return RefusalAt{Refusal::missed_joint, -1, -1, K::to_double(miss) / scale};
   }
   return std::nullopt;
 }

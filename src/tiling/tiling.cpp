@@ -56,7 +56,7 @@ std::vector<double> arclengths(const Polyline<K>& p) {
 template <Kernel K>
 std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, const Polyline<K>& inner,
                                                        std::span<const size_t> joints, const Polyline<K>& outer,
-                                                       const typename K::FT& delta) {
+                                                       const Polyline<K>& outer_chain, const typename K::FT& delta) {
   DegeneracyLog quiet;  // these windows decide nothing the tiling records
   WindowStats ws;
   const WindowPropagation<K> back(mesh, outer, -1, delta + delta, quiet, ws);
@@ -68,6 +68,18 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
     const bool joint = std::binary_search(joints.begin(), joints.end(), i);
     if (!joint && inner.points[i].kind != PointKind::vertex) continue;
     if (s <= reach || cum.back() - s <= reach) continue;
+    // A point the outer chain shares (a severed outer curve runs on along the inner one) is
+    // not N's to measure (N's windows may not reach it): the strip's width there is zero.
+    // Compared in double (the chain holds copies of the inner curve's points; an output only).
+    const auto x = inner.points[i].xyz.to_double();
+    const auto shared = std::any_of(outer_chain.points.begin(), outer_chain.points.end(), [&](const SurfacePoint<K>& y) {
+      const auto q = y.xyz.to_double();
+      return q[0] == x[0] && q[1] == x[1] && q[2] == x[2];
+    });
+    if (shared) {
+      out.push_back({s, 0.0});
+      continue;
+    }
     try {
       if (const auto w = back.distance(inner.points[i])) out.push_back({s, K::to_double(*w)});
     } catch (const UndecidableSign&) {
@@ -399,7 +411,8 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
     strip.usage = strip.area / (delta_d * strip.inner_length);
     strip.width_profile = at_stage("width profile", [&] {
       auto profile = width_profile(mesh, W, inner, best->curve, side);
-      for (const auto& p : inner_width_samples(mesh, inner, inner_joints, best->curve, delta)) profile.push_back(p);
+      for (const auto& p : inner_width_samples(mesh, inner, inner_joints, best->curve, next.curve, delta))
+        profile.push_back(p);
       std::sort(profile.begin(), profile.end());
       return profile;
     });
