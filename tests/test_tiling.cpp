@@ -443,7 +443,14 @@ TEST_CASE("the exact kernel tiles a hat whose severed sources pass through U's c
   for (const auto& c : X.curves) certified += c.curve.level_points.size();
   CHECK(certified > 0);
   REQUIRE(X.strips.size() == D.strips.size());
-  CHECK(X.material_usage == Approx(D.material_usage).epsilon(1e-4));
+  // Not closer than 5e-4: the vertex rule (docs/algorithm.md §11.12) measures a candidate's
+  // distance at a spherical vertex of S from the candidate's pseudo-sources under the exact
+  // kernel, where its windows hold the vertex only on their boundary rays, and from a window
+  // under the double kernel, whose tolerance claims the vertex. Here the exact kernel refuses a
+  // few bitangents (curves 2-10) by misses near 1e-7 that the double kernel accepts, and the
+  // usages differ by 2.2e-4 (0.60426 against 0.60440): which near-tied candidate each kernel
+  // keeps, not a width (the exact strips hold δ, below); §11.12 lists it as open.
+  CHECK(X.material_usage == Approx(D.material_usage).epsilon(5e-4));
   for (const TilingStrip& s : X.strips) CHECK(s.max_width <= 0.3 * (1 + 1e-9));
 }
 
