@@ -358,6 +358,33 @@ TEST_CASE("check: lines spaced exactly δ give width ratio 1 within the stated t
   CHECK(w.worst_ratio <= 1.0 + (0.5 * w.neighbour_spacing + 2 * w.nudge) / c.width);
 }
 
+// A strip 0.2 % wider than δ: the coarse figure lies in the band the neighbour spacing h_N
+// leaves undecided (below δ + h_N/2 + 2ν), so the sample is measured again against refined
+// targets, on a tree over the faces near it; the failure found there is certain, and the same
+// on a tree over the whole mesh (docs/algorithm.md §14.1).
+TEST_CASE("check: a strip 1.002 δ wide, inside the undecided band, fails after refinement", "[check]") {
+  FlatCase c;
+  c.width = 0.2;
+  Family wide = c.fam;
+  wide.bottom[3] = wide.top[3] = 5.5 + 2 * 1.002;  // 0.2004 right of the source
+  const json t = family_tiling(c.g, c.width, wide);
+  std::vector<CheckReport> reports;
+  for (auto region : {CheckOptions::TreeRegion::ellipses, CheckOptions::TreeRegion::whole_mesh}) {
+    CheckOptions options;
+    options.tree_region = region;
+    reports.push_back(check_tiling(c.g.mesh, c.g.topology, t, options));
+  }
+  const CheckReport& r = reports[0];
+  require_only_failure(r, "width");
+  const auto& w = r.width_figures;
+  INFO(r.width.summary);
+  REQUIRE(1.002 * c.width < c.width + 0.5 * w.neighbour_spacing);  // inside the band
+  CHECK(w.samples_refined > 0);
+  CHECK(w.worst_ratio == Approx(1.002).margin((0.5 * w.refined_spacing + 2 * w.nudge) / c.width));
+  CHECK(reports[1].width_figures.worst_ratio == Approx(w.worst_ratio).epsilon(1e-12));
+  CHECK(reports[1].width.failures == r.width.failures);
+}
+
 TEST_CASE("check: curves along grid edges and through flat vertices pass", "[check]") {
   Grid g = flat_grid(10, 10, 100);
   Family fam;

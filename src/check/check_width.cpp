@@ -58,6 +58,10 @@ constexpr int kThinning = 8;
 // spacing / this (docs/algorithm.md §14.1): the band shrinks to h_N / this² at that sample.
 constexpr int kRefinement = 30;
 constexpr int kRefinementLevels = 2;
+// How far (in units of h_N, along the neighbour) the refined targets reach from the coarse
+// target they were generated from: h_N at the first level, h_N / kRefinement more at the
+// second; rounded up.
+constexpr double kRefinedReach = 1.1;
 
 double point_triangle_distance(V3 p, V3 a, V3 b, V3 c) {
   // Closest point on a triangle by Voronoi regions of its features.
@@ -124,7 +128,6 @@ class WidthChecker {
     rho_ = options.search_radius * delta_;
     cell_ = delta_ / 2;
     loop_length_ = static_cast<double>(mesh.loop.size());
-    for (int f = 0; f < mesh.num_faces(); ++f) all_faces_.push_back(f);
     loop_arclength_.push_back(0);
     for (const int h : mesh.loop)
       loop_arclength_.push_back(loop_arclength_.back() + distance(mesh.P[mesh.source(h)], mesh.P[mesh.target(h)]));
@@ -587,16 +590,29 @@ class WidthChecker {
     return {c.group, 0, loop_arclength_[k] + (y.loop_pos - k) * (loop_arclength_[k + 1] - loop_arclength_[k])};
   }
 
-  // Side `slot` of x measured again where its coarse figure m lies in the undecided band: on
-  // a tree over the whole mesh (true distances, never a region's longer ones, so that a
-  // failure stays certain), against the neighbours resampled at spacing h' = h / kRefinement
-  // within h of every target t with d(x, t) ≤ m + h/2 (the nearest point lies within h/2 of
-  // one of those), then again with h' in place of h. Each level's figure m' satisfies
-  // d ≤ m' ≤ d + h'/2 (up to the nudges). Returns the figure and its group.
+  // Side `slot` of x measured again where its coarse figure m lies in the undecided band,
+  // against the neighbours resampled at spacing h' = h / kRefinement within h of every target
+  // t with d(x, t) ≤ m + h/2 (the nearest point lies within h/2 of one of those), then again
+  // with h' in place of h. Each level's figure m' satisfies d ≤ m' ≤ d + h'/2 (up to the
+  // nudges). Returns the figure and its group.
+  //
+  // The tree holds true distances for every refined target u closer than m, so that a failure
+  // stays certain: it covers the faces of every path of length ≤ m from x to such a u. Each
+  // point p of such a path has |p − x| + |p − u| ≤ m, and u lies within arclength
+  // kRefinedReach · h (so within that Euclidean distance, plus the nudges) of a coarse target
+  // t, so the faces kept by the ellipsoid test with t, radius m and that reach contain the
+  // path (docs/algorithm.md §14.1). Targets at least m away cannot lower the figure.
   std::pair<double, int> refined(const Sample& x, const Slot& slot, double m, int group) {
     std::vector<Candidate> coarse;
     collect(slot, x.pos, m + hn_, coarse);
-    oracle_.build(all_faces_, x.face, x.bary);
+    std::array<SideState, 2> reach;
+    reach[0].candidates = coarse;
+    reach[0].U = m + kRefinedReach * hn_ + 4 * nudge_;
+    thin(reach[0]);
+    reach[1].resolved = true;
+    std::vector<int> region;
+    region_of(x, reach, region);
+    oracle_.build(region, x.face, x.bary);
     ++report_.width_figures.trees;
     std::vector<std::pair<Target, double>> near;  // targets and their distances
     for (const Candidate& c : coarse) {
@@ -643,7 +659,6 @@ class WidthChecker {
   RegionShortestPaths oracle_;
   std::vector<Group> groups_;
   std::vector<int> face_mark_;
-  std::vector<int> all_faces_;           // the whole mesh, for refined trees
   std::vector<double> loop_arclength_;   // along the boundary loop, per halfedge start (+ total)
   int stamp_ = 0;
   double delta_ = 0, h_ = 0, hn_ = 0, rho_ = 0, cell_ = 0, loop_length_ = 0;
