@@ -5,8 +5,8 @@
 # output). The thesis' meshes are not available: every row and figure uses the closest
 # synthetic analogue from `straightstrip gen`, and says which.
 #   paper_figures/make_figures.sh [--quick] [--out DIR] [BUILD_DIR (default ./build)]
-# --quick: small meshes (a few hundred faces), same files and picture sizes, about a minute:
-# what the test suite runs (tests/figures_test.sh).
+# --quick: small meshes (a few hundred faces), same files and picture sizes, about two minutes:
+# what the test suite runs (paper_figures/test_figures.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 quick=0
