@@ -17,6 +17,10 @@
 # status and class. Results go to bench/results/robustness-<date>.tsv with the machine,
 # compiler and commit. Not part of the test suite (over an hour on 2 cores); the ctest
 # tests/cli/robustness_subset.sh runs a few ~300-face cases that tile.
+# The exact kernel's small run (issue 21: the corpus at ~300 faces, one width, two directions)
+# is this script with STRAIGHTSTRIP_TILE_ARGS="--kernel exact --jobs 2", one width, two
+# directions and the centre point: bench/robustness_exact.sh. A refusal of an exactly
+# degenerate configuration has its own class, exact-degenerate.
 #   bench/robustness.sh [faces]            (STRAIGHTSTRIP_BIN: the binary; default build/straightstrip)
 #   bench/robustness.sh --summary FILE    (the summary of a run stopped early)
 set -euo pipefail
@@ -52,11 +56,14 @@ case_seconds=${STRAIGHTSTRIP_CASE_SECONDS:-600}
 shapes=${STRAIGHTSTRIP_SHAPES:-paraboloid mushroom terrain lshape scan refined taller_hat}
 widths=${STRAIGHTSTRIP_WIDTHS:-0.05 0.1 0.2 0.3}
 directions=${STRAIGHTSTRIP_DIRECTIONS:-1,0,0 0,1,0 1,1,0 1,0.3,0}
+points=${STRAIGHTSTRIP_POINTS:-centre face}
+read -r -a tile_args <<< "${STRAIGHTSTRIP_TILE_ARGS:-}"
 mkdir -p bench/results
-out="bench/results/robustness-$(date -u +%Y%m%dT%H%M%S).tsv"
+out="bench/results/robustness${STRAIGHTSTRIP_RESULTS_TAG:-}-$(date -u +%Y%m%dT%H%M%S).tsv"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bench_header shape faces width direction point status class seconds usage check error > "$out"
+echo "# tile arguments beyond --width, --direction and --point: ${tile_args[*]:-(none)}" >> "$out"
 # The centroid of face ⌊0.37 F⌋ of an OFF file, as x,y,z.
 off_point() {
   python3 - "$1" <<'PY'
@@ -72,6 +79,7 @@ PY
 classify() {  # stderr file -> class
   local err=$1
   if grep -q "crosses itself\|passes through vertex .* twice" "$err"; then echo self-crossing
+  elif grep -q "exactly degenerate" "$err"; then echo exact-degenerate
   elif grep -q "no valid candidate neighbour" "$err"; then
     if grep -qE "traced again, [1-9][0-9]* crossed S and were cut there" "$err"; then echo pocket; else echo boundary; fi
   else echo other; fi
@@ -84,13 +92,13 @@ for shape in $shapes; do
   faces_of[$shape]=$(sed -n 2p "$tmp/$shape.off" | cut -d' ' -f2)
   second_point[$shape]=$(off_point "$tmp/$shape.off")
 done
-for point_kind in centre face; do
+for point_kind in $points; do
   for width in $widths; do
     for direction in $directions; do
       for shape in $shapes; do
         mesh="$tmp/$shape.off"
         point=centre
-        args=(--width "$width" --direction "$direction")
+        args=(--width "$width" --direction "$direction" "${tile_args[@]}")
         if [ "$point_kind" = face ]; then point=${second_point[$shape]}; args+=(--point "$point"); fi
         rm -f "$tmp/t.json"
         start=$(date +%s.%N)
