@@ -52,9 +52,9 @@ Chart chart_of(const Mesh<K>& mesh, int f) {
   return {a, ex, ey};
 }
 
-// Keeps the part of polygon `poly` left of the directed line a→b.
-std::vector<P2> clip_left(const std::vector<P2>& poly, P2 a, P2 b) {
-  std::vector<P2> out;
+// Keeps the part of polygon `poly` left of the directed line a→b, in `out`.
+void clip_left(const std::vector<P2>& poly, P2 a, P2 b, std::vector<P2>& out) {
+  out.clear();
   const P2 d{b.x - a.x, b.y - a.y};
   auto side = [&](P2 p) { return cross2(d, {p.x - a.x, p.y - a.y}); };
   for (size_t i = 0; i < poly.size(); ++i) {
@@ -66,7 +66,6 @@ std::vector<P2> clip_left(const std::vector<P2>& poly, P2 a, P2 b) {
       out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
     }
   }
-  return out;
 }
 double polygon_area(const std::vector<P2>& poly) {
   double a = 0;
@@ -127,18 +126,21 @@ class FillScratch {
   std::vector<Cut> cuts_;
 };
 
-// Face f's piece of the region: its triangle in chart ch, clipped by its cuts.
+// Face f's piece of the region, into `poly`: its triangle in chart ch, clipped by its cuts.
+// `spare` holds the clip's other polygon: the fill asks this of every face it reaches, and
+// the two buffers live as long as the fill.
 template <Kernel K>
-std::vector<P2> region_piece(const Mesh<K>& mesh, int f, const Chart& ch, const std::vector<Cut>& cuts) {
-  std::vector<P2> poly;
+void region_piece(const Mesh<K>& mesh, int f, const Chart& ch, const std::vector<Cut>& cuts, std::vector<P2>& poly,
+                  std::vector<P2>& spare) {
+  poly.clear();
   for (int v : mesh.face(f)) poly.push_back(ch.map(mesh.point_xyz(v)));
   for (const Cut& c : cuts) {
     const P2 a = ch.map(c.a), b = ch.map(c.b);
     if (std::hypot(b.x - a.x, b.y - a.y) < kNullCut) continue;
-    poly = clip_left(poly, a, b);
+    clip_left(poly, a, b, spare);
+    poly.swap(spare);
     if (poly.empty()) break;
   }
-  return poly;
 }
 
 // Does a stretch of halfedge h's edge longer than kEdgeStretch lie in the piece (the edge
@@ -182,12 +184,13 @@ double area_between(const Mesh<K>& mesh, const Polyline<K>& S, const Polyline<K>
       if (!scratch.seen(f)) scratch.see(f), todo.push(f);
   double area = 0;
   std::vector<Cut> cuts;
+  std::vector<P2> poly, spare;
   while (!todo.empty()) {
     const int f = todo.front();
     todo.pop();
     const Chart ch = chart_of(mesh, f);
     scratch.cuts_of(f, cuts);
-    const std::vector<P2> poly = region_piece(mesh, f, ch, cuts);
+    region_piece(mesh, f, ch, cuts, poly, spare);
     area += polygon_area(poly);
     if (poly.empty()) continue;
     for (int i = 0; i < 3; ++i) {

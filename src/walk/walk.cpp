@@ -8,8 +8,6 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace straightstrip {
@@ -145,16 +143,59 @@ double box_distance2_lower_bound(const Mesh<K>& mesh, int f, const std::array<do
 // Segments of the walk already laid in each face, to refuse a walk that crosses or touches
 // itself. `order` numbers segments along the curve (forward half 0, 1, 2, ..., backward half
 // −1, −2, ...), so that the two segments meeting at a shared point are not reported. A walk
-// meets O(√F) faces: the guard keeps only those, so that a walk costs its length, not the mesh's.
+// meets O(√F) faces: the guard resets only those, so that a walk costs its length, not the
+// mesh's. The segments of a face are a list threaded through one array, in the order laid, and
+// each face's first is found in a per-thread face-indexed array (FaceHeads): the candidate
+// search walks hundreds of thousands of times, and a map of lists cost allocations per face.
+class FaceHeads {
+ public:
+  // The thread's array, or null while another guard of this thread holds it.
+  static FaceHeads* claim(int faces) {
+    thread_local FaceHeads heads;
+    if (heads.busy_) return nullptr;
+    heads.busy_ = true;
+    heads.fit(faces);
+    return &heads;
+  }
+  void release() {
+    for (int f : touched_) first_[static_cast<size_t>(f)] = -1;
+    touched_.clear();
+    busy_ = false;
+  }
+  int first(int f) const { return first_[static_cast<size_t>(f)]; }
+  void set_first(int f, int id) {
+    if (first_[static_cast<size_t>(f)] < 0) touched_.push_back(f);
+    first_[static_cast<size_t>(f)] = id;
+  }
+  void fit(int faces) {
+    if (first_.size() < static_cast<size_t>(faces)) first_.resize(static_cast<size_t>(faces), -1);
+  }
+
+ private:
+  std::vector<int> first_;
+  std::vector<int> touched_;
+  bool busy_ = false;
+};
+
 template <Kernel K>
 class SelfIntersectionGuard {
  public:
   explicit SelfIntersectionGuard(const Mesh<K>& mesh)
-      : mesh_(mesh) {}
+      : mesh_(mesh), heads_(FaceHeads::claim(mesh.num_faces())) {
+    if (!heads_) {
+      own_heads_.fit(mesh.num_faces());
+      heads_ = &own_heads_;
+    }
+  }
+  ~SelfIntersectionGuard() { heads_->release(); }
+  SelfIntersectionGuard(const SelfIntersectionGuard&) = delete;
+  SelfIntersectionGuard& operator=(const SelfIntersectionGuard&) = delete;
 
   void add(int face, const Vec3<K>& a, const Vec3<K>& b, long order) {
-    std::vector<Segment>& laid = segments_[face];
-    for (const Segment& s : laid) {
+    int last = -1;
+    for (int id = heads_->first(face); id >= 0; id = next_[static_cast<size_t>(id)]) {
+      last = id;
+      const Segment& s = laid_[static_cast<size_t>(id)];
       if (s.order == order + 1 || s.order == order - 1) continue;
       if (intersect(face, a, b, s.a, s.b)) {
         const auto at = crossing_point(face, s.a, s.b, a, b);
@@ -163,11 +204,17 @@ class SelfIntersectionGuard {
                            face, at, {s.a.to_double(), s.b.to_double()}, {a.to_double(), b.to_double()});
       }
     }
-    laid.push_back({a, b, order});
+    const int id = static_cast<int>(laid_.size());
+    laid_.push_back({a, b, order});
+    next_.push_back(-1);
+    if (last < 0) heads_->set_first(face, id);
+    else next_[static_cast<size_t>(last)] = id;
   }
 
   void visit_vertex(int v) {
-    if (!visited_.insert(v).second) {
+    if (std::find(visited_.begin(), visited_.end(), v) == visited_.end()) {
+      visited_.push_back(v);
+    } else {
       const auto at = mesh_.point(v).to_double();
       throw SelfCrossing("the source geodesic passes through vertex " + std::to_string(v) + " " + xyz_text(at) +
                              " twice",
@@ -233,8 +280,11 @@ class SelfIntersectionGuard {
   }
 
   const Mesh<K>& mesh_;
-  std::unordered_map<int, std::vector<Segment>> segments_;  // by face
-  std::unordered_set<int> visited_;                          // vertices
+  FaceHeads* heads_;              // each face's first segment in laid_
+  FaceHeads own_heads_;           // when the thread's are held by another guard
+  std::vector<Segment> laid_;     // every segment laid, in order
+  std::vector<int> next_;         // the next segment laid in the same face, or −1
+  std::vector<int> visited_;      // vertices (a walk passes through few)
 };
 
 // Where the walk is. The geodesic inside `face` is the line through `anchor` along
