@@ -84,12 +84,12 @@ const std::string_view* memory_exhausted_in() {
 
 // jemalloc's options (read at its start from this variable; glibc's malloc ignores it).
 // dirty_decay_ms:-1 keeps the pages of freed memory mapped for the next allocation instead of
-// handing them back to the kernel as they age. The candidate search builds and frees a
-// butterfly's windows for each apex and a window propagation for each candidate that would
-// become the best, vectors grown by doubling: handed back, their pages were faulted in afresh
-// by the next ones, and the page faults, with the moves that touch them, took about a third of
-// the run on the 20K roof (bench/results/profile-20261222.md). The process keeps its peak
-// instead of shrinking between strips; --max-memory counts the bytes held, as before.
+// handing them back to the kernel (at once for oversize allocations, else as they age). The
+// candidate search (thesis 3.3) builds and frees a butterfly's windows for each apex and a
+// window propagation for each candidate that would become the best, vectors grown by
+// doubling: handed back, their pages are faulted in afresh by the next ones. The cost: the
+// process keeps its resident peak instead of shrinking between strips, and --max-memory,
+// which counts the bytes held, bounds the resident size less tightly.
 extern "C" {
 const char* malloc_conf = "dirty_decay_ms:-1";
 }
