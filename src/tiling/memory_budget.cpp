@@ -82,18 +82,6 @@ const std::string_view* memory_exhausted_in() {
 
 }  // namespace straightstrip
 
-// jemalloc's options (read at its start from this variable; glibc's malloc ignores it).
-// dirty_decay_ms:-1 keeps the pages of freed memory mapped for the next allocation instead of
-// handing them back to the kernel (at once for oversize allocations, else as they age). The
-// candidate search (thesis 3.3) builds and frees a butterfly's windows for each apex and a
-// window propagation for each candidate that would become the best, vectors grown by
-// doubling: handed back, their pages are faulted in afresh by the next ones. The cost: the
-// process keeps its resident peak instead of shrinking between strips, and --max-memory,
-// which counts the bytes held, bounds the resident size less tightly.
-extern "C" {
-const char* malloc_conf = "dirty_decay_ms:-1";
-}
-
 // The replaceable allocation functions ([new.delete]), all routed through the count.
 void* operator new(std::size_t size) { return straightstrip::allocate_or_throw(size, 0); }
 void* operator new[](std::size_t size) { return straightstrip::allocate_or_throw(size, 0); }
