@@ -19,6 +19,8 @@
 # tests/cli/robustness_subset.sh runs a few ~300-face cases that tile.
 #   bench/robustness.sh [faces]            (STRAIGHTSTRIP_BIN: the binary; default build/straightstrip)
 #   bench/robustness.sh --summary FILE    (the summary of a run stopped early)
+# STRAIGHTSTRIP_TILE_ARGS: more `tile` options for every case (e.g. --fallback); the subsets by
+# STRAIGHTSTRIP_SHAPES, _WIDTHS, _DIRECTIONS below.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . bench/lib.sh
@@ -91,6 +93,8 @@ for point_kind in centre face; do
         mesh="$tmp/$shape.off"
         point=centre
         args=(--width "$width" --direction "$direction")
+        read -r -a more <<< "${STRAIGHTSTRIP_TILE_ARGS:-}"
+        args+=("${more[@]}")
         if [ "$point_kind" = face ]; then point=${second_point[$shape]}; args+=(--point "$point"); fi
         rm -f "$tmp/t.json"
         start=$(date +%s.%N)

@@ -6,6 +6,7 @@
 #include "candidates/butterfly.h"
 #include "candidates/degeneracy_kinds.h"
 #include "candidates/search.h"
+#include "candidates/validity.h"
 #include "mesh/incidence.h"
 
 #include <utility>
@@ -63,6 +64,19 @@ void report_tie(const search::SearchContext<K>& ctx) {
   ctx.log.record(std::move(e));
 }
 
+// Whether the severed winner holds the whole part of S it cuts off (docs/algorithm.md §5.1). An
+// exact zero the kernel cannot decide there (in the winner's own windows, say) does not show
+// it: the search then holds the part at every would-be best, where such a candidate is refused
+// like any other it cannot decide (§11.1).
+template <Kernel K>
+bool holds_cut_off_part(const search::SearchContext<K>& ctx, const Candidate<K>& best) {
+  try {
+    return !search::misses_joint(ctx, best, true);
+  } catch (const UndecidableSign&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 template <Kernel K>
@@ -75,6 +89,15 @@ std::optional<Candidate<K>> best_candidate(const Mesh<K>& mesh, const Polyline<K
   search::search_butterflies(ctx, apexes, cache);
   search_straight_runs(ctx);
   if (cache) cache->filled = true;
+  // The severed winner holds its corners within δ; the rest of the part of S it cuts off is
+  // asked of it now, and only where that fails is the search run again holding the whole part
+  // at every would-be best (docs/algorithm.md §5.1): a search that holds it from the start is
+  // zoomed differently and changes severed tilings whose winners pass.
+  if (options.sever && !options.hold_cut_off_part && ctx.best && !holds_cut_off_part(ctx, *ctx.best)) {
+    CandidateOptions whole = options;
+    whole.hold_cut_off_part = true;
+    return best_candidate(mesh, S, W, delta, U, side, log, stats, whole, cache);
+  }
   report_tie(ctx);
   return std::move(ctx.best);
 }

@@ -62,6 +62,14 @@ struct CandidateOptions {
   // ends on S. A candidate that crosses S is cut where it first crosses S on each side of its
   // touching point; the tiling asks for these only when a search without them found nothing.
   bool sever = false;
+  // A severed piece holds every point of the part of S it cuts off within δ, not only the
+  // corners there (docs/algorithm.md §5.1): between corners that part is a geodesic, which can
+  // run farther than δ from a piece crossing it. The severed search asks it again with this
+  // on only when its winner fails it; the fallback (cross_pieces.h) always.
+  bool hold_cut_off_part = false;
+  // ... every point of it as a corner is held (§11.11), with none of §5.1's admissions by the
+  // piece's ends or the boundary walk: the fallback's choice (docs/algorithm.md §4.3).
+  bool hold_cut_off_part_strictly = false;
   // Trace the bending variant of every direction even where it is the straightest one (the
   // search counts such a twin without tracing it, search.cpp): tests compare the two ways.
   bool trace_every_twin = false;

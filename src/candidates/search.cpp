@@ -225,7 +225,7 @@ double offer(SearchContext<K>& ctx, Candidate<K> c, size_t touch, int skip_compo
   // would become the best: the kept candidate always satisfies it (docs/algorithm.md §11.11).
   // A candidate that misses a joint by a known distance is traced again, lowered by it.
   if (beats_best(ctx, c.area))
-    if (const Verdict r = misses_joint(ctx, c)) {
+    if (const Verdict r = misses_joint(ctx, c, ctx.options.hold_cut_off_part)) {
       --ctx.stats.valid;
       tally(ctx.stats, *r);
       if (r->excess > 0) ctx.missed_joint_by = r->excess * K::to_double(ctx.delta);

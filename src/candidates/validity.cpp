@@ -3,8 +3,10 @@
 // the search's order.
 #include "candidates/validity.h"
 
+#include "candidates/boundary_walk.h"
 #include "candidates/crossings.h"
 #include "candidates/severing.h"
+#include "kernel/predicates.h"
 #include "mesh/incidence.h"
 
 #include <algorithm>
@@ -33,6 +35,34 @@ Verdict grazes_vertex(const SearchContext<K>& ctx, const Polyline<K>& curve) {
       if ((curve.points[i + 1].xyz - curve.points[i].xyz).approx_norm() <= apart)
         return RefusalAt{Refusal::grazing, static_cast<long>(i)};
   }
+  return std::nullopt;
+}
+
+// The next chain (docs/algorithm.md §5) joins S and a severed piece at each end of the piece on
+// S, and the windows of a chain need it to turn towards the side there (§3.1, joints): the
+// turn from the chain's segment into the joint to the one out of it, by the exact sign the
+// window propagation asks (windows.cpp), in the face of the segment out. The thesis' pieces,
+// cut from curves touching U, turn so; a piece through a point inside R (§4.3) need not, and
+// the next propagation would refuse the chain (an internal error).
+template <Kernel K>
+Verdict turns_towards_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source) {
+  const bool along = ctx.side > 0;
+  const size_t n = curve.points.size();
+  if (n < 2) return std::nullopt;
+  // In the chain's order (along S): the piece reversed on side −1, its ends swapped with it.
+  auto piece = [&](size_t i) -> const SurfacePoint<K>& { return curve.points[along ? i : n - 1 - i]; };
+  const long cut_in = along ? on_source[0] : on_source[1], cut_out = along ? on_source[1] : on_source[0];
+  const Sign wanted = along ? Sign::positive : Sign::negative;
+  auto turns = [&](const SurfacePoint<K>& a, const SurfacePoint<K>& b, const SurfacePoint<K>& c) {
+    const auto faces = common_faces(ctx.mesh, b, c);
+    if (faces.size() != 1) return true;  // along an edge: the propagation does not ask either
+    return turn_sign<K>(b.xyz - a.xyz, c.xyz - b.xyz, ctx.mesh.normal(faces.front())) == wanted;
+  };
+  if (cut_in >= 0 && !turns(ctx.S.points[static_cast<size_t>(cut_in)], piece(0), piece(1)))
+    return RefusalAt{Refusal::turns_away, along ? 0 : static_cast<long>(n) - 1};
+  if (cut_out >= 0 && static_cast<size_t>(cut_out) + 1 < ctx.S.points.size() &&
+      !turns(piece(n - 2), piece(n - 1), ctx.S.points[static_cast<size_t>(cut_out) + 1]))
+    return RefusalAt{Refusal::turns_away, along ? static_cast<long>(n) - 1 : 0};
   return std::nullopt;
 }
 
@@ -247,18 +277,83 @@ SurfacePoint<K> vertex_point(const Mesh<K>& mesh, int v) {
   return p;
 }
 
+// The points of S strictly inside the part a severed c cuts off (S's points from + 1 … to − 1)
+// that lie farther than δ along S from both of c's ends on S: a point nearer an end is within
+// δ of c by the path along S to it (docs/algorithm.md §5.1). Arclengths are summed exactly.
 template <Kernel K>
-Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
+std::vector<size_t> beyond_cut_ends(const SearchContext<K>& ctx, const Candidate<K>& c, size_t from, size_t to) {
+  using FT = typename K::FT;
+  const auto& p = ctx.S.points;
+  const double scale = K::to_double(ctx.delta);
+  auto length = [](const Vec3<K>& a, const Vec3<K>& b) { return K::sqrt(dot<K>(b - a, b - a)); };
+  // Arclength from the piece's end on S nearer S's start (S's own start when that end is on the
+  // boundary: a point there is held unless within δ of the other end).
+  const bool along = ctx.side > 0;
+  const bool first_on_s = (along ? c.on_source[0] : c.on_source[1]) >= 0;
+  const bool last_on_s = (along ? c.on_source[1] : c.on_source[0]) >= 0;
+  const Vec3<K>& first = (along ? c.curve.points.front() : c.curve.points.back()).xyz;
+  const Vec3<K>& last = (along ? c.curve.points.back() : c.curve.points.front()).xyz;
+  std::vector<FT> from_first(to + 1, FT(0)), to_last(to + 1, FT(0));
+  for (size_t j = from + 1; j < to; ++j)
+    from_first[j] = j == from + 1 ? length(first, p[j].xyz) : from_first[j - 1] + length(p[j - 1].xyz, p[j].xyz);
+  for (size_t j = to - 1; j > from; --j)
+    to_last[j] = j == to - 1 ? length(p[j].xyz, last) : to_last[j + 1] + length(p[j].xyz, p[j + 1].xyz);
+  std::vector<size_t> out;
+  for (size_t j = from + 1; j < to; ++j) {
+    if (first_on_s && shown_at_most<K>(from_first[j], ctx.delta, scale)) continue;
+    if (last_on_s && shown_at_most<K>(to_last[j], ctx.delta, scale)) continue;
+    out.push_back(j);
+  }
+  return out;
+}
+
+// Whether some window of c towards S holds x within δ (for a mesh vertex: a pseudo-source at
+// it): each window's distance at a point it covers is the length of a path from c, so one at
+// most δ shows d(x, c) ≤ δ without comparing windows (whose exact ties, where two windows
+// meet at x, the exact kernel can leave undecided). A window whose cover or distance the
+// exact kernel cannot decide shows nothing.
+template <Kernel K>
+bool held_within(const Mesh<K>& mesh, const WindowPropagation<K>& towards_s, const SurfacePoint<K>& x,
+                 const typename K::FT& delta) {
+  const double scale = K::to_double(delta);
+  auto within = [&](const typename K::FT& d) { return shown_at_most<K>(d, delta, scale); };
+  if (x.kind == PointKind::vertex)
+    for (const PseudoSource<K>& p : towards_s.pseudo_sources())
+      if (p.vertex == x.vertex && within(p.sigma)) return true;
+  for (const int f : incident_faces(mesh, x))
+    for (const int id : towards_s.windows_in_face(f)) {
+      const Window<K>& w = towards_s.windows()[static_cast<size_t>(id)];
+      try {
+        if (towards_s.covers(w, x.xyz) && within(towards_s.window_distance(w, x.xyz))) return true;
+      } catch (const UndecidableSign&) {
+      }
+    }
+  return false;
+}
+
+template <Kernel K>
+Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c, bool whole_part) {
   const std::vector<size_t> corners = corners_of_source(ctx);
   // A severed piece faces the part of S it cuts off; the rest of S stays in the next chain.
+  const bool severed = c.on_source[0] >= 0 || c.on_source[1] >= 0;
   std::array<size_t, 2> range{0, ctx.S.points.size() - 1};
-  if (c.on_source[0] >= 0 || c.on_source[1] >= 0) range = cut_off_range(ctx.S, c, ctx.side);
+  if (severed) range = cut_off_range(ctx.S, c, ctx.side);
   const auto [from, to] = range;
   const std::vector<const PseudoSource<K>*> beside = spherical_beside_source(ctx, from, to);
   std::vector<size_t> facing;
   for (const size_t j : corners)
     if (j > from && j < to) facing.push_back(j);
-  if (facing.empty() && beside.empty()) return std::nullopt;
+  // With the whole part: between corners it is a geodesic, which can run farther than δ from a
+  // piece crossing it (docs/algorithm.md §5.1).
+  std::vector<size_t> between;
+  if (severed && whole_part && ctx.options.hold_cut_off_part_strictly) {
+    facing.clear();
+    for (size_t j = from + 1; j < to; ++j) facing.push_back(j);
+  } else if (severed && whole_part) {
+    for (const size_t j : beyond_cut_ends(ctx, c, from, to))
+      if (!std::binary_search(facing.begin(), facing.end(), j)) between.push_back(j);
+  }
+  if (facing.empty() && beside.empty() && between.empty()) return std::nullopt;
   DegeneracyLog quiet;  // the candidate's own windows decide nothing the output records
   WindowStats ws;
   const WindowPropagation<K> towards_s(ctx.mesh, c.curve, -1, ctx.delta, quiet, ws);
@@ -285,6 +380,14 @@ Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c) {
       break;
     }
     if (r) return r;
+  }
+  // A point between corners that c does not hold is admitted by the boundary: along S within
+  // δ of an end, or by a walk into the side no longer than δ (the boundary closes the strip).
+  for (const size_t j : between) {
+    if (j < reach[0].beyond || j > reach[1].beyond || held_within(ctx.mesh, towards_s, ctx.S.points[j], ctx.delta))
+      continue;
+    if (!walk_reaches_boundary(ctx.mesh, ctx.S, ctx.s_by_face, ctx.W, j, ctx.delta))
+      return RefusalAt{Refusal::missed_joint, static_cast<long>(j), -1, -1.0};
   }
   // A vertex c's windows towards S do not reach lies beyond c, or farther than δ from it.
   for (const PseudoSource<K>* p : beside) {
@@ -344,6 +447,7 @@ Verdict validate(SearchContext<K>& ctx, Candidate<K>& c, size_t& touch, int skip
   if (ctx.options.sever)
     if (auto r = sever_at_source(ctx, c, touch, end, on_s)) return r;
   if (auto r = spans_side(ctx, c.curve, c.on_source)) return r;
+  if (auto r = turns_towards_side(ctx, c.curve, c.on_source)) return r;
   if (auto r = lies_in_region(ctx, c, touch, end.index)) return r;
   if (auto r = crosses_source(ctx, c.curve, on_s)) return r;
   if (auto r = crosses_itself(ctx, c.curve)) return r;
@@ -361,7 +465,8 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
     case Refusal::beyond_source_ends:
     case Refusal::against_bound_order:
     case Refusal::past_bound_end:
-    case Refusal::against_source_order: ++stats.not_spanning; break;
+    case Refusal::against_source_order:
+    case Refusal::turns_away: ++stats.not_spanning; break;
     case Refusal::outside_region:
       ++stats.outside_region;
       if (stats.least_excess < 0 || r.excess < stats.least_excess) stats.least_excess = r.excess;
@@ -378,13 +483,14 @@ void tally(CandidateStats& stats, const RefusalAt& r) {
   template Verdict grazes_vertex<K>(const SearchContext<K>&, const Polyline<K>&);                                    \
   template Verdict follows_source_order<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&); \
   template Verdict spans_side<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&);           \
+  template Verdict turns_towards_side<K>(const SearchContext<K>&, const Polyline<K>&, const std::array<long, 2>&);   \
   template Verdict lies_in_region<K>(const SearchContext<K>&, const Candidate<K>&, size_t, size_t);                  \
   template Verdict crosses_source<K>(const SearchContext<K>&, const Polyline<K>&,                                    \
                                      const std::vector<std::array<long, 2>>&);                                       \
   template Verdict crosses_itself<K>(const SearchContext<K>&, const Polyline<K>&);                                   \
   template Verdict crosses_bound<K>(const SearchContext<K>&, const Polyline<K>&, size_t, int, int, const SharedEnd&); \
   template Verdict area_escapes<K>(const SearchContext<K>&, double);                                                 \
-  template Verdict misses_joint<K>(const SearchContext<K>&, const Candidate<K>&);                                   \
+  template Verdict misses_joint<K>(const SearchContext<K>&, const Candidate<K>&, bool);                                 \
   template Verdict sever_at_source<K>(SearchContext<K>&, Candidate<K>&, size_t&, SharedEnd&,                         \
                                       std::vector<std::array<long, 2>>&);                                            \
   template Verdict validate<K>(SearchContext<K>&, Candidate<K>&, size_t&, int, int, SharedEnd&);

@@ -24,6 +24,7 @@ enum class Refusal {
   against_bound_order,  // the ends come in the opposite order to U's along that arc
   past_bound_end,       // an end lies past U's end on its side, farther along the boundary from S
   against_source_order,  // severed: N's ends on S come against S's order (a loop back along S)
+  turns_away,           // severed: the next chain would turn away from the side at an end on S
   outside_region,       // a point (not a shared one) lies beyond δ from S
   crosses_source,
   crosses_itself,
@@ -52,6 +53,10 @@ Verdict follows_source_order(const SearchContext<K>& ctx, const Polyline<K>& cur
                              const std::array<long, 2>& on_source);
 template <Kernel K>
 Verdict spans_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source);
+// Asked after spans_side: the next chain turns towards the side at each end of the piece on S
+// (the window propagation's condition at a joint).
+template <Kernel K>
+Verdict turns_towards_side(const SearchContext<K>& ctx, const Polyline<K>& curve, const std::array<long, 2>& on_source);
 // Every point but the touching one, the shared end and ends on S lies in R.
 template <Kernel K>
 Verdict lies_in_region(const SearchContext<K>& ctx, const Candidate<K>& c, size_t touch, size_t shared);
@@ -71,9 +76,11 @@ Verdict area_escapes(const SearchContext<K>& ctx, double area);
 // The width bound at a severed S's joints (docs/algorithm.md §11.11): every joint of S that
 // faces c (all of them, or for a severed c those on the part of S it cuts off) lies within δ
 // of c, by the distance of c's own windows towards S. `point` names the joint (index in S),
-// `excess` its (d − δ)/δ in double (−1 where no window of c reaches it).
+// `excess` its (d − δ)/δ in double (−1 where no window of c reaches it). With `whole_part`
+// (a severed c only), every point of the part of S it cuts off is held so, not only the
+// corners there (docs/algorithm.md §5.1).
 template <Kernel K>
-Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c);
+Verdict misses_joint(const SearchContext<K>& ctx, const Candidate<K>& c, bool whole_part = false);
 
 // Severing: cuts c at its first crossing with S on each side of `touch`, moving `touch` and
 // `end` into the piece kept and filling `on_s` and c.on_source for its ends on S.

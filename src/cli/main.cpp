@@ -416,6 +416,7 @@ struct TileArgs {
   bool triangulate = false;
   bool repair = false;  // --repair: CGAL's polygon-soup repair first (repair.h)
   bool no_severing = false;
+  bool fallback = false;
   std::string checkpoint;  // a folder: each side's state after each strip, resumed from when there
   int jobs = default_jobs();  // more than 1: the two sides at once (threads; processes under the exact kernel)
   long max_memory_mb = default_max_memory_mb();  // 0: no budget
@@ -486,6 +487,7 @@ std::string tile_fingerprint(const TileArgs& args, const std::string& mesh_file,
                                    std::string(args.triangulate ? "t" : "f"), std::string(args.no_severing ? "t" : "f"),
                                    std::string(args.repair ? "t" : "f")})
     mix(field);
+  if (args.fallback) mix("fallback");  // only when given, so that other runs' fingerprints stay
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
@@ -708,6 +710,7 @@ int run_tile(const TileArgs& args) {
   options.candidates.directions_per_corner = args.directions;
   options.candidates.max_bends = args.max_bends;
   options.severing = !args.no_severing;
+  options.fallback = args.fallback;
   ss::set_memory_budget(static_cast<std::size_t>(args.max_memory_mb) << 20);
   const ss::Parallelism parallelism = parallelism_for<K>(args.jobs);
   const bool processes = parallelism == ss::Parallelism::processes;
@@ -907,6 +910,9 @@ CLI::App* add_tile(CLI::App& app, TileArgs& a) {
                    "failure class to this file (\"complete\": false; check accepts it)");
   tile->add_flag("--no-severing", a.no_severing,
                  "Fail where no neighbour spans the mesh instead of severing (thesis 3.5)");
+  tile->add_flag("--fallback", a.fallback,
+                 "Where neither the thesis' candidates nor their severed pieces give a next curve, also try "
+                 "pieces through points inside R (docs/algorithm.md §4.3; off by default: experimental)");
   tile->add_option("--sheets", a.sheets.output,
                    "Also write the workshop folder here (cut sheets, cut list, nesting: as `sheets`)");
   add_sheets_options(tile, a.sheets);

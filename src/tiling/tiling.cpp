@@ -1,6 +1,8 @@
 #include "tiling/tiling.h"
 
+#include "candidates/cross_pieces.h"
 #include "mesh/incidence.h"
+#include "tiling/last_strip.h"
 #include "windows/windows_instantiations.h"
 
 #include <algorithm>
@@ -322,7 +324,14 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
       if (after_strip) after_strip(state);
       if (options.progress) options.progress(static_cast<int>(state.strips.size()), estimate);
     };
-    if (U.status == UpperBoundStatus::reaches_boundary_everywhere) {
+    // U reaches the boundary everywhere: every point beyond the curve is within δ of it, and the
+    // last strip closes the side if the curve's corners are within δ of the boundary too
+    // (docs/algorithm.md §4.2); a corner that is not needs a further curve.
+    std::optional<size_t> far_corner;
+    if (U.status == UpperBoundStatus::reaches_boundary_everywhere)
+      far_corner = at_stage("last strip", [&] { return corner_beyond_boundary_reach(mesh, inner, inner_joints, W, delta,
+                                                                                options.severing && options.fallback); });
+    if (U.status == UpperBoundStatus::reaches_boundary_everywhere && !far_corner) {
       strip.area = area_between(mesh, inner, Polyline<K>{}, side);
       strip.usage = strip.area / (delta_d * strip.inner_length);
       state.strips.push_back(std::move(strip));
@@ -353,6 +362,12 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                       [&] { return best_candidate(mesh, inner, W, delta, U, side, log, severed, severing, keep); });
       tally(severed);
     }
+    CandidateStats crossed;  // the fallback: pieces through points inside R (docs/algorithm.md §4.3)
+    if (!best && options.severing && options.fallback) {
+      best = at_stage("fallback candidate search",
+                      [&] { return best_cross_piece(mesh, inner, W, delta, U, side, log, crossed, options.candidates); });
+      tally(crossed);
+    }
     if (!best) {
       // Why each candidate was refused, so that a failure says what to look at.
       auto refusals = [](const CandidateStats& c) {
@@ -369,13 +384,20 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                                    : std::string());
       };
       const std::string message = "no valid candidate neighbour beyond " + cur_name +
+                        (far_corner ? " (the last strip would leave its point " + std::to_string(*far_corner) +
+                                          ", a corner, farther than δ from the boundary)"
+                                    : std::string()) +
                         " (its upper bound has " + std::to_string(U.convex_corners.size()) + " convex corners; " +
                         std::to_string(cs.traced) + " candidates traced: " + refusals(cs) + ")" +
                         (options.severing
                              ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +
                                    " traced again, " + std::to_string(severed.cut_at_source) +
                                    " crossed S and were cut there, none into a valid piece (" + refusals(severed) +
-                                   ")"
+                                   ")" +
+                                   (options.fallback ? ", nor through points inside R: of " +
+                                                           std::to_string(crossed.traced) + ", none into a valid piece (" +
+                                                           refusals(crossed) + ")"
+                                                     : std::string())
                              : std::string(": severing (thesis 3.5) would be needed and is off"));
       stop(failure_class(mesh, U, cs), message);
       throw TilingError(message);

@@ -124,6 +124,10 @@ struct TilingOptions {
   CandidateOptions candidates;
   int max_strips_per_side = 10000;
   bool severing = true;  // thesis 3.5
+  // With severing: when the thesis' candidates and their severed pieces give none, pieces
+  // through points inside R (docs/algorithm.md §4.3; candidates/cross_pieces.h). Off by
+  // default: on the 1K ladder subset it finishes few sides (docs/algorithm.md §4.3).
+  bool fallback = false;
   // Called after each strip with (strips so far, an estimate of the total): for a progress line.
   std::function<void(int, int)> progress;
 };
