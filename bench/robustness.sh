@@ -23,6 +23,8 @@
 # degenerate configuration has its own class, exact-degenerate.
 #   bench/robustness.sh [faces]            (STRAIGHTSTRIP_BIN: the binary; default build/straightstrip)
 #   bench/robustness.sh --summary FILE    (the summary of a run stopped early)
+# STRAIGHTSTRIP_TILE_ARGS: more `tile` options for every case (e.g. --fallback); the subsets by
+# STRAIGHTSTRIP_SHAPES, _WIDTHS, _DIRECTIONS, _POINTS below.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . bench/lib.sh
