@@ -22,18 +22,6 @@ field=${STRAIGHTSTRIP_SMSP:-build/bench/smsp_field}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 bench_header mesh faces build load1 user_s system_s cpu_s peak_rss_mb wall_s smsp_s wall_ratio same_as_first > "$out"
-strip() {  # json in, json out: without measurements
-  python3 - "$1" "$2" <<'PY'
-import json, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if not k.startswith(("seconds", "peak_"))}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-json.dump(strip(json.load(open(sys.argv[1]))), open(sys.argv[2], "w"), indent=1, sort_keys=True)
-PY
-}
 for run in $runs; do
   mesh=${run%%:*} faces=${run#*:}
   build/straightstrip gen "$mesh" --faces "$faces" -o "$tmp/m.off" > /dev/null
@@ -48,7 +36,7 @@ for run in $runs; do
     read -r user sys rss wall < <(tail -1 "$tmp/time.txt")
     same=-
     if [ "$status" -eq 0 ]; then
-      strip "$tmp/t.json" "$tmp/$label.json"
+      strip_measurements "$tmp/t.json" "$tmp/$label.json"
       if [ -z "$first" ]; then first=$label; same=first; elif cmp -s "$tmp/$first.json" "$tmp/$label.json"; then same=yes; else same=NO; fi
     else
       same="exit $status"

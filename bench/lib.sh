@@ -11,3 +11,22 @@ bench_header() {  # columns...
   local IFS=$'\t'
   echo "$*"
 }
+
+# A tiling file without its measurements (the fields "seconds*" and "peak_*"), so that two
+# runs or two builds compare byte for byte: IN is rewritten, or written to OUT when given.
+strip_measurements() {  # IN [OUT]
+  python3 - "$1" "${2:-$1}" <<'PY'
+import json, sys
+def strip(x):
+    if isinstance(x, dict):
+        return {k: strip(v) for k, v in x.items() if not k.startswith(("seconds", "peak_"))}
+    if isinstance(x, list):
+        return [strip(v) for v in x]
+    return x
+with open(sys.argv[1]) as f:
+    doc = json.load(f)
+with open(sys.argv[2], "w") as f:
+    json.dump(strip(doc), f, indent=1, sort_keys=True)
+    f.write("\n")
+PY
+}

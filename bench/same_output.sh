@@ -10,29 +10,12 @@
 # about twenty minutes).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/lib.sh
 bin=$(realpath "${STRAIGHTSTRIP_BIN:-build/straightstrip}")
 out=${1:?usage: bench/same_output.sh OUTDIR [quick]}
 quick=${2:-}
 mkdir -p "$out"
 out=$(realpath "$out")
-
-strip_timings() {  # json files...
-  python3 - "$@" <<'PY'
-import json, sys
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if not k.startswith(("seconds", "peak_"))}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
-for path in sys.argv[1:]:
-    with open(path) as f:
-        doc = json.load(f)
-    with open(path, "w") as f:
-        json.dump(strip(doc), f, indent=1, sort_keys=True)
-        f.write("\n")
-PY
-}
 
 run() {  # name command args... (the output goes to $out/name.json and its siblings)
   local name=$1
@@ -43,7 +26,7 @@ run() {  # name command args... (the output goes to $out/name.json and its sibli
   # The progress line carries times: keep only the lines that say what failed.
   grep -Ev '^straightstrip: (side -?1: )?strip [0-9]+ of about [0-9]+, [0-9]+ s elapsed$' "$out/$name.stderr" > "$out/$name.err" || true
   rm -f "$out/$name.stderr"
-  [ -f "$out/$name.json" ] && strip_timings "$out/$name.json"
+  [ -f "$out/$name.json" ] && strip_measurements "$out/$name.json"
   echo "$name: exit $status" >&2
 }
 

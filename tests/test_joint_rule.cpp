@@ -149,14 +149,20 @@ RefusalAt refused_at(ChainSearch<K>& search, const Mesh<K>& mesh, const nlohmann
   return *r;
 }
 
-// A file of two curves of the 1K roof with domes 0.3 (tests/data): a source and its child.
+// A file of two curves of the 1K roof with domes 0.3 at δ 0.1 (tests/data), a source and its
+// child, with the mesh they lie on.
 template <Kernel K>
-nlohmann::json source_and_child(const Mesh<K>& mesh, const char* name) {
-  nlohmann::json file = read_data(name);
-  REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
-  REQUIRE(file["curves"][1]["parent"].get<int>() == file["curves"][0]["id"].get<int>());
-  return file;
-}
+struct RoofPair {
+  RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
+  Mesh<K> mesh = make_mesh<K>(raw);
+  nlohmann::json file;
+  explicit RoofPair(const char* name) : file(read_data(name)) {
+    REQUIRE(file["mesh"]["faces"].get<int>() == mesh.num_faces());
+    REQUIRE(file["curves"][1]["parent"].get<int>() == file["curves"][0]["id"].get<int>());
+  }
+  const nlohmann::json& source() const { return file["curves"][0]; }
+  const nlohmann::json& child() const { return file["curves"][1]; }
+};
 
 // CGAL's distance to the file's `curve` (tests/source_distance.h: sampled every δ/40, above
 // the true one by at most its slack), δ = 0.1.
@@ -232,12 +238,10 @@ TEST_CASE("a severed strip's width profile samples its inner curve's joints", "[
 TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the roof is refused at that joint, by its distance",
                    "[validity][joints]", DoubleKernel, ExactKernel) {
   using K = TestType;
-  const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
-  const auto mesh = make_mesh<K>(raw);
-  const nlohmann::json file = source_and_child(mesh, "roof1k_d03_w01_before_joint_rule.json");
-  const nlohmann::json& chain_json = file["curves"][0];
-  const nlohmann::json& child_json = file["curves"][1];
-  ChainSearch<K> chain(mesh, chain_json, "0.1");
+  const RoofPair<K> roof("roof1k_d03_w01_before_joint_rule.json");
+  const Mesh<K>& mesh = roof.mesh;
+  const nlohmann::json& child_json = roof.child();
+  ChainSearch<K> chain(mesh, roof.source(), "0.1");
   REQUIRE(chain.joints.size() == 1);
   const size_t joint = chain.joints.front();
   const Polyline<K>& S = chain.S;
@@ -247,7 +251,7 @@ TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the
   const RefusalAt r = refused_at(chain, mesh, child_json, joint);
 
   // The independent distance: CGAL's shortest paths from the joint to the old candidate.
-  SourceDistance to_old = distance_to(raw, child_json);
+  SourceDistance to_old = distance_to(roof.raw, child_json);
   const auto P = S.points[joint].xyz.to_double();
   const check_detail::V3 x{P[0], P[1], P[2]};
   const int f = S.points[joint].face;
@@ -272,13 +276,11 @@ TEMPLATE_TEST_CASE("a candidate missing the 42° joint of a severed chain on the
 TEMPLATE_TEST_CASE("a candidate passing a spherical vertex of its source farther than δ is refused there, by its distance",
                    "[validity][joints]", DoubleKernel, ExactKernel) {
   using K = TestType;
-  const RawMesh raw = generate("roof", 1000, 1, {{"undulation", 0.3}});
-  const auto mesh = make_mesh<K>(raw);
-  const nlohmann::json file = source_and_child(mesh, "roof1k_d03_w01_before_vertex_rule.json");
-  const nlohmann::json& source_json = file["curves"][0];
-  const nlohmann::json& child_json = file["curves"][1];
-  REQUIRE(source_json["segments"].size() == 1);
-  ChainSearch<K> source(mesh, source_json, "0.1");
+  const RoofPair<K> roof("roof1k_d03_w01_before_vertex_rule.json");
+  const Mesh<K>& mesh = roof.mesh;
+  const nlohmann::json& child_json = roof.child();
+  REQUIRE(roof.source()["segments"].size() == 1);
+  ChainSearch<K> source(mesh, roof.source(), "0.1");
   REQUIRE(source.joints.empty());
   const Polyline<K>& S = source.S;
   size_t at = 0;
@@ -292,7 +294,7 @@ TEMPLATE_TEST_CASE("a candidate passing a spherical vertex of its source farther
   // The independent distance: CGAL's shortest paths to the old candidate from a point of S's
   // segment after the vertex, 1e-5 from it (CGAL's trees are rooted strictly inside a face);
   // d(·, N) changes by at most that much between the two.
-  SourceDistance to_old = distance_to(raw, child_json);
+  SourceDistance to_old = distance_to(roof.raw, child_json);
   const auto V = S.points[at].xyz.to_double(), B = S.points[at + 1].xyz.to_double();
   const double length = std::hypot(B[0] - V[0], B[1] - V[1], B[2] - V[2]), step = 1e-5;
   const check_detail::V3 x{V[0] + step / length * (B[0] - V[0]), V[1] + step / length * (B[1] - V[1]),
