@@ -179,6 +179,11 @@ TEMPLATE_TEST_CASE("where the boundary runs outward from S's ends, U is complete
     const double x = K::to_double(p.point.xyz.x);
     if (x > 1e-9 && x < 1 - 1e-9) CHECK(!p.completion);
   }
+  // The completion frames R: on y = 0.55 between x = −0.275 and 0 the nearest boundary is the
+  // side 2x + y = 0, at (2x + 0.55)/√5 < 0.55/√5 ≈ 0.246 < δ; the end on it is at 0.
+  const double reach = completion_reach(b->mesh, U);
+  CHECK(reach > 0);
+  CHECK(reach <= 0.55 / std::sqrt(5.0) + 1e-12);
 }
 
 TEST_CASE("when R reaches the boundary everywhere there is no upper bound: the side is finished", "[upper_bound]") {

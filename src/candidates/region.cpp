@@ -3,6 +3,7 @@
 #include "candidates/region.h"
 
 #include "kernel/predicates.h"
+#include "mesh/boundary_distance.h"
 #include "mesh/incidence.h"
 
 #include <algorithm>
@@ -138,17 +139,7 @@ bool in_region(const Mesh<K>& mesh, const Region<K>& R, const SurfacePoint<K>& y
   // completed along the boundary and the boundary bounds the width (thesis Fig. 3.1): such a
   // point is accepted within δ in space (a lower bound of the distance on M) of the boundary.
   // This test is in double under both kernels (docs/exactness.md).
-  const auto yd = y.xyz.to_double();
-  const double dd = K::to_double(delta);
-  for (int e : R.boundary_edges) {
-    const auto a = mesh.point_xyz(mesh.source(e)), b = mesh.point_xyz(mesh.target(e));
-    const double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, ay[3] = {yd[0] - a[0], yd[1] - a[1], yd[2] - a[2]};
-    const double l2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-    const double t = l2 > 0 ? std::clamp((ab[0] * ay[0] + ab[1] * ay[1] + ab[2] * ay[2]) / l2, 0.0, 1.0) : 0.0;
-    const double q[3] = {ay[0] - t * ab[0], ay[1] - t * ab[1], ay[2] - t * ab[2]};
-    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= dd * dd) return true;
-  }
-  return false;
+  return near_boundary(mesh, std::span<const int>(R.boundary_edges), y.xyz.to_double(), K::to_double(delta));
 }
 
 #define STRAIGHTSTRIP_INSTANTIATE_REGION(K)                                                                      \

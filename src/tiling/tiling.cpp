@@ -229,6 +229,16 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
 
 // Which class a failed search is (docs/algorithm.md §4.1): U closed off the boundary, every
 // candidate of the plain search refused for where its ends lie, or some other refusal.
+// Where U's completion runs farther than δ from the boundary (the bowl, docs/algorithm.md
+// §4.1), the candidates tangent to U follow it out of R: the failure names that first.
+template <Kernel K>
+std::string completion_off_frame(const Mesh<K>& mesh, const UpperBound<K>& U, const typename K::FT& delta) {
+  const double reach = completion_reach(mesh, U), d = K::to_double(delta);
+  if (reach <= d) return std::string();
+  return "its completion along the boundary runs up to " + short_number(reach / d) +
+         " δ from the boundary in space, so it does not frame R there (docs/algorithm.md §4.1); ";
+}
+
 template <Kernel K>
 const char* failure_class(const Mesh<K>& mesh, const UpperBound<K>& U, const CandidateStats& plain) {
   auto on_boundary = [&](const SurfacePoint<K>& p) {
@@ -388,6 +398,7 @@ void tile_side(const Mesh<K>& mesh, const SourceGeodesic<K>& source, const typen
                                           ", a corner, farther than δ from the boundary)"
                                     : std::string()) +
                         " (its upper bound has " + std::to_string(U.convex_corners.size()) + " convex corners; " +
+                        completion_off_frame(mesh, U, delta) +
                         std::to_string(cs.traced) + " candidates traced: " + refusals(cs) + ")" +
                         (options.severing
                              ? ", nor with severing (thesis 3.5): of the " + std::to_string(severed.traced) +

@@ -1,5 +1,6 @@
 #include "upper_bound/upper_bound.h"
 
+#include "mesh/boundary_distance.h"
 #include "mesh/incidence.h"
 #include "windows/windows_instantiations.h"
 #include "kernel/predicates.h"
@@ -921,6 +922,19 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
   return result;
 }
 
+template <Kernel K>
+double completion_reach(const Mesh<K>& mesh, const UpperBound<K>& U) {
+  const std::vector<int>& loop = mesh.topology().boundary_loop;
+  double farthest = -1;
+  for (const auto& comp : U.polylines)
+    for (const UpperBoundPoint<K>& p : comp)
+      if (p.completion)
+        farthest = std::max(farthest, std::sqrt(squared_distance_to_boundary(mesh, std::span<const int>(loop), p.point.xyz.to_double())));
+  return farthest;
+}
+
+template double completion_reach<DoubleKernel>(const Mesh<DoubleKernel>&, const UpperBound<DoubleKernel>&);
+template double completion_reach<ExactKernel>(const Mesh<ExactKernel>&, const UpperBound<ExactKernel>&);
 template UpperBound<DoubleKernel> trace_upper_bound<DoubleKernel>(const Mesh<DoubleKernel>&,
                                                                   const WindowPropagation<DoubleKernel>&,
                                                                   const Polyline<DoubleKernel>&, int,

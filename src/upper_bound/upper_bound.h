@@ -160,4 +160,12 @@ UpperBound<K> trace_upper_bound(const Mesh<K>& mesh, const WindowPropagation<K>&
                                 const Polyline<K>& source, int side, const typename K::FT& delta,
                                 DegeneracyLog& log, std::span<const LevelPoint> level_points = {});
 
+// The farthest a completion point of U (§3.3) lies from the mesh boundary, in space (a lower
+// bound of the distance on the mesh, in double), or −1 when U has none. Completion points
+// farther than δ from S are meant to be within δ of the boundary (thesis Fig. 3.1). Where
+// this exceeds δ, the completion does not frame R there (docs/algorithm.md §4.1, the bowl),
+// and a failed search says so.
+template <Kernel K>
+double completion_reach(const Mesh<K>& mesh, const UpperBound<K>& U);
+
 }  // namespace straightstrip
