@@ -547,6 +547,13 @@ struct WindowPropagation<K>::Impl {
   // Emits the pseudo-source at c with distance sigma: sector windows in the faces round c
   // from ray `from` counter-clockwise to ray `to`, and the vertices at the far ends of the
   // edges strictly inside that cone (reached along those edges).
+  // Bit k of face g's corners for vertex v (0 when v is not one, or v < 0).
+  unsigned corner_bit(int g, int v) const {
+    const auto& tri = mesh.face(g);
+    for (int k = 0; k < 3; ++k)
+      if (v >= 0 && tri[k] == v) return 1u << k;
+    return 0;
+  }
   void emit_fan(int c, const FT& sigma, const FanRay& from, const FanRay& to, int parent, const Key& order,
                 int source_vertex_index, std::int64_t left_ray, std::int64_t right_ray) {
     ++stats.pseudo_sources;
@@ -648,6 +655,15 @@ struct WindowPropagation<K>::Impl {
       w.segment = parent >= 0 ? out.windows_[parent].segment : source_vertex_index;
       w.order = child_key(order, rank++);
       w.ray_start = {c, c};
+      // Corners of g on the rays, known by construction (Window::ray_vertices): c on both, and
+      // the far end of the edge a ray runs along (the fan's pieces meet on edges out of c).
+      // A window beyond that end then gives the line through it the ray id that the fan of
+      // that vertex gives it too (through_edge's id_for), so that no stage compares the line
+      // with itself: an exact zero the exact kernel could not always prove (the 300-face
+      // terrain's upper bound met one, README "Robustness").
+      const int along_from = i > 0 ? pieces[static_cast<size_t>(i) - 1].reached : edge_vertex_before;
+      w.ray_vertices[0] = static_cast<std::uint8_t>(corner_bit(g, c) | corner_bit(g, pc.reached));
+      w.ray_vertices[1] = static_cast<std::uint8_t>(corner_bit(g, c) | corner_bit(g, along_from));
       w.ray_id[0] = edge_ray;
       w.ray_id[1] = i == 0 ? right_ray : fresh_ray();
       edge_ray = w.ray_id[1];
