@@ -636,3 +636,52 @@ TEMPLATE_TEST_CASE(
     if (ps.vertex == id(4, 6)) ++at_saddle;
   CHECK(at_saddle == 1);
 }
+
+TEMPLATE_TEST_CASE(
+    "a fan ray along an edge to a saddle: the window beyond the saddle keys that line as the saddle's own fan does",
+    "[windows]", DoubleKernel, ExactKernel) {
+  using K = TestType;
+  // Degeneracy case 0008: the 0.1 grid with its diagonals mirrored about x = 0.5 and vertex
+  // (0.5, 0.7) raised by 0.1, S along the row y = 0.5, δ 0.25. The saddles beside the raised
+  // vertex are pseudo-sources whose cone boundaries run exactly along column edges to the next
+  // saddle up the column, which is reached along that edge and emits its own fan. A window
+  // beyond that saddle whose boundary starts there lies on a line through it that the saddle's
+  // fan bounds too: it must carry the fan's ray id (windows.h: Window::ray_id), else a later
+  // stage compares the line with itself (an exact zero, README "Robustness").
+  const auto mesh = make_mesh<K>(mirrored_grid(5, 7, "0.1"));
+  DegeneracyLog log;
+  const auto walk = trace_source_geodesic(mesh, triple("0.05", "0.5", "0"), triple("1", "0", "0"), log);
+  WindowStats stats;
+  const auto wp = propagate_from_source(mesh, walk.curve, +1, K::from_int(1) / K::from_int(4), log, stats);
+  const auto& ws = wp.windows();
+  // Every ray id of a saddle's own fan sectors.
+  auto fan_rays = [&](int x) {
+    std::set<std::int64_t> ids;
+    for (const auto& f : ws)
+      if (f.origin == WindowOrigin::fan_sector && f.pseudo_source == x) ids.insert(f.ray_id.begin(), f.ray_id.end());
+    return ids;
+  };
+  int beyond = 0;  // windows beyond a saddle reached along a fan ray that runs along an edge
+  for (const auto& w : ws) {
+    if (w.origin != WindowOrigin::through_edge || w.parent < 0) continue;
+    const auto& fan = ws[static_cast<size_t>(w.parent)];
+    if (fan.origin != WindowOrigin::fan_sector) continue;
+    for (int r = 0; r < 2; ++r) {
+      const int x = w.ray_start[static_cast<size_t>(r)];
+      if (x < 0 || x == fan.pseudo_source || mesh.kind(x) != VertexKind::saddle) continue;
+      // x is a corner of the fan's face on one of the fan's rays: the ray runs along the edge
+      // from the pseudo-source to x (decided here from the geometry, not the window's record).
+      const auto& tri = mesh.face(fan.face);
+      if (std::find(tri.begin(), tri.end(), x) == tri.end()) continue;
+      const Vec3<K> cx = mesh.point(x) - mesh.point(fan.pseudo_source);
+      const bool along = std::any_of(fan.dir, fan.dir + 2, [&](const Vec3<K>& d) {
+        return K::sign(dot<K>(cross<K>(d, cx), mesh.normal(fan.face)), d.approx_norm() * cx.approx_norm()) == Sign::zero;
+      });
+      if (!along) continue;
+      INFO("window " << w.id << " (face " << w.face << ") beyond saddle " << x << ", fan of " << fan.pseudo_source);
+      CHECK(fan_rays(x).count(w.ray_id[static_cast<size_t>(r)]) == 1);
+      ++beyond;
+    }
+  }
+  CHECK(beyond > 0);  // the configuration was met
+}
