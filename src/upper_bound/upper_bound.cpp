@@ -112,6 +112,10 @@ class Tracer {
   static constexpr std::int64_t kLevelBase = std::int64_t(1) << 40;
   std::int64_t level_id(const Window<K>& o) const { return kLevelBase + function_[static_cast<size_t>(o.id)]; }
   std::int64_t level_class(const Window<K>& o) const { return kLevelBase + class_[static_cast<size_t>(o.id)]; }
+  // The identity (Bound::line and line2) of the line of edge h of the current face, which a
+  // window's ray or S's segment may run along (edge_line_of).
+  static constexpr std::int64_t kEdgeBase = std::int64_t(1) << 42;
+  static std::int64_t edge_id(int h) { return 2 * (kEdgeBase + h); }
 
   std::vector<UpperBoundPiece<K>> pieces() {
     find_functions();
@@ -197,6 +201,29 @@ class Tracer {
     const unsigned both = (1u << k) | (1u << ((k + 1) % 3));
     for (int r = 0; r < 2; ++r)
       if ((w.ray_vertices[static_cast<size_t>(r)] & both) == both) return r;
+    return -1;
+  }
+  // The edge of o's face that o's strip of S runs along (both ends of its segment lie on that
+  // edge, as the walk placed them), or −1: the strip's source line is then that edge's line.
+  int source_edge(const Window<K>& o) const {
+    if (o.origin != WindowOrigin::source_segment || o.segment < 0) return -1;
+    const auto on = [&](const SurfacePoint<K>& x, int h) {
+      if (x.kind == PointKind::vertex) return x.vertex == mesh_.source(h) || x.vertex == mesh_.target(h);
+      return x.kind == PointKind::edge && (x.halfedge == h || x.halfedge == mesh_.twin(h));
+    };
+    const auto at = static_cast<size_t>(o.segment);
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * o.face + i;
+      if (on(S_.points[at], h) && on(S_.points[at + 1], h)) return h;
+    }
+    return -1;
+  }
+  // Edge h's identity when ray r of o runs along it, or o's source line (r = 2) does; else −1.
+  std::int64_t edge_line_of(const Window<K>& o, int r) const {
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * o.face + i;
+      if (r < 2 ? along_ray(o, h) == r : source_edge(o) == h) return edge_id(h);
+    }
     return -1;
   }
   // How a piece ending on ray r of w ends: on the face edge along it, if there is one.
@@ -374,7 +401,7 @@ class Tracer {
     FT s;
     Cut<K> cut;
     std::int64_t line = -1;
-    std::int64_t line2 = -1;  // a second identity (a level curve's function across faces)
+    std::int64_t line2 = -1;  // a second identity (a level curve's function across faces; the edge a line runs along)
     LineTag tag;              // which window's which line made it
   };
   Sign compare_bounds(const Bound& a, const Bound& b, double scale) const {
@@ -439,7 +466,7 @@ class Tracer {
       if (along_ray(w, h) >= 0) continue;  // the ray's bound is this edge's
       bool along = false;
       const Cut<K> cut{mesh_.twin(h) < 0 ? PieceEnd::mesh_boundary : PieceEnd::face_edge, h};
-      if (!constrain(edge_line(h), cut, lo, hi, &along)) return;
+      if (!constrain(edge_line(h), cut, lo, hi, &along, edge_id(h), edge_id(h))) return;
       // U exactly along the edge this window came in through: the parent's piece has it.
       if (along && w.origin == WindowOrigin::through_edge && h == w.halfedge) return;
     }
@@ -455,10 +482,16 @@ class Tracer {
       // The part of the line where o is closer than δ: one interval (o's closer set is convex).
       std::optional<Bound> olo, ohi;
       const Cut<K> cut{PieceEnd::envelope, -1};
-      if (!constrain(ray_line(*o, 0), cut, olo, ohi, nullptr, 2 * o->ray_id[0], -1, {o->id, LineRole::ray0})) continue;
-      if (!constrain(ray_line(*o, 1), cut, olo, ohi, nullptr, 2 * o->ray_id[1], -1, {o->id, LineRole::ray1})) continue;
+      // Lines of o that run along an edge of this face carry that edge's identity too (one
+      // line: comparing its points would be an exact-zero test, docs/exactness.md).
+      if (!constrain(ray_line(*o, 0), cut, olo, ohi, nullptr, 2 * o->ray_id[0], edge_line_of(*o, 0), {o->id, LineRole::ray0}))
+        continue;
+      if (!constrain(ray_line(*o, 1), cut, olo, ohi, nullptr, 2 * o->ray_id[1], edge_line_of(*o, 1), {o->id, LineRole::ray1}))
+        continue;
       if (o->kind == WindowKind::linear) {
-        if (!constrain(through(o->source_point, o->axis), cut, olo, ohi, nullptr, -1, -1, {o->id, LineRole::source}))
+        const std::int64_t along_edge = edge_line_of(*o, 2);
+        if (!constrain(through(o->source_point, o->axis), cut, olo, ohi, nullptr, along_edge, along_edge,
+                       {o->id, LineRole::source}))
           continue;
         const V level = o->source_point + (delta_ * o->inv_norm) * o->axis;
         if (!constrain(through(level, -o->axis), cut, olo, ohi, nullptr, 2 * level_id(*o), 2 * level_class(*o),
