@@ -756,7 +756,10 @@ struct WindowPropagation<K>::Impl {
       // by the exact position along base0 → base1 of the vertex, or of the middle of the
       // edge's part inside the strip (the edge's own middle can lie beyond a vertex that the
       // part inside the strip precedes); ties in clockwise order round f.
-      const V along = w.base[1] - w.base[0];
+      // Beside a joint (beside_joint), from the line's own point along its own direction.
+      const auto seg = static_cast<size_t>(w.segment);
+      const V along = beside_joint(seg) ? V(cross<K>(w.axis, mesh.normal(f))) : V(w.base[1] - w.base[0]);
+      const V& from = beside_joint(seg) ? w.source_point : w.base[0];
       std::vector<FT> position;
       for (int i = 0; i < 3; ++i) {
         const int e = 3 * f + i;
@@ -764,9 +767,9 @@ struct WindowPropagation<K>::Impl {
         const V mid = pieces[i] ? FT(1) / FT(2) * (point_on(e, pieces[i]->lo) + point_on(e, pieces[i]->hi))
                                 : FT(1) / FT(2) * (mesh.point(mesh.source(e)) + mesh.point(mesh.target(e)));
         items.push_back({false, e, -2 * i});
-        position.push_back(dot<K>(mid - w.base[0], along));
+        position.push_back(dot<K>(mid - from, along));
         items.push_back({true, mesh.source(e), -2 * i + 1});
-        position.push_back(dot<K>(mesh.point(mesh.source(e)) - w.base[0], along));
+        position.push_back(dot<K>(mesh.point(mesh.source(e)) - from, along));
       }
       std::vector<size_t> index{0, 1, 2, 3, 4, 5};
       const double scale = along.approx_norm() * (along.approx_norm() + 1.0);
@@ -883,6 +886,43 @@ struct WindowPropagation<K>::Impl {
     return common[0];
   }
 
+  // --- a strip beside a joint: its line from the shallower numbers ------------------------------
+  // A joint of a severed source is a cut point (where a traced piece met its parent, docs/
+  // algorithm.md §5), a deep number, but the chain runs straight through its other points that
+  // are not vertices. Under the exact kernel, where one end of segment i is a joint, the strip's
+  // line is taken through the other end, with the direction of the segment beyond that end
+  // (carried across the edge between them into the strip's face) when S runs straight on there:
+  // the same line from shallower numbers, so that a coincidence of the input on it (a vertex on
+  // the perpendicular at S's crossing of an edge that S crosses at right angles) costs what it
+  // cost on the parent (docs/exactness.md). The double kernel keeps the segment's own numbers,
+  // whose rounding its outputs were made with.
+  bool is_joint(size_t j) const { return std::binary_search(out.joints_.begin(), out.joints_.end(), j); }
+  bool beside_joint(size_t i) const { return K::is_exact && (is_joint(i) || is_joint(i + 1)); }
+  // The end of segment i its strip's line is taken through (P[i] unless only that is a joint).
+  const V& line_point(const std::vector<SurfacePoint<K>>& P, size_t i) const {
+    return beside_joint(i) && is_joint(i) && !is_joint(i + 1) ? P[i + 1].xyz : P[i].xyz;
+  }
+  V segment_direction(const std::vector<SurfacePoint<K>>& P, size_t i, int f) const {
+    const V own = P[i + 1].xyz - P[i].xyz;
+    if (!beside_joint(i)) return own;
+    const auto straight = [&](size_t j) { return P[j].kind != PointKind::vertex && !is_joint(j); };
+    // The direction from P[a] to P[a + 1] carried into f across the edge holding P[at].
+    const auto carried = [&](size_t a, size_t at) -> std::optional<V> {
+      const V e = P[a + 1].xyz - P[a].xyz;
+      if (sg(dot<K>(e, e), [&] { return e.approx_norm() * e.approx_norm() + 1e-300; }) == Sign::zero) return std::nullopt;
+      const int g = segment_face(P[a], P[a + 1]);
+      if (g == f) return e;
+      if (P[at].kind != PointKind::edge) return std::nullopt;
+      const int h = Mesh<K>::face_of(P[at].halfedge) == g ? P[at].halfedge : mesh.twin(P[at].halfedge);
+      if (h < 0 || Mesh<K>::face_of(h) != g || mesh.twin(h) < 0 || Mesh<K>::face_of(mesh.twin(h)) != f) return std::nullopt;
+      return mesh.unfold_across(h, e);
+    };
+    std::optional<V> d;
+    if (i >= 1 && is_joint(i + 1) && straight(i)) d = carried(i - 1, i);
+    if (!d && i + 2 < P.size() && is_joint(i) && straight(i + 1)) d = carried(i + 1, i + 1);
+    return d ? *d : own;
+  }
+
   V side_normal(int f, const V& d) const {
     const FT s = FT(side) * mesh.inverse_length(mesh.normal_norm2(f));
     return s * cross<K>(mesh.normal(f), d);
@@ -956,9 +996,10 @@ struct WindowPropagation<K>::Impl {
       w.kind = WindowKind::linear;
       w.origin = WindowOrigin::source_segment;
       w.face = f;
-      w.source_point = P[i].xyz;
-      w.axis = side_normal(f, d);
-      w.inv_norm = K::sqrt(FT(1) / dot<K>(d, d));
+      w.source_point = line_point(P, static_cast<size_t>(i));
+      const V line = segment_direction(P, static_cast<size_t>(i), f);
+      w.axis = side_normal(f, line);
+      w.inv_norm = K::sqrt(FT(1) / dot<K>(line, line));
       w.base[0] = side > 0 ? P[i].xyz : P[i + 1].xyz;
       w.base[1] = side > 0 ? P[i + 1].xyz : P[i].xyz;
       w.dir[0] = w.axis;
