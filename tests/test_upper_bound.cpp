@@ -486,3 +486,69 @@ TEST_CASE("a saddle reached from both sides at one distance: U takes the arcs it
   }
   CHECK(on_mirror == 1);
 }
+
+namespace {
+
+// The valley z = (y − 0.5)² on the mirrored 0.1 grid: developable (every vertex flat), its rows
+// of faces tilted differently (face normals with several irrational lengths, so an exact zero
+// between two of its lines needs a proof, not a rational compare). S: up the geodesic through
+// vertex J = (0.3, 0.5) from the bottom boundary, leaning left; a joint at J turning right; then
+// along the valley floor y = 0.5 on its edges to the boundary. U of its side −1.
+// `proofs`: the exact zeros proved (multi-quadratic field or CORE) while U is traced.
+template <Kernel K>
+UpperBound<K> bound_of_a_chain_along_the_valley_floor(const Mesh<K>& mesh, long& proofs) {
+  const auto id = mirrored_grid_vertex;
+  DegeneracyLog log;
+  const auto up = trace_source_geodesic(mesh, triple("0.3", "0.5", "0"), triple("-1", "10", "0"), log);
+  Polyline<K> S;
+  for (const auto& X : up.curve.points) {
+    S.points.push_back(X);
+    if (X.kind == PointKind::vertex && X.vertex == id(3, 5)) break;
+  }
+  REQUIRE(S.points.back().kind == PointKind::vertex);
+  REQUIRE(S.points.back().vertex == id(3, 5));
+  const std::vector<std::size_t> joints{S.points.size() - 1};
+  for (int i = 4; i <= 10; ++i) {
+    SurfacePoint<K> X;
+    X.kind = PointKind::vertex;
+    X.vertex = id(i, 5);
+    X.face = Mesh<K>::face_of(mesh.vertex_halfedge(X.vertex));
+    X.xyz = mesh.point(X.vertex);
+    S.points.push_back(X);
+  }
+  const typename K::FT delta = K::from_int(1) / K::from_int(4);
+  WindowStats stats;
+  const auto wp = propagate_from_source(mesh, S, -1, delta, log, stats, joints);
+  auto proved = [] { return K::is_exact ? ExactKernel::FT::field_zeros() + ExactKernel::FT::core_signs() : 0L; };
+  const long before = proved();
+  UpperBound<K> U = trace_upper_bound(mesh, wp, S, -1, delta, log);
+  proofs = proved() - before;
+  return U;
+}
+
+RawMesh valley() {
+  std::map<std::pair<int, int>, std::string> heights;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) heights[{i, j}] = ((j - 5) * (j - 5) < 10 ? "0.0" : "0.") + std::to_string((j - 5) * (j - 5));
+  return mirrored_grid(heights);
+}
+
+}  // namespace
+
+TEST_CASE("a severed source that runs on along a mesh edge: U compares no line with that edge's", "[upper_bound]") {
+  // Beyond the joint the strips overlap, and the level line of the last segment before J
+  // crosses the floor in the faces below it, where the floor's strip has the floor's edge as
+  // its source line: one line, known as one (docs/exactness.md §5, edge lines), so no exact
+  // zero is proved (before, one was: the 294-face L-shape's exact run met such a zero that
+  // CORE could not prove, README "Robustness").
+  long proofs = -1, unused = 0;
+  const auto exact = bound_of_a_chain_along_the_valley_floor(make_mesh<ExactKernel>(valley()), proofs);
+  CHECK(proofs == 0);
+  const auto dbl = bound_of_a_chain_along_the_valley_floor(make_mesh<DoubleKernel>(valley()), unused);
+  REQUIRE(exact.status == UpperBoundStatus::found);
+  REQUIRE(dbl.status == UpperBoundStatus::found);
+  CHECK(exact.polylines.size() == dbl.polylines.size());
+  CHECK(exact.convex_corners.size() == dbl.convex_corners.size());
+  for (size_t c = 0; c < std::min(exact.polylines.size(), dbl.polylines.size()); ++c)
+    CHECK(exact.polylines[c].size() == dbl.polylines[c].size());
+}
