@@ -135,6 +135,17 @@ inline RawMesh mirrored_grid(int raised_i, int raised_j, const std::string& heig
   return mirrored_grid({{{raised_i, raised_j}, height}});
 }
 
+// The valley z = (y − 0.5)² sampled on mirrored_grid: developable (every vertex flat; the rows
+// y = const and the columns x = const are geodesics), its rows of faces tilted differently
+// (face normals with several irrational lengths, so an exact zero between two of its lines
+// needs a proof, not a rational compare).
+inline RawMesh valley_grid() {
+  std::map<std::pair<int, int>, std::string> heights;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j) heights[{i, j}] = ((j - 5) * (j - 5) < 10 ? "0.0" : "0.") + std::to_string((j - 5) * (j - 5));
+  return mirrored_grid(heights);
+}
+
 // The id of vertex (i, j) of mirrored_grid.
 inline int mirrored_grid_vertex(int i, int j) { return j * 11 + i; }
 

@@ -489,9 +489,7 @@ TEST_CASE("a saddle reached from both sides at one distance: U takes the arcs it
 
 namespace {
 
-// The valley z = (y − 0.5)² on the mirrored 0.1 grid: developable (every vertex flat), its rows
-// of faces tilted differently (face normals with several irrational lengths, so an exact zero
-// between two of its lines needs a proof, not a rational compare). S: up the geodesic through
+// On valley_grid (mesh_builders.h), S: up the geodesic through
 // vertex J = (0.3, 0.5) from the bottom boundary, leaning left; a joint at J turning right; then
 // along the valley floor y = 0.5 on its edges to the boundary. U of its side −1.
 // `proofs`: the exact zeros proved (multi-quadratic field or CORE) while U is traced.
@@ -526,13 +524,6 @@ UpperBound<K> bound_of_a_chain_along_the_valley_floor(const Mesh<K>& mesh, long&
   return U;
 }
 
-RawMesh valley() {
-  std::map<std::pair<int, int>, std::string> heights;
-  for (int i = 0; i <= 10; ++i)
-    for (int j = 0; j <= 10; ++j) heights[{i, j}] = ((j - 5) * (j - 5) < 10 ? "0.0" : "0.") + std::to_string((j - 5) * (j - 5));
-  return mirrored_grid(heights);
-}
-
 }  // namespace
 
 TEST_CASE("a severed source that runs on along a mesh edge: U compares no line with that edge's", "[upper_bound]") {
@@ -542,9 +533,9 @@ TEST_CASE("a severed source that runs on along a mesh edge: U compares no line w
   // zero is proved (before, one was: the 294-face L-shape's exact run met such a zero that
   // CORE could not prove, README "Robustness").
   long proofs = -1, unused = 0;
-  const auto exact = bound_of_a_chain_along_the_valley_floor(make_mesh<ExactKernel>(valley()), proofs);
+  const auto exact = bound_of_a_chain_along_the_valley_floor(make_mesh<ExactKernel>(valley_grid()), proofs);
   CHECK(proofs == 0);
-  const auto dbl = bound_of_a_chain_along_the_valley_floor(make_mesh<DoubleKernel>(valley()), unused);
+  const auto dbl = bound_of_a_chain_along_the_valley_floor(make_mesh<DoubleKernel>(valley_grid()), unused);
   REQUIRE(exact.status == UpperBoundStatus::found);
   REQUIRE(dbl.status == UpperBoundStatus::found);
   CHECK(exact.polylines.size() == dbl.polylines.size());

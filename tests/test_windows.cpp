@@ -685,3 +685,68 @@ TEMPLATE_TEST_CASE(
   }
   CHECK(beyond > 0);  // the configuration was met
 }
+
+TEST_CASE("a strip ending at a joint just past a right-angled edge crossing is its parent's strip, number for number",
+          "[windows]") {
+  using K = ExactKernel;
+  using FT = K::FT;
+  // On valley_grid, S0 along the row y = 0.35 (a geodesic) crosses the column edge x = 0.3 at
+  // right angles at X, so the perpendicular there runs along that edge, through vertex
+  // (0.3, 0.4): a coincidence of the input. A severed chain of S0 cut just beyond X, at
+  // J = X + ((√2 − 1)/10, 0, 0) (a cut point is a deep number), turns left to vertex (0.4, 0.4)
+  // and up the column x = 0.4 (a geodesic) to the boundary, with joints at J and (0.4, 0.4).
+  // Under the exact kernel the strip from X to J takes S0's line from S0's own numbers
+  // (windows.cpp, beside_joint), so deciding a vertex on its perpendicular costs what it cost
+  // on S0 (the 288-face terrain's exact run could not prove it with J's numbers).
+  const auto id = mirrored_grid_vertex;
+  const auto mesh = make_mesh<K>(valley_grid());
+  DegeneracyLog log;
+  const auto row = trace_source_geodesic(mesh, triple("0.05", "0.35", "0.025"), triple("1", "0", "0"), log);
+  Polyline<K> S;
+  for (const auto& X : row.curve.points) {
+    S.points.push_back(X);
+    if (X.kind == PointKind::edge && K::sign(X.xyz.x - FT(mpq_class(3, 10)), 1.0) == Sign::zero) break;
+  }
+  REQUIRE(S.points.back().kind == PointKind::edge);
+  const int at_X = static_cast<int>(S.points.size()) - 1;
+  const int face = 2 * (3 * 10 + 3) + 1;  // the upper left triangle of the cell (0.3, 0.3)–(0.4, 0.4)
+  SurfacePoint<K> J;
+  J.kind = PointKind::face;
+  J.face = face;
+  J.xyz = S.points.back().xyz + ((K::sqrt_of_rational(mpq_class(2)) - FT(1)) / FT(10)) * Vec3<K>(FT(1), FT(0), FT(0));
+  S.points.push_back(J);
+  const std::vector<std::size_t> joints{S.points.size() - 1, S.points.size()};
+  for (int j = 4; j <= 10; ++j) {
+    SurfacePoint<K> X;
+    X.kind = PointKind::vertex;
+    X.vertex = id(4, j);
+    X.face = Mesh<K>::face_of(mesh.vertex_halfedge(X.vertex));
+    X.xyz = mesh.point(X.vertex);
+    S.points.push_back(X);
+  }
+  const FT delta = K::from_int(1) / K::from_int(4);
+  WindowStats stats;
+  const auto chain = propagate_from_source(mesh, S, +1, delta, log, stats, joints);
+  const auto parent = propagate_from_source(mesh, row.curve, +1, delta, log, stats);
+  auto strip = [&](const WindowPropagation<K>& wp) -> const Window<K>* {
+    for (const auto& w : wp.windows())
+      if (w.origin == WindowOrigin::source_segment && w.segment == at_X) return &w;
+    return nullptr;
+  };
+  const Window<K>* mine = strip(chain);
+  const Window<K>* theirs = strip(parent);
+  REQUIRE(mine != nullptr);
+  REQUIRE(theirs != nullptr);
+  REQUIRE(mine->face == face);
+  REQUIRE(theirs->face == face);
+  // One line from one set of numbers: the same point, normal and norm (K::same: one value).
+  for (const auto& [a, b] : {std::pair{mine->axis.x, theirs->axis.x}, std::pair{mine->axis.y, theirs->axis.y},
+                             std::pair{mine->axis.z, theirs->axis.z}, std::pair{mine->inv_norm, theirs->inv_norm}})
+    CHECK(K::same(a, b));
+  CHECK(same_point(mine->source_point, theirs->source_point));
+  // The vertex on the perpendicular at X is found on the strip's ray (closed cones: reached).
+  bool on_ray = false;
+  for (int k = 0; k < 3; ++k)
+    if (mesh.face(face)[k] == id(3, 4) && ((mine->ray_vertices[0] | mine->ray_vertices[1]) >> k & 1u)) on_ray = true;
+  CHECK(on_ray);
+}
