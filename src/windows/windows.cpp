@@ -547,6 +547,13 @@ struct WindowPropagation<K>::Impl {
   // Emits the pseudo-source at c with distance sigma: sector windows in the faces round c
   // from ray `from` counter-clockwise to ray `to`, and the vertices at the far ends of the
   // edges strictly inside that cone (reached along those edges).
+  // Bit k of face g's corners for vertex v (0 when v is not one, or v < 0).
+  unsigned corner_bit(int g, int v) const {
+    const auto& tri = mesh.face(g);
+    for (int k = 0; k < 3; ++k)
+      if (v >= 0 && tri[k] == v) return 1u << k;
+    return 0;
+  }
   void emit_fan(int c, const FT& sigma, const FanRay& from, const FanRay& to, int parent, const Key& order,
                 int source_vertex_index, std::int64_t left_ray, std::int64_t right_ray) {
     ++stats.pseudo_sources;
@@ -648,6 +655,15 @@ struct WindowPropagation<K>::Impl {
       w.segment = parent >= 0 ? out.windows_[parent].segment : source_vertex_index;
       w.order = child_key(order, rank++);
       w.ray_start = {c, c};
+      // Corners of g on the rays, known by construction (Window::ray_vertices): c on both, and
+      // the far end of the edge a ray runs along (the fan's pieces meet on edges out of c).
+      // A window beyond that end then gives the line through it the ray id that the fan of
+      // that vertex gives it too (through_edge's id_for), so that no stage compares the line
+      // with itself: an exact zero the exact kernel could not always prove (the 300-face
+      // terrain's upper bound met one, README "Robustness").
+      const int along_from = i > 0 ? pieces[static_cast<size_t>(i) - 1].reached : edge_vertex_before;
+      w.ray_vertices[0] = static_cast<std::uint8_t>(corner_bit(g, c) | corner_bit(g, pc.reached));
+      w.ray_vertices[1] = static_cast<std::uint8_t>(corner_bit(g, c) | corner_bit(g, along_from));
       w.ray_id[0] = edge_ray;
       w.ray_id[1] = i == 0 ? right_ray : fresh_ray();
       edge_ray = w.ray_id[1];
@@ -740,7 +756,10 @@ struct WindowPropagation<K>::Impl {
       // by the exact position along base0 → base1 of the vertex, or of the middle of the
       // edge's part inside the strip (the edge's own middle can lie beyond a vertex that the
       // part inside the strip precedes); ties in clockwise order round f.
-      const V along = w.base[1] - w.base[0];
+      // Beside a joint (beside_joint), from the line's own point along its own direction.
+      const auto seg = static_cast<size_t>(w.segment);
+      const V along = beside_joint(seg) ? V(cross<K>(w.axis, mesh.normal(f))) : V(w.base[1] - w.base[0]);
+      const V& from = beside_joint(seg) ? w.source_point : w.base[0];
       std::vector<FT> position;
       for (int i = 0; i < 3; ++i) {
         const int e = 3 * f + i;
@@ -748,9 +767,9 @@ struct WindowPropagation<K>::Impl {
         const V mid = pieces[i] ? FT(1) / FT(2) * (point_on(e, pieces[i]->lo) + point_on(e, pieces[i]->hi))
                                 : FT(1) / FT(2) * (mesh.point(mesh.source(e)) + mesh.point(mesh.target(e)));
         items.push_back({false, e, -2 * i});
-        position.push_back(dot<K>(mid - w.base[0], along));
+        position.push_back(dot<K>(mid - from, along));
         items.push_back({true, mesh.source(e), -2 * i + 1});
-        position.push_back(dot<K>(mesh.point(mesh.source(e)) - w.base[0], along));
+        position.push_back(dot<K>(mesh.point(mesh.source(e)) - from, along));
       }
       std::vector<size_t> index{0, 1, 2, 3, 4, 5};
       const double scale = along.approx_norm() * (along.approx_norm() + 1.0);
@@ -867,6 +886,43 @@ struct WindowPropagation<K>::Impl {
     return common[0];
   }
 
+  // --- a strip beside a joint: its line from the shallower numbers ------------------------------
+  // A joint of a severed source is a cut point (where a traced piece met its parent, docs/
+  // algorithm.md §5), a deep number, but the chain runs straight through its other points that
+  // are not vertices. Under the exact kernel, where one end of segment i is a joint, the strip's
+  // line is taken through the other end, with the direction of the segment beyond that end
+  // (carried across the edge between them into the strip's face) when S runs straight on there:
+  // the same line from shallower numbers, so that a coincidence of the input on it (a vertex on
+  // the perpendicular at S's crossing of an edge that S crosses at right angles) costs what it
+  // cost on the parent (docs/exactness.md). The double kernel keeps the segment's own numbers,
+  // whose rounding its outputs were made with.
+  bool is_joint(size_t j) const { return std::binary_search(out.joints_.begin(), out.joints_.end(), j); }
+  bool beside_joint(size_t i) const { return K::is_exact && (is_joint(i) || is_joint(i + 1)); }
+  // The end of segment i its strip's line is taken through (P[i] unless only that is a joint).
+  const V& line_point(const std::vector<SurfacePoint<K>>& P, size_t i) const {
+    return beside_joint(i) && is_joint(i) && !is_joint(i + 1) ? P[i + 1].xyz : P[i].xyz;
+  }
+  V segment_direction(const std::vector<SurfacePoint<K>>& P, size_t i, int f) const {
+    const V own = P[i + 1].xyz - P[i].xyz;
+    if (!beside_joint(i)) return own;
+    const auto straight = [&](size_t j) { return P[j].kind != PointKind::vertex && !is_joint(j); };
+    // The direction from P[a] to P[a + 1] carried into f across the edge holding P[at].
+    const auto carried = [&](size_t a, size_t at) -> std::optional<V> {
+      const V e = P[a + 1].xyz - P[a].xyz;
+      if (sg(dot<K>(e, e), [&] { return e.approx_norm() * e.approx_norm() + 1e-300; }) == Sign::zero) return std::nullopt;
+      const int g = segment_face(P[a], P[a + 1]);
+      if (g == f) return e;
+      if (P[at].kind != PointKind::edge) return std::nullopt;
+      const int h = Mesh<K>::face_of(P[at].halfedge) == g ? P[at].halfedge : mesh.twin(P[at].halfedge);
+      if (h < 0 || Mesh<K>::face_of(h) != g || mesh.twin(h) < 0 || Mesh<K>::face_of(mesh.twin(h)) != f) return std::nullopt;
+      return mesh.unfold_across(h, e);
+    };
+    std::optional<V> d;
+    if (i >= 1 && is_joint(i + 1) && straight(i)) d = carried(i - 1, i);
+    if (!d && i + 2 < P.size() && is_joint(i) && straight(i + 1)) d = carried(i + 1, i + 1);
+    return d ? *d : own;
+  }
+
   V side_normal(int f, const V& d) const {
     const FT s = FT(side) * mesh.inverse_length(mesh.normal_norm2(f));
     return s * cross<K>(mesh.normal(f), d);
@@ -940,9 +996,10 @@ struct WindowPropagation<K>::Impl {
       w.kind = WindowKind::linear;
       w.origin = WindowOrigin::source_segment;
       w.face = f;
-      w.source_point = P[i].xyz;
-      w.axis = side_normal(f, d);
-      w.inv_norm = K::sqrt(FT(1) / dot<K>(d, d));
+      w.source_point = line_point(P, static_cast<size_t>(i));
+      const V line = segment_direction(P, static_cast<size_t>(i), f);
+      w.axis = side_normal(f, line);
+      w.inv_norm = K::sqrt(FT(1) / dot<K>(line, line));
       w.base[0] = side > 0 ? P[i].xyz : P[i + 1].xyz;
       w.base[1] = side > 0 ? P[i + 1].xyz : P[i].xyz;
       w.dir[0] = w.axis;
