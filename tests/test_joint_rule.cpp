@@ -314,3 +314,49 @@ TEMPLATE_TEST_CASE("a candidate passing a spherical vertex of its source farther
   // the exact search from this source, the rule asked of every new best, takes minutes).
   if constexpr (!K::is_exact) source.keeps_a_neighbour_within_the_rule(mesh);
 }
+
+TEST_CASE("the exact kernel's width profile beside a joint agrees with the double kernel's", "[tiling][joints][exact]") {
+  // Under the exact kernel a strip beside a joint of a severed chain takes its line through
+  // the segment's other end (docs/exactness.md §5), so its window's source point is that end,
+  // not the segment's start. The profile's arclengths must not move with it: on the 100-face
+  // hat at δ 0.3 the first strips are the same curves under both kernels, and strip 2 lies
+  // beside a joint (before the fix its exact arclengths were off by up to 0.073).
+  const RawMesh raw = generate("hat", 100);
+  const std::array<InputNumber, 3> p{exact("0.11"), exact("0.05"), exact("0.99")};
+  const std::array<InputNumber, 3> d{exact("1"), exact("0.07"), exact("0")};
+  const auto mesh_d = make_mesh<DoubleKernel>(raw);
+  const auto mesh_e = make_mesh<ExactKernel>(raw);
+  DegeneracyLog log_d, log_e;
+  const Tiling<DoubleKernel> Td = tile(mesh_d, trace_source_geodesic(mesh_d, p, d, log_d),
+                                       DoubleKernel::from_input(exact("0.3")), log_d);
+  const Tiling<ExactKernel> Te = tile(mesh_e, trace_source_geodesic(mesh_e, p, d, log_e),
+                                      ExactKernel::from_input(exact("0.3")), log_e);
+  auto same_curve = [](const auto& a, const auto& b) {
+    if (a.points.size() != b.points.size()) return false;
+    for (size_t i = 0; i < a.points.size(); ++i) {
+      const auto x = a.points[i].xyz.to_double(), y = b.points[i].xyz.to_double();
+      if (std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]) > 1e-12) return false;
+    }
+    return true;
+  };
+  long compared = 0, beside_joint = 0;
+  for (size_t k = 0; k < std::min(Td.strips.size(), Te.strips.size()); ++k) {
+    const TilingStrip &a = Td.strips[k], &b = Te.strips[k];
+    if (a.outer < 0 || a.inner != b.inner || a.outer != b.outer) break;
+    const auto& inner_d = Td.curves[static_cast<size_t>(a.inner)].curve;
+    const auto& inner_e = Te.curves[static_cast<size_t>(b.inner)].curve;
+    if (!same_curve(inner_d, inner_e) ||
+        !same_curve(Td.curves[static_cast<size_t>(a.outer)].curve, Te.curves[static_cast<size_t>(b.outer)].curve))
+      break;
+    REQUIRE(a.width_profile.size() == b.width_profile.size());
+    for (size_t i = 0; i < a.width_profile.size(); ++i) {
+      // The same sample from windows of the two kernels: equal up to the double windows' rounding.
+      CHECK(b.width_profile[i][0] == Approx(a.width_profile[i][0]).margin(1e-9));
+      CHECK(b.width_profile[i][1] == Approx(a.width_profile[i][1]).margin(1e-9));
+    }
+    ++compared;
+    beside_joint += inner_e.joints.empty() ? 0 : 1;
+  }
+  CHECK(compared >= 3);
+  CHECK(beside_joint >= 1);  // the case the test is for: a strip whose inner curve has a joint
+}

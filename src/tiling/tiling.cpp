@@ -99,6 +99,20 @@ template <Kernel K>
 std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const WindowPropagation<K>& W,
                                                  const Polyline<K>& inner, const Polyline<K>& outer, int side) {
   const std::vector<double> cum = arclengths(inner);
+  // Where each segment's strip puts its source point along the segment (a point of the line,
+  // Window::source_point: its start, or beside a joint under the exact kernel its other end),
+  // as arclength from the segment's start; the unfolding of later windows keeps it.
+  std::vector<double> offset(inner.points.size(), 0.0);
+  for (const Window<K>& w : W.windows()) {
+    if (w.origin != WindowOrigin::source_segment || w.kind != WindowKind::linear || w.segment < 0) continue;
+    const auto n = mesh.normal(w.face).to_double();
+    const auto axis = w.axis.to_double();
+    const double inv = K::to_double(w.inv_norm);
+    const std::array<double, 3> unit{axis[0] * inv, axis[1] * inv, axis[2] * inv};
+    const auto along = side > 0 ? cross3(unit, n) : cross3(n, unit);
+    const auto start = inner.points[static_cast<size_t>(w.segment)].xyz.to_double();
+    offset[static_cast<size_t>(w.segment)] = dot3(sub(w.source_point.to_double(), start), along) / std::sqrt(dot3(along, along));
+  }
   std::vector<std::array<double, 2>> out;
   for (const SurfacePoint<K>& y : outer.points) {
     const auto yd = y.xyz.to_double();
@@ -125,7 +139,8 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
         const std::array<double, 3> foot{yd[0] - d * unit[0], yd[1] - d * unit[1], yd[2] - d * unit[2]};
         const auto along = side > 0 ? cross3(unit, n) : cross3(n, unit);
         const double l = std::sqrt(dot3(along, along));
-        s = cum[static_cast<size_t>(w.segment)] + dot3(sub(foot, w.source_point.to_double()), along) / l;
+        s = cum[static_cast<size_t>(w.segment)] + offset[static_cast<size_t>(w.segment)] +
+            dot3(sub(foot, w.source_point.to_double()), along) / l;
       }
     }
     if (best < 1e300 && s >= 0) out.push_back({std::min(s, cum.back()), best});
