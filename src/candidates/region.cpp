@@ -76,8 +76,6 @@ Region<K> frame_region(const Mesh<K>& mesh, const Polyline<K>& S, const WindowPr
   Region<K> R;
   R.W = &W;
   R.delta = &delta;
-  for (int h = 0; h < 3 * mesh.num_faces(); ++h)
-    if (mesh.twin(h) < 0) R.boundary_edges.push_back(h);
   const auto& loop = mesh.topology().boundary_loop;
   R.loop_index.assign(static_cast<size_t>(3 * mesh.num_faces()), -1);
   for (size_t i = 0; i < loop.size(); ++i) R.loop_index[static_cast<size_t>(loop[i])] = static_cast<int>(i);
@@ -139,7 +137,9 @@ bool in_region(const Mesh<K>& mesh, const Region<K>& R, const SurfacePoint<K>& y
   // completed along the boundary and the boundary bounds the width (thesis Fig. 3.1): such a
   // point is accepted within δ in space (a lower bound of the distance on M) of the boundary.
   // This test is in double under both kernels (docs/exactness.md).
-  return near_boundary(mesh, std::span<const int>(R.boundary_edges), y.xyz.to_double(), K::to_double(delta));
+  // The mesh is a disk (topology.cpp): its one boundary loop holds every boundary edge.
+  return near_boundary(mesh, std::span<const int>(mesh.topology().boundary_loop), y.xyz.to_double(),
+                       K::to_double(delta));
 }
 
 #define STRAIGHTSTRIP_INSTANTIATE_REGION(K)                                                                      \

@@ -41,7 +41,6 @@ template <Kernel K>
 struct Region {
   const WindowPropagation<K>* W = nullptr;  // S's windows on the side, up to δ
   const typename K::FT* delta = nullptr;
-  std::vector<int> boundary_edges;
   std::vector<int> loop_index;  // halfedge -> its index in the boundary loop (−1: interior)
   double loop_length = 0;
   std::optional<double> s0, s1;      // S's ends on the loop

@@ -92,6 +92,17 @@ std::vector<std::array<double, 2>> inner_width_samples(const Mesh<K>& mesh, cons
   return out;
 }
 
+// A linear window's unit axis (towards the side) and a vector along its source line in the
+// direction of the source, in double, in the plane of its face.
+template <Kernel K>
+std::array<std::array<double, 3>, 2> strip_frame(const Mesh<K>& mesh, const Window<K>& w, int side) {
+  const auto n = mesh.normal(w.face).to_double();
+  const auto axis = w.axis.to_double();
+  const double inv = K::to_double(w.inv_norm);
+  const std::array<double, 3> unit{axis[0] * inv, axis[1] * inv, axis[2] * inv};
+  return {unit, side > 0 ? cross3(unit, n) : cross3(n, unit)};
+}
+
 // (s, w) samples across the strip from `inner` to `outer`: w = d(y, inner) at each point y of
 // the outer curve, from the inner curve's windows; s = the arclength of y's foot on the inner
 // curve (linear windows only: a vertex window's foot is its pseudo-source's, not tracked).
@@ -105,11 +116,7 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
   std::vector<double> offset(inner.points.size(), 0.0);
   for (const Window<K>& w : W.windows()) {
     if (w.origin != WindowOrigin::source_segment || w.kind != WindowKind::linear || w.segment < 0) continue;
-    const auto n = mesh.normal(w.face).to_double();
-    const auto axis = w.axis.to_double();
-    const double inv = K::to_double(w.inv_norm);
-    const std::array<double, 3> unit{axis[0] * inv, axis[1] * inv, axis[2] * inv};
-    const auto along = side > 0 ? cross3(unit, n) : cross3(n, unit);
+    const auto along = strip_frame(mesh, w, side)[1];
     const auto start = inner.points[static_cast<size_t>(w.segment)].xyz.to_double();
     offset[static_cast<size_t>(w.segment)] = dot3(sub(w.source_point.to_double(), start), along) / std::sqrt(dot3(along, along));
   }
@@ -132,12 +139,8 @@ std::vector<std::array<double, 2>> width_profile(const Mesh<K>& mesh, const Wind
         best = d;
         s = -1;
         if (w.kind != WindowKind::linear || w.segment < 0) continue;
-        const auto n = mesh.normal(f).to_double();
-        const auto axis = w.axis.to_double();
-        const double inv = K::to_double(w.inv_norm);
-        const std::array<double, 3> unit{axis[0] * inv, axis[1] * inv, axis[2] * inv};
+        const auto [unit, along] = strip_frame(mesh, w, side);
         const std::array<double, 3> foot{yd[0] - d * unit[0], yd[1] - d * unit[1], yd[2] - d * unit[2]};
-        const auto along = side > 0 ? cross3(unit, n) : cross3(n, unit);
         const double l = std::sqrt(dot3(along, along));
         s = cum[static_cast<size_t>(w.segment)] + offset[static_cast<size_t>(w.segment)] +
             dot3(sub(foot, w.source_point.to_double()), along) / l;
@@ -242,8 +245,6 @@ std::vector<LevelPoint> level_points(const Mesh<K>& mesh, const WindowPropagatio
   return out;
 }
 
-// Which class a failed search is (docs/algorithm.md §4.1): U closed off the boundary, every
-// candidate of the plain search refused for where its ends lie, or some other refusal.
 // Where U's completion runs farther than δ from the boundary (the bowl, docs/algorithm.md
 // §4.1), the candidates tangent to U follow it out of R: the failure names that first.
 template <Kernel K>
@@ -254,6 +255,8 @@ std::string completion_off_frame(const Mesh<K>& mesh, const UpperBound<K>& U, co
          " δ from the boundary in space, so it does not frame R there (docs/algorithm.md §4.1); ";
 }
 
+// Which class a failed search is (docs/algorithm.md §4.1): U closed off the boundary, every
+// candidate of the plain search refused for where its ends lie, or some other refusal.
 template <Kernel K>
 const char* failure_class(const Mesh<K>& mesh, const UpperBound<K>& U, const CandidateStats& plain) {
   auto on_boundary = [&](const SurfacePoint<K>& p) {
